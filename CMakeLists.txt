@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.18)
+project(liggghts_fj VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FJ_BUILD_TESTS "Build the liggghts-fj tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS C)
+
+# ---------------------------------------------------------------- installed LIGGGHTS 3.8.0
+find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts REQUIRED)
+find_library(LIGGGHTS_LIBRARY NAMES liggghts REQUIRED)
+include(cmake/liggghts_styles.cmake)
+fj_generate_contact_style_headers("${LIGGGHTS_INCLUDE_DIR}" "${CMAKE_BINARY_DIR}/liggghts_styles")
+
+set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+
+# ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
+add_library(fj_kernel STATIC src/kernel/flatjoint.cpp)
+target_include_directories(fj_kernel PUBLIC src/kernel)
+target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
+target_compile_options(fj_kernel PRIVATE ${FJ_WARNINGS})
+set_target_properties(fj_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# ---------------------------------------------------------------- LIGGGHTS adapters
+add_library(fj_liggghts STATIC
+  src/liggghts/register_styles.cpp
+  src/liggghts/flatjoint_models_hertz.cpp
+  src/liggghts/flatjoint_models_hooke.cpp
+  src/liggghts/flatjoint_models_stiffness.cpp
+  src/liggghts/flatjoint_adapter.cpp
+  src/liggghts/fix_flatjoint_ledger.cpp
+  src/liggghts/compute_flatjoint.cpp
+  src/liggghts/compute_flatjoint_local.cpp)
+target_include_directories(fj_liggghts PUBLIC src/liggghts
+  PRIVATE "${CMAKE_BINARY_DIR}/liggghts_styles" "${LIGGGHTS_INCLUDE_DIR}")
+target_compile_definitions(fj_liggghts PUBLIC OMPI_SKIP_MPICXX)
+target_link_libraries(fj_liggghts PUBLIC fj_kernel "${LIGGGHTS_LIBRARY}" MPI::MPI_C)
+# the library's own warnings are not ours: its headers are system headers here
+target_include_directories(fj_liggghts SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
+target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic)
+set_target_properties(fj_liggghts PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_executable(liggghts-fj src/main.cpp)
+target_link_libraries(liggghts-fj PRIVATE fj_liggghts)
+target_include_directories(liggghts-fj SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
+target_compile_options(liggghts-fj PRIVATE ${FJ_WARNINGS})
+set_target_properties(liggghts-fj PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+if(FJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
