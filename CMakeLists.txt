@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(liggghts_fj VERSION 0.1.0 LANGUAGES CXX)
+project(liggghts_fj VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,12 +39,12 @@ add_library(fj_liggghts STATIC
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp)
 target_include_directories(fj_liggghts PUBLIC src/liggghts
-  PRIVATE "${CMAKE_BINARY_DIR}/liggghts_styles" "${LIGGGHTS_INCLUDE_DIR}")
+  PRIVATE "${CMAKE_BINARY_DIR}/liggghts_styles")
 target_compile_definitions(fj_liggghts PUBLIC OMPI_SKIP_MPICXX)
 target_link_libraries(fj_liggghts PUBLIC fj_kernel "${LIGGGHTS_LIBRARY}" MPI::MPI_C)
 # the library's own warnings are not ours: its headers are system headers here
-target_include_directories(fj_liggghts SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
-target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic)
+target_include_directories(fj_liggghts SYSTEM PUBLIC "${LIGGGHTS_INCLUDE_DIR}")
+target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic -Wno-shadow)
 set_target_properties(fj_liggghts PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

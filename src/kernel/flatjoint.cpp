@@ -160,11 +160,15 @@ std::string check(const Material& m) {
 }
 
 BondParams make_params(const Material& m, double r1, double r2) {
+  return make_params(m, std::tan(m.friction_angle * kPi / 180.0), r1, r2);
+}
+
+BondParams make_params(const Material& m, double tan_phi, double r1, double r2) {
   BondParams b;
   b.kn = m.emod / (r1 + r2);  // k_n = E*/L, L = R1 + R2 (Potyondy 2012, emod/kratio method)
   b.ks = b.kn / m.kratio;     // k_s = k_n / K*
   b.rb = m.radius_multiplier * std::min(r1, r2);  // R_b = lambda min(R1, R2)
-  b.tan_phi = std::tan(m.friction_angle * kPi / 180.0);
+  b.tan_phi = tan_phi;
   b.mu = m.friction;
   return b;
 }

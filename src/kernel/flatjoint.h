@@ -114,6 +114,7 @@ struct BondParams {
 };
 
 BondParams make_params(const Material& m, double r1, double r2);
+BondParams make_params(const Material& m, double tan_phi, double r1, double r2);  // tan cached
 
 // ---------------------------------------------------------------------------
 // Kinematics of the pair in canonical order (x, v, omega of body 1 and 2).

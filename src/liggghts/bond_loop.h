@@ -1,0 +1,45 @@
+// Visits every bond of this rank once (the owner copy of each pair), with its history.
+#pragma once
+
+#include "atom.h"
+#include "error.h"
+#include "flatjoint_adapter.h"
+#include "force.h"
+#include "lammps.h"
+#include "neigh_list.h"
+#include "pair_gran.h"
+
+namespace fjl {
+
+// The adapter of the pair style, or an error naming the command that needs it.
+inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* command) {
+  FlatJointBond* b = FlatJointBond::of(lmp);
+  if (!b || !lmp->force->pair || !lmp->force->pair_match("gran", 0))
+    lmp->error->all(FLERR, (std::string(command) +
+                            " requires pair_style gran ... cohesion flatjoint to be defined first")
+                               .c_str());
+  return b;
+}
+
+// f(i, j, h): i owned, j owned or ghost, h the bond's history (kFlag == 1).
+template <typename F>
+void for_each_bond(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
+  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(lmp->force->pair);
+  if (!pg->list || !pg->listgranhistory) return;
+  const int dnum = pg->dnum();
+  const int off = bond.history_offset();
+  LAMMPS_NS::NeighList* list = pg->list;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    double* hist = pg->listgranhistory->firstdouble[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double* h = hist + dnum * jj + off;
+      if (h[fj::slot::kFlag] != 1.0 || !bond.is_owner_copy(i, j)) continue;
+      f(i, j, h);
+    }
+  }
+}
+
+}  // namespace fjl

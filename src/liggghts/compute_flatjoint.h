@@ -1,0 +1,24 @@
+// compute ID all flatjoint: global vector for thermo output (docs/compute_flatjoint.md)
+//  1 bonds installed (cumulative)      6 element failures in tension (cumulative)
+//  2 bonds tracked now                 7 element failures in shear (cumulative)
+//  3 intact bonds                      8 elastic energy stored in the bonds [J]
+//  4 partly damaged bonds              9 energy released by element failures (cumulative) [J]
+//  5 fully broken bonds               10 energy dissipated by friction (cumulative) [J]
+#pragma once
+
+#include "compute.h"
+
+namespace fjl {
+
+class ComputeFlatJoint : public LAMMPS_NS::Compute {
+public:
+  ComputeFlatJoint(LAMMPS_NS::LAMMPS* lmp, int& iarg, int narg, char** arg);
+  ~ComputeFlatJoint() override;
+  void init() override;
+  void compute_vector() override;
+
+private:
+  double values_[10];
+};
+
+}  // namespace fjl

@@ -1,0 +1,39 @@
+// fix flatjoint/ledger: created by "cohesion flatjoint" itself (ID FJ_LEDGER). Keeps what
+// must outlive a bond and a restart: whether bonds were installed (so a restarted run never
+// installs again), the element layout they were installed with, and cumulative counts and
+// energies of element failures. Each rank adds the events of the pair copies it owns.
+#pragma once
+
+#include "fix.h"
+
+namespace fjl {
+
+class FixFlatJointLedger : public LAMMPS_NS::Fix {
+public:
+  enum Total { kInstalled = 0, kFailedTension, kFailedShear, kReleased, kFriction, kTotals };
+
+  FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  int setmask() override { return 0; }
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
+
+  bool installed() const { return installed_ != 0; }
+  long install_step() const { return install_step_; }
+  void mark_installed(long step, int n_rings, int n_sectors);
+  // Layout of the installed bonds: 0 if none installed yet.
+  int rings() const { return rings_; }
+  int sectors() const { return sectors_; }
+
+  void add(Total what, double value) { local_[what] += value; }
+  // Global totals (collective: every rank must call it).
+  void totals(double out[kTotals]) const;
+
+private:
+  int installed_ = 0;
+  long install_step_ = -1;
+  int rings_ = 0, sectors_ = 0;
+  double base_[kTotals] = {0, 0, 0, 0, 0};   // from a restart file
+  double local_[kTotals] = {0, 0, 0, 0, 0};  // this rank, since creation
+};
+
+}  // namespace fjl

@@ -1,0 +1,374 @@
+#include "flatjoint_adapter.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "atom.h"
+#include "comm.h"
+#include "contact_model_constants.h"
+#include "error.h"
+#include "fix_flatjoint_ledger.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "pointers.h"
+using namespace LAMMPS_NS;
+#include "contact_model_base.h"  // needs LAMMPS_NS names in scope
+using LIGGGHTS::ContactModels::ForceData;
+using LIGGGHTS::ContactModels::SurfacesCloseData;
+using LIGGGHTS::ContactModels::SurfacesIntersectData;
+
+namespace fjl {
+
+namespace {
+
+constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
+constexpr const char* kLedgerId = "FJ_LEDGER";
+constexpr double kPi = 3.14159265358979323846;
+// A time step is accepted up to this fraction of the critical one (docs/cohesion_flatjoint.md).
+constexpr double kSafeFraction = 1.0;
+
+std::map<LAMMPS*, FlatJointBond*>& instances() {
+  static std::map<LAMMPS*, FlatJointBond*> m;
+  return m;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+void say(LAMMPS* lmp, const std::string& line) {
+  if (lmp->comm->me != 0) return;
+  if (lmp->screen) fprintf(lmp->screen, "%s\n", line.c_str());
+  if (lmp->logfile) fprintf(lmp->logfile, "%s\n", line.c_str());
+}
+
+FixPropertyGlobal* find_property(LAMMPS* lmp, const char* name) {
+  for (int k = 0; k < lmp->modify->nfix; ++k) {
+    Fix* f = lmp->modify->fix[k];
+    if (strcmp(f->style, "property/global") != 0) continue;
+    FixPropertyGlobal* p = static_cast<FixPropertyGlobal*>(f);
+    if (p->check_fix(name, "scalar", 0, 0, kCaller, false) ||
+        p->check_fix(name, "vector", 0, 0, kCaller, false) ||
+        p->check_fix(name, "peratomtypepair", 0, 0, kCaller, false))
+      return p;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+FlatJointBond::FlatJointBond(LAMMPS* lmp, LIGGGHTS::IContactHistorySetup* hsetup,
+                             LIGGGHTS::ContactModels::ContactModelBase* cmb)
+    : Pointers(lmp) {
+  // one table declares the per-bond history (fj::history_names); no slot flips sign:
+  // every value is kept in the canonical lower-tag-first orientation.
+  const std::vector<std::string> names = fj::history_names();
+  for (size_t k = 0; k < names.size(); ++k) {
+    const int off = hsetup->add_history_value(names[k], "0");
+    if (k == 0) offset_ = off;
+  }
+  cmb->add_history_offset("flatjoint", offset_);
+  instances()[lmp] = this;
+}
+
+FlatJointBond::~FlatJointBond() {
+  auto it = instances().find(lmp);
+  if (it != instances().end() && it->second == this) instances().erase(it);
+}
+
+FlatJointBond* FlatJointBond::of(LAMMPS* lmp) {
+  auto it = instances().find(lmp);
+  return it == instances().end() ? nullptr : it->second;
+}
+
+// ------------------------------------------------------------------ init
+
+void FlatJointBond::connectToProperties(PropertyRegistry&) {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair_style gran ... cohesion flatjoint: atom_style must carry radius, "
+                      "rmass, omega and torque (use atom_style granular or sphere)");
+  if (force->newton_pair)
+    error->all(FLERR, "pair_style gran ... cohesion flatjoint: newton on is not supported; "
+                      "use 'newton off' (bonds need contact history)");
+  read_properties();
+
+  // the ledger (restart-safe installation flag and totals): created once, restored by read_restart
+  const int iledger = modify->find_fix(kLedgerId);
+  if (iledger < 0) {
+    const char* args[3] = {kLedgerId, "all", "flatjoint/ledger"};
+    modify->add_fix(3, const_cast<char**>(args));
+    ledger_ = static_cast<FixFlatJointLedger*>(modify->fix[modify->find_fix(kLedgerId)]);
+  } else {
+    ledger_ = static_cast<FixFlatJointLedger*>(modify->fix[iledger]);
+  }
+  if (ledger_->installed() &&
+      (ledger_->rings() != layout_.rings() || ledger_->sectors() != layout_.sectors()))
+    error->all(FLERR, ("pair_style gran ... cohesion flatjoint: flatjointElements " +
+                       std::to_string(layout_.rings()) + " " + std::to_string(layout_.sectors()) +
+                       " differs from the layout " + std::to_string(ledger_->rings()) + " " +
+                       std::to_string(ledger_->sectors()) + " the bonds were installed with")
+                          .c_str());
+  set_contact_range();
+}
+
+void FlatJointBond::read_properties() {
+  ntypes_ = atom->ntypes;
+  const int n = ntypes_;
+  laws_.assign((n + 1) * (n + 1), Law{});
+
+  struct Spec {
+    const char* name;
+    double fj::Material::*field;
+    bool required;
+    double fallback;
+  };
+  const Spec specs[] = {
+      {"flatjointYoungsModulus", &fj::Material::emod, true, 0},
+      {"flatjointStiffnessRatio", &fj::Material::kratio, true, 0},
+      {"flatjointTensileStrength", &fj::Material::tensile, true, 0},
+      {"flatjointCohesion", &fj::Material::cohesion, true, 0},
+      {"flatjointFrictionAngle", &fj::Material::friction_angle, true, 0},
+      {"flatjointFriction", &fj::Material::friction, true, 0},
+      {"flatjointInstallGap", &fj::Material::gap, true, 0},
+      {"flatjointRadiusMultiplier", &fj::Material::radius_multiplier, false, 1.0},
+  };
+  for (const Spec& s : specs) {
+    FixPropertyGlobal* p = find_property(lmp, s.name);
+    if (!p && s.required)
+      error->all(FLERR, (std::string(kCaller) + ": missing property " + s.name +
+                         " (fix ID all property/global " + s.name + " peratomtypepair " +
+                         std::to_string(n) + " <" + std::to_string(n * n) + " values>)")
+                            .c_str());
+    if (p && !p->check_fix(s.name, "peratomtypepair", n, n, kCaller, false))
+      error->all(FLERR, (std::string(kCaller) + ": property " + s.name +
+                         " must be peratomtypepair with " + std::to_string(n) + " x " +
+                         std::to_string(n) + " values")
+                            .c_str());
+    for (int i = 1; i <= n; ++i)
+      for (int j = 1; j <= n; ++j) {
+        const double v = p ? p->compute_array(i - 1, j - 1) : s.fallback;
+        if (p && v != p->compute_array(j - 1, i - 1))
+          error->all(FLERR, (std::string(kCaller) + ": property " + s.name + " is not symmetric: types " +
+                             std::to_string(i) + " " + std::to_string(j) + " give " + num(v) +
+                             " and " + num(p->compute_array(j - 1, i - 1)))
+                                .c_str());
+        laws_[i * (n + 1) + j].m.*(s.field) = v;
+      }
+  }
+  for (int i = 1; i <= n; ++i)
+    for (int j = 1; j <= n; ++j) {
+      Law& law = laws_[i * (n + 1) + j];
+      const std::string why = fj::check(law.m);
+      if (!why.empty())
+        error->all(FLERR, (std::string(kCaller) + ": " + why + " (atom types " + std::to_string(i) +
+                           " " + std::to_string(j) + ")")
+                              .c_str());
+      law.tan_phi = std::tan(law.m.friction_angle * kPi / 180.0);
+    }
+
+  int nr = 2, nal = 8;  // default 2 x 8 = 16 elements (seed D3.1, Fig. 1)
+  if (FixPropertyGlobal* p = find_property(lmp, "flatjointElements")) {
+    if (!p->check_fix("flatjointElements", "vector", 2, 0, kCaller, false))
+      error->all(FLERR, (std::string(kCaller) +
+                         ": property flatjointElements must be a vector of 2 integers: N_r N_alpha")
+                            .c_str());
+    const double r = p->compute_vector(0), a = p->compute_vector(1);
+    if (r != std::floor(r) || a != std::floor(a))
+      error->all(FLERR, (std::string(kCaller) + ": flatjointElements " + num(r) + " " + num(a) +
+                         ": element counts must be integers")
+                            .c_str());
+    nr = static_cast<int>(r);
+    nal = static_cast<int>(a);
+  }
+  const std::string why = fj::Layout::check(nr, nal);
+  if (!why.empty())
+    error->all(FLERR, (std::string(kCaller) + ": flatjointElements: " + why).c_str());
+  layout_ = fj::Layout(nr, nal);
+}
+
+void FlatJointBond::set_contact_range() {
+  double rmin_local = 1e300, rmin = 0;
+  for (int i = 0; i < atom->nlocal; ++i) rmin_local = std::min(rmin_local, atom->radius[i]);
+  MPI_Allreduce(&rmin_local, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (rmin >= 1e300) return;  // no atoms yet: the range is set at the next init
+  double gmax = 0;
+  for (const Law& l : laws_) gmax = std::max(gmax, l.m.gap);
+  // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range")
+  range_gap_ = 2.0 * gmax + 0.05 * rmin;
+  neighbor->register_contact_dist_factor(1.0 + range_gap_ / (2.0 * rmin));
+}
+
+// ------------------------------------------------------------------ per pass
+
+void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
+  setup_pass_ = sidata.computeflag && update->setupflag;
+  installing_ = sidata.computeflag && ledger_ && !ledger_->installed();
+  installed_here_ = 0;
+  if (setup_pass_) {
+    k_trans_.assign(atom->nlocal, 0.0);
+    k_rot_.assign(atom->nlocal, 0.0);
+  }
+}
+
+void FlatJointBond::endPass(SurfacesIntersectData&) {
+  if (installing_) {
+    ledger_->add(FixFlatJointLedger::kInstalled, static_cast<double>(installed_here_));
+    ledger_->mark_installed(update->ntimestep, layout_.rings(), layout_.sectors());
+    report_installation();
+    installing_ = false;
+  }
+  if (setup_pass_) check_time_step();
+  setup_pass_ = false;
+}
+
+void FlatJointBond::report_installation() {
+  double mine = static_cast<double>(installed_here_), all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double natoms = static_cast<double>(atom->natoms);
+  say(lmp, "flatjoint: installed " + num(all) + " bonds at step " + std::to_string(update->ntimestep) +
+               " (mean bond coordination " + num(natoms > 0 ? 2.0 * all / natoms : 0.0) + ", " +
+               std::to_string(layout_.rings()) + " x " + std::to_string(layout_.sectors()) +
+               " elements); no bond is installed later");
+}
+
+void FlatJointBond::check_time_step() {
+  // dt_crit = min over bonded spheres of sqrt(m / sum k_t) and sqrt(I / sum k_r)
+  // (Itasca PFC 6 documentation, "Timestep Determination": per-body stiffness sums)
+  double local[2] = {1e300, 1e300};
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (k_trans_[i] <= 0) continue;
+    const double m = atom->rmass[i], r = atom->radius[i];
+    local[0] = std::min(local[0], std::sqrt(m / k_trans_[i]));
+    local[1] = std::min(local[1], std::sqrt(0.4 * m * r * r / k_rot_[i]));
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (global[0] >= 1e300) return;  // no bonds
+  const double crit = std::min(global[0], global[1]);
+  const double dt = update->dt;
+  say(lmp, "flatjoint: critical time step " + num(crit) + " s (translational " + num(global[0]) +
+               " s, rotational " + num(global[1]) + " s); time step " + num(dt) + " s = " +
+               num(dt / crit) + " of it (limit " + num(kSafeFraction) + ")");
+  if (dt > kSafeFraction * crit)
+    error->all(FLERR, ("flatjoint: timestep " + num(dt) + " s is above the stable limit " +
+                       num(kSafeFraction * crit) + " s of the stiffest bond (critical time step " +
+                       num(crit) + " s x safe fraction " + num(kSafeFraction) +
+                       "); set timestep <= " + num(kSafeFraction * crit))
+                          .c_str());
+}
+
+void FlatJointBond::accumulate_stiffness(int a, int b, const fj::Pair& p, const fj::BondParams& bp) {
+  const double dist = (p.x2 - p.x1).norm();
+  const double c1 = 0.5 * (dist + p.r1 - p.r2), c2 = dist - c1;
+  const int nlocal = atom->nlocal;
+  if (a < nlocal) {
+    const fj::Stiffness s = fj::bond_stiffness(bp, c1);
+    k_trans_[a] += s.translational;
+    k_rot_[a] += s.rotational;
+  }
+  if (b < nlocal) {
+    const fj::Stiffness s = fj::bond_stiffness(bp, c2);
+    k_trans_[b] += s.translational;
+    k_rot_[b] += s.rotational;
+  }
+}
+
+// ------------------------------------------------------------------ per pair
+
+fj::BondParams FlatJointBond::params(int itype, int jtype, double r1, double r2) const {
+  const Law& law = laws_[itype * (ntypes_ + 1) + jtype];
+  return fj::make_params(law.m, law.tan_phi, r1, r2);
+}
+
+fj::Pair FlatJointBond::canonical_pair(int i, int j) const {
+  const bool i_first = atom->tag[i] < atom->tag[j];
+  const int a = i_first ? i : j, b = i_first ? j : i;
+  fj::Pair p;
+  p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
+  p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
+  p.v1 = fj::Vec3(atom->v[a][0], atom->v[a][1], atom->v[a][2]);
+  p.v2 = fj::Vec3(atom->v[b][0], atom->v[b][1], atom->v[b][2]);
+  p.w1 = fj::Vec3(atom->omega[a][0], atom->omega[a][1], atom->omega[a][2]);
+  p.w2 = fj::Vec3(atom->omega[b][0], atom->omega[b][1], atom->omega[b][2]);
+  p.r1 = atom->radius[a];
+  p.r2 = atom->radius[b];
+  return p;
+}
+
+bool FlatJointBond::is_owner_copy(int i, int j) const {
+  // newton off: a pair with a ghost partner is computed on two ranks (or twice across a
+  // periodic boundary); the copy whose owned atom has the lower tag is the one that counts
+  return j < atom->nlocal || atom->tag[i] < atom->tag[j];
+}
+
+bool FlatJointBond::claims(SurfacesCloseData& d) {
+  if (!d.contact_history) return false;
+  double* h = d.contact_history + offset_;
+  if (h[fj::slot::kFlag] == 1.0) return true;
+  if (!installing_) return false;
+  const Law& law = laws_[d.itype * (ntypes_ + 1) + d.jtype];
+  const fj::Pair p = canonical_pair(d.i, d.j);
+  if (!fj::within_installation_gap(p, law.m.gap)) return false;
+  fj::install(h, layout_, p, law.m.tensile, law.m.cohesion);
+  if (is_owner_copy(d.i, d.j)) ++installed_here_;
+  return true;
+}
+
+void FlatJointBond::non_finite(int a, int b) {
+  char msg[512];
+  snprintf(msg, sizeof msg,
+           "flatjoint: non-finite force or torque in the bond between atoms %d and %d at step "
+           BIGINT_FORMAT " (check the time step and the positions); the run stopped here",
+           atom->tag[a], atom->tag[b], update->ntimestep);
+  error->one(FLERR, msg);
+  __builtin_unreachable();
+}
+
+void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
+  double* h = d.contact_history + offset_;
+  const int i = d.i, j = d.j;
+  const bool i_first = atom->tag[i] < atom->tag[j];
+  const fj::Pair p = canonical_pair(i, j);
+  const fj::BondParams bp = params(d.itype, d.jtype, p.r1, p.r2);
+  const bool commit = d.computeflag && d.shearupdate;
+  const long step = static_cast<long>(update->ntimestep);
+
+  fj::Result r = fj::update(h, p, bp, layout_, update->dt, commit, step);
+  if (commit && (p.x2 - p.x1).norm() - p.r1 - p.r2 > range_gap_)
+    r = fj::break_remaining(h, p, bp, layout_, step);  // leaving the tracked range
+  if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
+    non_finite(i, j);
+
+  ForceData& f1 = i_first ? fi : fj_forces;
+  ForceData& f2 = i_first ? fj_forces : fi;
+  for (int c = 0; c < 3; ++c) {
+    f1.delta_F[c] += r.force1[c];
+    f1.delta_torque[c] += r.torque1[c];
+    f2.delta_F[c] += r.force2[c];
+    f2.delta_torque[c] += r.torque2[c];
+  }
+  d.has_force_update = true;
+  if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+
+  if (commit && (r.new_tension || r.new_shear) && is_owner_copy(i, j)) {
+    ledger_->add(FixFlatJointLedger::kFailedTension, r.new_tension);
+    ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
+    ledger_->add(FixFlatJointLedger::kReleased, r.released);
+  }
+  if (commit && r.friction > 0 && is_owner_copy(i, j))
+    ledger_->add(FixFlatJointLedger::kFriction, r.friction);
+  if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
+}
+
+}  // namespace fjl

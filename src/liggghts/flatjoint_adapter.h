@@ -1,0 +1,81 @@
+// Thin LIGGGHTS adapter of the flat-joint kernel: reads the properties, decides which
+// pairs are bonded, converts LIGGGHTS' pair data to the kernel's canonical pair and back,
+// keeps the ledger of failures, checks the time step and NaN.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "contact_interface.h"
+#include "flatjoint.h"
+#include "pointers.h"
+
+class PropertyRegistry;
+namespace LIGGGHTS {
+namespace ContactModels {
+class ContactModelBase;
+}
+}  // namespace LIGGGHTS
+
+namespace fjl {
+
+// Cohesion model id of "flatjoint" in LIGGGHTS' 6-bit style hash (unused by 3.8.0).
+constexpr int kCohesionFlatJoint = 40;
+
+class FixFlatJointLedger;
+
+class FlatJointBond : protected LAMMPS_NS::Pointers {
+public:
+  FlatJointBond(LAMMPS_NS::LAMMPS* lmp, LIGGGHTS::IContactHistorySetup* hsetup,
+                LIGGGHTS::ContactModels::ContactModelBase* cmb);
+  ~FlatJointBond();
+
+  // init: properties, layout, contact range; every error before the first step.
+  void connectToProperties(PropertyRegistry& registry);
+  void beginPass(LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
+  void endPass(LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
+
+  // True when the pair is (or is now) bonded: the bond alone then owns the contact.
+  bool claims(LIGGGHTS::ContactModels::SurfacesCloseData& d);
+  void apply(LIGGGHTS::ContactModels::SurfacesCloseData& d,
+             LIGGGHTS::ContactModels::ForceData& fi, LIGGGHTS::ContactModels::ForceData& fj);
+
+  // For the computes: per-type-pair laws, layout and the history offset.
+  int history_offset() const { return offset_; }
+  const fj::Layout& layout() const { return layout_; }
+  fj::BondParams params(int itype, int jtype, double r1, double r2) const;
+  fj::Pair canonical_pair(int i, int j) const;
+  bool is_owner_copy(int i, int j) const;  // the one copy of a pair that counts
+  double range_gap() const { return range_gap_; }
+
+  // The adapter of this LAMMPS instance, or nullptr.
+  static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
+
+private:
+  struct Law {
+    fj::Material m;
+    double tan_phi;
+  };
+  void read_properties();
+  void set_contact_range();
+  void check_time_step();
+  void report_installation();
+  void accumulate_stiffness(int a, int b, const fj::Pair& p, const fj::BondParams& bp);
+  [[noreturn]] void non_finite(int a, int b);
+
+  int offset_ = -1;
+  fj::Layout layout_;
+  int ntypes_ = 0;
+  std::vector<Law> laws_;  // (ntypes+1)^2, 1-based
+  double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
+  FixFlatJointLedger* ledger_ = nullptr;
+
+  // per pass
+  bool installing_ = false;
+  bool setup_pass_ = false;
+  long installed_here_ = 0;   // bonds installed in this pass (owner copies)
+  std::vector<double> k_trans_, k_rot_;  // per owned atom, during setup passes
+};
+
+}  // namespace fjl
