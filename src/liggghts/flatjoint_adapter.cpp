@@ -16,6 +16,7 @@
 #include "force.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair_gran.h"
 #include "update.h"
 
 #include "pointers.h"
@@ -120,6 +121,28 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
                        std::to_string(ledger_->sectors()) + " the bonds were installed with")
                           .c_str());
   set_contact_range();
+  fit_history_pages();
+}
+
+void FlatJointBond::fit_history_pages() {
+  // LIGGGHTS 3.8.0's fix contact/history allocates pages of neighbor->pgsize doubles for
+  // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page; with a
+  // bond's history (dnum ~ 90) the default 2000 x 90 > 100000. Lower 'one' to what fits.
+  const int dnum = static_cast<PairGran*>(force->pair)->dnum();
+  if (dnum > 0 && static_cast<long>(neighbor->oneatom) * dnum > neighbor->pgsize) {
+    const int one = neighbor->pgsize / dnum;
+    say(lmp, "flatjoint: neigh_modify one lowered from " + std::to_string(neighbor->oneatom) +
+                 " to " + std::to_string(one) + " so that " + std::to_string(dnum) +
+                 " history values per contact fit a page of " + std::to_string(neighbor->pgsize) +
+                 " (raise neigh_modify page for more neighbours per atom)");
+    neighbor->oneatom = one;
+  }
+  // Neighbor::init re-creates every list (dropping all contact history, hence every bond)
+  // whenever oneatom/pgsize differ from old_oneatom/old_pgsize, and 3.8.0 updates those only
+  // inside neigh_modify: after any 'neigh_modify one|page' each new run would lose the bonds.
+  // The lists are (re)made at the first init anyway; mark the sizes as current.
+  neighbor->old_oneatom = neighbor->oneatom;
+  neighbor->old_pgsize = neighbor->pgsize;
 }
 
 void FlatJointBond::read_properties() {

@@ -59,6 +59,7 @@ private:
   };
   void read_properties();
   void set_contact_range();
+  void fit_history_pages();
   void check_time_step();
   void report_installation();
   void accumulate_stiffness(int a, int b, const fj::Pair& p, const fj::BondParams& bp);
