@@ -83,8 +83,31 @@ const char* const kSupported =
     "tangential history | no_history; rolling_friction off (default) | cdt | epsd | epsd2 | epsd3; "
     "surface default";
 
-LIGGGHTS::PairStyles::IGranularPairStyle* refuse_pair(LAMMPS* lmp, PairGran*, int64_t) {
-  lmp->error->all(FLERR, (std::string("pair_style gran: unsupported model combination. ") + kSupported).c_str());
+// "model luding tangential history ..." from a style hash (ids as in contact_model_constants.h)
+std::string describe(int64_t hash) {
+  std::map<int, std::string> normal = {{LIGGGHTS::ContactModels::NORMAL_OFF, "off"}},
+                             tangential = {{0, "off"}}, rolling = {{0, "off"}}, surface;
+#define NORMAL_MODEL(id, name, constant) normal[constant] = #name;
+#include "style_normal_model.h"
+#undef NORMAL_MODEL
+#define TANGENTIAL_MODEL(id, name, constant) tangential[constant] = #name;
+#include "style_tangential_model.h"
+#undef TANGENTIAL_MODEL
+#define ROLLING_MODEL(id, name, constant) rolling[constant] = #name;
+#include "style_rolling_model.h"
+#undef ROLLING_MODEL
+#define SURFACE_MODEL(id, name, constant) surface[constant] = #name;
+#include "style_surface_model.h"
+#undef SURFACE_MODEL
+  const int m = hash & 63, t = (hash >> 6) & 63, r = (hash >> 18) & 63, s = (hash >> 24) & 63;
+  return "model " + normal[m] + " tangential " + tangential[t] + " rolling_friction " + rolling[r] +
+         " surface " + surface[s];
+}
+
+LIGGGHTS::PairStyles::IGranularPairStyle* refuse_pair(LAMMPS* lmp, PairGran*, int64_t hash) {
+  lmp->error->all(FLERR, ("pair_style gran: " + describe(hash) +
+                          " is not supported with cohesion flatjoint; " + kSupported)
+                             .c_str());
   return nullptr;
 }
 LIGGGHTS::Walls::IGranularWall* refuse_wall(LAMMPS* lmp, FixWallGran*, int64_t) {

@@ -4,6 +4,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,11 @@ public:
     // FJ_TEST_VERBOSE=1 shows LIGGGHTS' screen output (and its error messages)
     const bool verbose = std::getenv("FJ_TEST_VERBOSE") != nullptr;
     const char* args[] = {"fj", "-log", "none", "-echo", "none", "-nocite", "-screen", "none"};
+    // each LAMMPS instance re-registers LIGGGHTS' stock granular styles and prints a
+    // "Style collision" line per style to std::cerr; silence that in tests
+    std::streambuf* cerr_buf = std::cerr.rdbuf(nullptr);
     lmp_ = new LAMMPS_NS::LAMMPS(verbose ? 6 : 8, const_cast<char**>(args), MPI_COMM_WORLD);
+    std::cerr.rdbuf(cerr_buf);
     fjl::register_styles(lmp_);
     for (const std::string& v : vars) cmd("variable " + v);
   }
