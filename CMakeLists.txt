@@ -60,3 +60,6 @@ if(FJ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+add_executable(fj_lattice tools/fj_lattice.cpp)
+target_compile_options(fj_lattice PRIVATE ${FJ_WARNINGS})

@@ -38,3 +38,8 @@ fj_bad_input("newton on" "requires newton pair off" -var newton on)
 fj_bad_input("atom style without radius" "requires atom style sphere" -var atomic 1 -var style atomic)
 fj_bad_input("unsupported normal model" "model luding tangential history rolling_friction off surface default is not supported with cohesion flatjoint" -var model luding)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
+
+# ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart
+add_test(NAME "invariance: 1 vs 2 ranks and restart"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/invariance.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/invariance")

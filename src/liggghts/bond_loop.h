@@ -1,6 +1,8 @@
 // Visits every bond of this rank once (the owner copy of each pair), with its history.
 #pragma once
 
+#include <cmath>
+
 #include "atom.h"
 #include "error.h"
 #include "flatjoint_adapter.h"
@@ -21,7 +23,9 @@ inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* comm
   return b;
 }
 
-// f(i, j, h): i owned, j owned or ghost, h the bond's history (kFlag == 1).
+// f(i, j, h): i owned, j owned or ghost, h the bond's history (kFlag == 1). Bonds whose
+// surfaces are farther apart than the bond range are left out: they are fully broken, carry
+// no force, and LIGGGHTS drops their history at the next neighbour-list build.
 template <typename F>
 void for_each_bond(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(lmp->force->pair);
@@ -37,6 +41,10 @@ void for_each_bond(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
       const int j = jlist[jj] & NEIGHMASK;
       double* h = hist + dnum * jj + off;
       if (h[fj::slot::kFlag] != 1.0 || !bond.is_owner_copy(i, j)) continue;
+      double** x = lmp->atom->x;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - lmp->atom->radius[i] - lmp->atom->radius[j];
+      if (gap > bond.range_gap()) continue;
       f(i, j, h);
     }
   }

@@ -14,7 +14,7 @@ ComputeFlatJoint::ComputeFlatJoint(LAMMPS_NS::LAMMPS* lmp, int& iarg, int narg, 
   if (narg != 3)
     error->all(FLERR, "compute flatjoint takes no arguments: compute ID group flatjoint");
   vector_flag = 1;
-  size_vector = 10;
+  size_vector = 11;
   extvector = 0;
   vector = values_;
 }
@@ -49,6 +49,7 @@ void ComputeFlatJoint::compute_vector() {
   values_[7] = global[4];
   values_[8] = totals[FixFlatJointLedger::kReleased];
   values_[9] = totals[FixFlatJointLedger::kFriction];
+  values_[10] = bond->critical_time_step();
 }
 
 }  // namespace fjl

@@ -4,6 +4,7 @@
 //  3 intact bonds                      8 elastic energy stored in the bonds [J]
 //  4 partly damaged bonds              9 energy released by element failures (cumulative) [J]
 //  5 fully broken bonds               10 energy dissipated by friction (cumulative) [J]
+// 11 critical time step found at the last run's setup [s]
 #pragma once
 
 #include "compute.h"
@@ -18,7 +19,7 @@ public:
   void compute_vector() override;
 
 private:
-  double values_[10];
+  double values_[11];
 };
 
 }  // namespace fjl

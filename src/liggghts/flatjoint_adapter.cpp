@@ -81,6 +81,13 @@ FlatJointBond::FlatJointBond(LAMMPS* lmp, LIGGGHTS::IContactHistorySetup* hsetup
   }
   cmb->add_history_offset("flatjoint", offset_);
   instances()[lmp] = this;
+  // read_restart unpacks contact history (pair init_style) before connectToProperties runs:
+  // make its pages fit already, with room for the other models' few history values
+  const int dnum_bound = fj::slot::kSize + 32;
+  if (static_cast<long>(neighbor->oneatom) * dnum_bound > neighbor->pgsize) {
+    neighbor->oneatom = neighbor->pgsize / dnum_bound;
+    neighbor->old_oneatom = neighbor->oneatom;
+  }
 }
 
 FlatJointBond::~FlatJointBond() {
@@ -279,6 +286,7 @@ void FlatJointBond::check_time_step() {
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
   if (global[0] >= 1e300) return;  // no bonds
   const double crit = std::min(global[0], global[1]);
+  critical_dt_ = crit;
   const double dt = update->dt;
   say(lmp, "flatjoint: critical time step " + num(crit) + " s (translational " + num(global[0]) +
                " s, rotational " + num(global[1]) + " s); time step " + num(dt) + " s = " +

@@ -48,6 +48,8 @@ public:
   fj::Pair canonical_pair(int i, int j) const;
   bool is_owner_copy(int i, int j) const;  // the one copy of a pair that counts
   double range_gap() const { return range_gap_; }
+  // critical time step found at the last setup [s] (0 before the first run or with no bond)
+  double critical_time_step() const { return critical_dt_; }
 
   // The adapter of this LAMMPS instance, or nullptr.
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
@@ -70,6 +72,7 @@ private:
   int ntypes_ = 0;
   std::vector<Law> laws_;  // (ntypes+1)^2, 1-based
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
+  double critical_dt_ = 0;
   FixFlatJointLedger* ledger_ = nullptr;
 
   // per pass
