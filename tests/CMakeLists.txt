@@ -6,11 +6,17 @@ include(Catch)
 catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")
 
 # ---- in-process LIGGGHTS decks (same library and registration as liggghts-fj)
-add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp)
+set(FJ_TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
+add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp)
 target_link_libraries(fj_liggghts_tests PRIVATE fj_liggghts Catch2::Catch2)
-target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks")
+target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
+                                                     FJ_TEST_DATA="${FJ_TEST_DATA}")
 target_compile_options(fj_liggghts_tests PRIVATE -Wall -Wextra)
-catch_discover_tests(fj_liggghts_tests TEST_PREFIX "liggghts: ")
+# the assembly for the stiff/extreme cases: 4 x 4 x 8 FCC cells, alumina-like inclusion of 2.5 mm
+add_test(NAME "data: extreme assembly"
+         COMMAND ${CMAKE_COMMAND} -E env bash -c "mkdir -p '${FJ_TEST_DATA}' && '$<TARGET_FILE:fj_lattice>' '${FJ_TEST_DATA}/extreme.data' 4 4 8 0.001 0.05 0.95 7 0.0025")
+set_tests_properties("data: extreme assembly" PROPERTIES FIXTURES_SETUP fj_data)
+catch_discover_tests(fj_liggghts_tests TEST_PREFIX "liggghts: " PROPERTIES FIXTURES_REQUIRED fj_data)
 
 # ---- bad input: one case per error, the message checked (tests/decks/bad_input.in)
 set(FJ_DECKS "${CMAKE_CURRENT_SOURCE_DIR}/decks")

@@ -3,6 +3,7 @@
 
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -17,6 +18,13 @@
 #ifndef FJ_TEST_DECKS
 #error "FJ_TEST_DECKS must name tests/decks"
 #endif
+
+// A number with full precision for deck commands (std::to_string keeps 6 decimals only).
+inline std::string exact(double v) {
+  char b[32];
+  snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
 
 class Sim {
 public:

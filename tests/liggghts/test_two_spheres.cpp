@@ -16,12 +16,6 @@ constexpr double R = 1e-3, kEmod = 78e9, kDt = 1e-8;
 constexpr int kSteps = 50;
 const double kn = kEmod / (2 * R), A = kPi * R * R, I = kPi * std::pow(R, 4) / 4;
 
-std::string exact(double v) {  // full precision for deck arguments
-  char b[32];
-  snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
-
 struct Held {  // force and torque on the held sphere at the origin ("a")
   double f[3], t[3];
 };
