@@ -102,6 +102,7 @@ TEST_CASE("a large gap bonds more neighbours than a zero gap", "[extreme]") {
 void check_failures_counted(Sim& s) {
   s.cmd("compute fjl_test all flatjoint/local");
   s.cmd("compute fjsum_test all reduce sum c_fjl_test[10] c_fjl_test[11]");
+  s.cmd("thermo_style custom step c_fjc[6] c_fjc[7] c_fjsum_test[1] c_fjsum_test[2]");  // keep current
   s.cmd("run 0");
   CHECK(s.equal("c_fjsum_test[1]") == s.equal("c_fjc[6]"));
   CHECK(s.equal("c_fjsum_test[2]") == s.equal("c_fjc[7]"));
