@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FJ_BUILD_TESTS "Build the liggghts-fj tests" ON)
+set(FJ_MAX_ELEMENTS 16 CACHE STRING "Most flat-joint elements per bond (history reserved per contact), 1..32")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C)
@@ -24,6 +25,7 @@ set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 # ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
 add_library(fj_kernel STATIC src/kernel/flatjoint.cpp)
 target_include_directories(fj_kernel PUBLIC src/kernel)
+target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})
 target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
 target_compile_options(fj_kernel PRIVATE ${FJ_WARNINGS})
 set_target_properties(fj_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON
@@ -39,13 +41,14 @@ add_library(fj_liggghts STATIC
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp)
-target_include_directories(fj_liggghts PUBLIC src/liggghts
-  PRIVATE "${CMAKE_BINARY_DIR}/liggghts_styles")
+target_include_directories(fj_liggghts PUBLIC src/liggghts)
+target_include_directories(fj_liggghts SYSTEM PRIVATE "${CMAKE_BINARY_DIR}/liggghts_styles")
 target_compile_definitions(fj_liggghts PUBLIC OMPI_SKIP_MPICXX)
 target_link_libraries(fj_liggghts PUBLIC fj_kernel "${LIGGGHTS_LIBRARY}" MPI::MPI_C)
 # the library's own warnings are not ours: its headers are system headers here
 target_include_directories(fj_liggghts SYSTEM PUBLIC "${LIGGGHTS_INCLUDE_DIR}")
-target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic -Wno-shadow)
+# -Wno-maybe-uninitialized: GCC 12 reports it inside LIGGGHTS header code inlined here
+target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic -Wno-shadow -Wno-maybe-uninitialized)
 set_target_properties(fj_liggghts PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

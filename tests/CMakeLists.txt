@@ -36,7 +36,7 @@ fj_bad_input("lambda <= 0" "flatjointRadiusMultiplier 0: must be > 0" -var rmul 
 fj_bad_input("gap < 0" "flatjointInstallGap -1e-06: must be >= 0" -var gap -1e-6)
 fj_bad_input("N_r too large" "flatjointElements: fj_nr 9: allowed 1..8" -var nr 9)
 fj_bad_input("N_alpha zero" "flatjointElements: fj_nal 0: allowed 1..32" -var nal 0)
-fj_bad_input("too many elements" "fj_nr x fj_nal = 64: allowed at most 32 elements" -var nr 4 -var nal 16)
+fj_bad_input("too many elements" "fj_nr x fj_nal = 256: allowed at most [0-9]+ elements" -var nr 8 -var nal 32)
 fj_bad_input("non-integer elements" "flatjointElements 3.5 8: element counts must be integers" -var nr 3.5)
 fj_bad_input("missing property" "missing property flatjointFrictionAngle" -var with_phi 0)
 fj_bad_input("time step too large" "timestep 1e-06 s is above the stable limit 2.135[0-9]*e-07 s" -var dt 1e-6)

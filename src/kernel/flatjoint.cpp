@@ -56,32 +56,24 @@ Frame orthonormal(const Vec3& t1_guess, const Vec3& n) {
   return f;
 }
 
-// Element contributions of a linear opening field u(rho) = dn + b.rho, stiffness kn:
-// force = kn (A dn + b.S), moment vector Q = int sigma rho dA = kn (dn S + I b).
-struct ElementGeometry {
-  double area;
-  Vec2 first_moment, centroid;
-  double ixx, ixy, iyy;
-};
-
-ElementGeometry scaled(const Element& e, double rb) {
-  const double r2 = rb * rb;
-  return {e.area * r2, e.first_moment * (r2 * rb), e.centroid * rb,
-          e.ixx * r2 * r2, e.ixy * r2 * r2, e.iyy * r2 * r2};
+// Strain energy of one element: 1/2 k_n int u^2 dA (exact for the linear opening field
+// u = dn + B.rho_u on the unit element, B = R_b b) plus 1/2 |F_s|^2 / (k_s A).
+double element_energy(const Element& el, double rb, const BondParams& bp, double dn, double bx,
+                      double by, double fsx, double fsy) {
+  const double rb2 = rb * rb;
+  const double ib = bx * (el.ixx * bx + el.ixy * by) + by * (el.ixy * bx + el.iyy * by);
+  const double normal = 0.5 * bp.kn * rb2 *
+                        (el.area * dn * dn + 2.0 * dn * (bx * el.first_moment.x() + by * el.first_moment.y()) + ib);
+  return normal + 0.5 * (fsx * fsx + fsy * fsy) / (bp.ks * rb2 * el.area);
 }
 
-Vec2 second_moment_times(const ElementGeometry& g, const Vec2& b) {
-  return Vec2(g.ixx * b.x() + g.ixy * b.y(), g.ixy * b.x() + g.iyy * b.y());
-}
-
-double normal_energy(const ElementGeometry& g, double kn, double dn, const Vec2& b) {
-  // 1/2 kn int u^2 dA, exact for the linear field
-  return 0.5 * kn * (g.area * dn * dn + 2.0 * dn * b.dot(g.first_moment) +
-                     b.dot(second_moment_times(g, b)));
-}
-
-double shear_energy(double ks, double area, const Vec2& fs) {
-  return 0.5 * fs.squaredNorm() / (ks * area);
+// Scales (fx, fy) down to magnitude limit if it is larger.
+void limit_to_friction(double limit, double& fx, double& fy) {
+  const double f2 = fx * fx + fy * fy;
+  if (f2 <= limit * limit) return;
+  const double scale = f2 > 0 ? limit / std::sqrt(f2) : 0.0;
+  fx *= scale;
+  fy *= scale;
 }
 
 }  // namespace
@@ -106,13 +98,17 @@ Layout::Layout(int n_rings, int n_sectors) : n_r_(n_rings), n_alpha_(n_sectors) 
     for (int j = 0; j < n_sectors; ++j)
       elements_.push_back(make_element(double(k) / n_rings, double(k + 1) / n_rings, j * da,
                                        (j + 1) * da));
+  for (const Element& e : elements_) {
+    area_ += e.area;
+    first_ += e.first_moment;
+    ixx_ += e.ixx;
+    ixy_ += e.ixy;
+    iyy_ += e.iyy;
+    polar_ += e.area * e.centroid.squaredNorm();
+    cmax_ = std::max(cmax_, e.centroid.norm());
+  }
 }
 
-double Layout::lumped_polar_moment() const {
-  double s = 0;
-  for (const Element& e : elements_) s += e.area * e.centroid.squaredNorm();
-  return s;
-}
 
 // ------------------------------------------------------------------ history names
 
@@ -131,6 +127,8 @@ std::vector<std::string> history_names() {
   n[slot::kStepLast] = "fj_step_last";
   n[slot::kTensile] = "fj_tensile";
   n[slot::kCohesion] = "fj_cohesion";
+  n[slot::kSlip] = "fj_slip_1";
+  n[slot::kSlip + 1] = "fj_slip_2";
   for (int e = 0; e < Layout::kMaxElements; ++e) {
     n[slot::kShear + 2 * e] = "fj_fs" + std::to_string(e) + "_1";
     n[slot::kShear + 2 * e + 1] = "fj_fs" + std::to_string(e) + "_2";
@@ -235,7 +233,10 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
     // spin of the pair about the mid-step normal turns the frame (objectivity)
     const Vec3 n_mid = (n_old + n).normalized();
     const double dphi = 0.5 * (p.w1 + p.w2).dot(n_mid) * dt;
-    t1 = t1 * std::cos(dphi) + n.cross(t1) * std::sin(dphi);
+    const double p2 = dphi * dphi;  // series to phi^4: exact in double below 1e-3 rad
+    const double c = std::fabs(dphi) < 1e-3 ? 1.0 - 0.5 * p2 + p2 * p2 / 24.0 : std::cos(dphi);
+    const double sn = std::fabs(dphi) < 1e-3 ? dphi * (1.0 - p2 / 6.0 + p2 * p2 / 120.0) : std::sin(dphi);
+    t1 = t1 * c + n.cross(t1) * sn;
   }
   k.f = orthonormal(t1, n);
   k.c1 = 0.5 * (k.dist + p.r1 - p.r2);  // interface centre on the line of centres
@@ -273,83 +274,176 @@ Result assemble(const Kinematics& k, double fn_sum, const Vec2& q_sum, const Vec
   return r;
 }
 
+
+// ---- intact bonds in closed form: while no element has failed, every element follows the
+// linear law, so the element sums reduce to the layout totals (exact, flat-joint.md), and
+// a conservative bound on the most loaded element decides whether the element loop is needed.
+struct Intact {
+  double ux, uy;  // accumulated tangential displacement after this update, local frame [m]
+  double bx, by;  // B = R_b (-theta_2, theta_1): opening gradient on the unit disc [m]
+  double t;       // R_b theta_t: twist displacement at unit radius [m]
+  bool safe;      // no element can reach the failure envelope in this update
+};
+
+Intact intact_state(const double* h, const Kinematics& k, const BondParams& bp, const Layout& layout) {
+  Intact in;
+  in.ux = h[slot::kSlip] + k.du.x();
+  in.uy = h[slot::kSlip + 1] + k.du.y();
+  in.bx = -k.theta.y() * bp.rb;
+  in.by = k.theta.x() * bp.rb;
+  in.t = k.theta.z() * bp.rb;
+  const double cmax = layout.max_centroid_radius();
+  const double sigma_max = bp.kn * (k.dn + std::sqrt(in.bx * in.bx + in.by * in.by) * cmax);  // >= every element's
+  const double tau_max = bp.ks * (std::sqrt(in.ux * in.ux + in.uy * in.uy) + std::fabs(in.t) * cmax);
+  const double ten = h[slot::kTensile], coh = h[slot::kCohesion];
+  in.safe = sigma_max < ten && tau_max < coh - sigma_max * bp.tan_phi;
+  return in;
+}
+
+Result intact_result(double* h, const Kinematics& k, const BondParams& bp, const Layout& layout,
+                     const Intact& in, bool commit, bool with_energy) {
+  const double rb = bp.rb, rb2 = rb * rb, dn = k.dn;
+  const Vec2& s = layout.first_moment();
+  const double a = layout.area();
+  // sums of the element normal forces and moments: k_n R_b^2 (A dn + B.S), k_n R_b^3 (dn S + I B)
+  const double fn = bp.kn * rb2 * (a * dn + in.bx * s.x() + in.by * s.y());
+  const double qx = bp.kn * rb2 * rb * (dn * s.x() + layout.ixx() * in.bx + layout.ixy() * in.by);
+  const double qy = bp.kn * rb2 * rb * (dn * s.y() + layout.ixy() * in.bx + layout.iyy() * in.by);
+  // element shear forces -k_s R_b^2 a_e (U + T n x c_e), summed, and their twisting moment
+  const double fsx = -bp.ks * rb2 * (a * in.ux - in.t * s.y());
+  const double fsy = -bp.ks * rb2 * (a * in.uy + in.t * s.x());
+  const double twist =
+      -bp.ks * rb2 * rb * (s.x() * in.uy - s.y() * in.ux + in.t * layout.lumped_polar_moment());
+  Result r = assemble(k, fn, Vec2(qx, qy), Vec2(fsx, fsy), twist);
+  if (with_energy) {
+    const double ib = in.bx * (layout.ixx() * in.bx + layout.ixy() * in.by) +
+                      in.by * (layout.ixy() * in.bx + layout.iyy() * in.by);
+    r.stored = 0.5 * bp.kn * rb2 * (a * dn * dn + 2 * dn * (in.bx * s.x() + in.by * s.y()) + ib) +
+               0.5 * bp.ks * rb2 *
+                   (a * (in.ux * in.ux + in.uy * in.uy) + 2 * in.t * (in.uy * s.x() - in.ux * s.y()) +
+                    in.t * in.t * layout.lumped_polar_moment());
+  }
+  if (commit) {
+    for (int c = 0; c < 3; ++c) {
+      h[slot::kT1 + c] = k.f.t1[c];
+      h[slot::kNormal + c] = k.f.n[c];
+      h[slot::kTheta + c] = k.theta[c];
+    }
+    h[slot::kSlip] = in.ux;
+    h[slot::kSlip + 1] = in.uy;
+  }
+  return r;
+}
+
+// Element shear forces of the stored intact state, -k_s A_e (U + R_b theta_t n x c_e).
+void materialize_shear(double* h, const BondParams& bp, const Layout& layout) {
+  const double rb2 = bp.rb * bp.rb, t = h[slot::kTheta + 2] * bp.rb;
+  for (int e = 0; e < layout.size(); ++e) {
+    const Element& el = layout[e];
+    h[slot::kShear + 2 * e] = -bp.ks * rb2 * el.area * (h[slot::kSlip] - t * el.centroid.y());
+    h[slot::kShear + 2 * e + 1] = -bp.ks * rb2 * el.area * (h[slot::kSlip + 1] + t * el.centroid.x());
+  }
+}
+
 }  // namespace
 
 Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layout, double dt,
-              bool commit, long step) {
-  if (layout.size() > Layout::kMaxElements) throw std::invalid_argument(Layout::check(layout.rings(), layout.sectors()));
+              bool commit, long step, bool with_energy) {
+  if (layout.size() > Layout::kMaxElements)
+    throw std::invalid_argument(Layout::check(layout.rings(), layout.sectors()));
   const Kinematics k = kinematics(h, p, dt, commit);
-  // opening field u(rho) = dn + b.rho, b = (-theta_2, theta_1): n.(theta x rho)
-  const Vec2 b(-k.theta.y(), k.theta.x());
+  // opening field u(rho) = dn + b.rho with b = (-theta_2, theta_1) = n.(theta x rho) per unit rho;
+  // elements are stored on the unit disc: rho = R_b rho_u, so B = R_b b acts on unit positions
+  const double rb = bp.rb, rb2 = rb * rb;
+  const double bx = -k.theta.y() * rb, by = k.theta.x() * rb;
+  const double dn = k.dn;
+  const double kn_a = bp.kn * rb2, ks_a = bp.ks * rb2;  // stiffness x area scale [N/m]
+  const double dux = k.du.x(), duy = k.du.y(), dtw = k.dtwist * rb;
   uint32_t mt = mask(h, slot::kMaskTension), ms = mask(h, slot::kMaskShear);
   const double ten = h[slot::kTensile], coh = h[slot::kCohesion];
 
-  double fn_sum = 0, twist = 0, released = 0, friction = 0, stored = 0;
-  Vec2 q_sum = Vec2::Zero(), fs_sum = Vec2::Zero();
+  if ((mt | ms) == 0) {
+    const Intact in = intact_state(h, k, bp, layout);
+    if (in.safe) return intact_result(h, k, bp, layout, in, commit, with_energy);
+    // an element may fail: element shear forces of the state before this update
+    materialize_shear(h, bp, layout);
+  }
+
+  double fn_sum = 0, qx = 0, qy = 0, fsx_sum = 0, fsy_sum = 0, twist = 0;
+  double released = 0, friction = 0, stored = 0;
   int new_t = 0, new_s = 0;
-  for (int e = 0; e < layout.size(); ++e) {
-    const ElementGeometry g = scaled(layout[e], bp.rb);
+  const int n = layout.size();
+  for (int e = 0; e < n; ++e) {
+    const Element& el = layout[e];
     const uint32_t bit = 1u << e;
-    const bool bonded = !((mt | ms) & bit);
-    double* fs_slot = h + slot::kShear + 2 * e;
-    Vec2 fs(fs_slot[0], fs_slot[1]);
-    // shear displacement increment at the element centroid: centre + twist x rho
-    const Vec2 dus = k.du + k.dtwist * Vec2(-g.centroid.y(), g.centroid.x());
-    fs -= bp.ks * g.area * dus;  // incremental shear force on body 2 (Potyondy 2012)
+    double* fs = h + slot::kShear + 2 * e;
+    // incremental shear force on body 2 at the element centroid: centre motion + twist x rho
+    // (Potyondy 2012, element force-displacement law)
+    const double ka = ks_a * el.area;
+    double fsx = fs[0] - ka * (dux - dtw * el.centroid.y());
+    double fsy = fs[1] - ka * (duy + dtw * el.centroid.x());
+    const double u_c = dn + bx * el.centroid.x() + by * el.centroid.y();  // mean opening
+    const double area = rb2 * el.area;
+    const double fn = kn_a * el.area * u_c;  // element normal force, tension positive
+    bool carries_normal = u_c < 0 || !((mt | ms) & bit);
 
-    const double u_c = k.dn + b.dot(g.centroid);  // mean opening of the element
-    double fn = bp.kn * g.area * u_c;              // element normal force, tension positive
-    Vec2 q = bp.kn * (k.dn * g.first_moment + second_moment_times(g, b));
-    bool carries_normal = bonded || u_c < 0;
-
-    if (bonded) {
-      const double sigma = fn / g.area, tau = fs.norm() / g.area;
-      const double before = normal_energy(g, bp.kn, k.dn, b) + shear_energy(bp.ks, g.area, fs);
-      if (sigma >= ten) {  // tensile failure (seed Fig. 2, tension cut-off)
-        mt |= bit;
-        ++new_t;
-        carries_normal = false;
-        fs.setZero();
-      } else if (tau >= coh - sigma * bp.tan_phi) {  // shear: tau >= c - sigma tan(phi), Fig. 2
-        ms |= bit;
-        ++new_s;
-        carries_normal = sigma < 0;
-        const double limit = carries_normal ? bp.mu * std::fabs(fn) : 0.0;
-        if (fs.norm() > limit) fs *= limit / fs.norm();
-      }
-      if ((mt | ms) & bit) {  // failed in this update: the energy it held is released
-        const double after =
-            (carries_normal ? normal_energy(g, bp.kn, k.dn, b) : 0.0) + shear_energy(bp.ks, g.area, fs);
+    if (!((mt | ms) & bit)) {  // bonded: truncated Mohr-Coulomb check (seed D3.1, Fig. 2)
+      const double sigma = bp.kn * u_c;  // mean normal stress of the element, tension positive
+      const double strength = coh - sigma * bp.tan_phi;  // tau_c = c - sigma tan(phi), tension +
+      const double fs2 = fsx * fsx + fsy * fsy;
+      const bool tensile = sigma >= ten;
+      const bool shear = !tensile && (strength <= 0 || fs2 >= strength * strength * area * area);
+      if (tensile || shear) {
+        const double before = element_energy(el, rb, bp, dn, bx, by, fsx, fsy);
+        if (tensile) {
+          mt |= bit;
+          ++new_t;
+          carries_normal = false;
+          fsx = fsy = 0;
+        } else {
+          ms |= bit;
+          ++new_s;
+          carries_normal = sigma < 0;
+          limit_to_friction(carries_normal ? bp.mu * std::fabs(fn) : 0.0, fsx, fsy);
+        }
+        const double after = carries_normal ? element_energy(el, rb, bp, dn, bx, by, fsx, fsy)
+                                            : 0.5 * (fsx * fsx + fsy * fsy) / (bp.ks * area);
         released += before - after;
       }
     } else if (!carries_normal) {  // failed and open: no force
-      fs.setZero();
+      fsx = fsy = 0;
     } else {  // failed and closed: Coulomb friction |fs| <= mu |fn|
       const double limit = bp.mu * std::fabs(fn);
-      const double trial = fs.norm();
-      if (trial > limit) {
-        friction += limit * (trial - limit) / (bp.ks * g.area);  // limit x slip
-        fs *= (trial > 0 ? limit / trial : 0.0);
+      const double trial2 = fsx * fsx + fsy * fsy;
+      if (trial2 > limit * limit) {
+        const double trial = std::sqrt(trial2);
+        friction += limit * (trial - limit) / (bp.ks * area);  // limit x slip
+        const double scale = trial > 0 ? limit / trial : 0.0;
+        fsx *= scale;
+        fsy *= scale;
       }
     }
-    if (!carries_normal) {
-      fn = 0;
-      q.setZero();
-    } else {
-      stored += normal_energy(g, bp.kn, k.dn, b);
+    if (carries_normal) {
+      fn_sum += fn;
+      // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (flat-joint.md)
+      const double kq = bp.kn * rb2 * rb;
+      qx += kq * (dn * el.first_moment.x() + el.ixx * bx + el.ixy * by);
+      qy += kq * (dn * el.first_moment.y() + el.ixy * bx + el.iyy * by);
     }
-    stored += shear_energy(bp.ks, g.area, fs);
-    fn_sum += fn;
-    q_sum += q;
-    fs_sum += fs;
-    twist += g.centroid.x() * fs.y() - g.centroid.y() * fs.x();
+    if (with_energy) {
+      stored += (carries_normal ? element_energy(el, rb, bp, dn, bx, by, 0, 0) : 0.0) +
+                0.5 * (fsx * fsx + fsy * fsy) / (bp.ks * area);
+    }
+    fsx_sum += fsx;
+    fsy_sum += fsy;
+    twist += rb * (el.centroid.x() * fsy - el.centroid.y() * fsx);
     if (commit) {
-      fs_slot[0] = fs.x();
-      fs_slot[1] = fs.y();
+      fs[0] = fsx;
+      fs[1] = fsy;
     }
   }
 
-  Result r = assemble(k, fn_sum, q_sum, fs_sum, twist);
+  Result r = assemble(k, fn_sum, Vec2(qx, qy), Vec2(fsx_sum, fsy_sum), twist);
   r.new_tension = new_t;
   r.new_shear = new_s;
   r.released = released;
@@ -370,7 +464,7 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
 
 Result break_remaining(double* h, const Pair& p, const BondParams& bp, const Layout& layout,
                        long step) {
-  Result before = update(h, p, bp, layout, 0.0, false, step);
+  Result before = update(h, p, bp, layout, 0.0, false, step, true);
   uint32_t mt = mask(h, slot::kMaskTension);
   const uint32_t ms = mask(h, slot::kMaskShear);
   int n = 0;
@@ -383,7 +477,7 @@ Result break_remaining(double* h, const Pair& p, const BondParams& bp, const Lay
   }
   set_mask(h, slot::kMaskTension, mt);
   if (n > 0) record_failure(h, step);
-  Result after = update(h, p, bp, layout, 0.0, false, step);
+  Result after = update(h, p, bp, layout, 0.0, false, step, true);
   after.new_tension = n;
   after.released = before.stored - after.stored;
   return after;

@@ -34,9 +34,16 @@ struct Element {
   double ixx, ixy, iyy;  // integral of rho rho^T dA, about the disc centre
 };
 
+#ifndef FJ_MAX_ELEMENTS
+#define FJ_MAX_ELEMENTS 16  // cmake -DFJ_MAX_ELEMENTS=32 for finer interfaces (more memory)
+#endif
+
 class Layout {
 public:
-  static constexpr int kMaxElements = 32;  // history slots reserved per bond
+  // Elements a bond's history has room for: every contact of the pair style reserves
+  // 19 + 2 x kMaxElements doubles, so the cap is a build option, not a run-time one.
+  static constexpr int kMaxElements = FJ_MAX_ELEMENTS;
+  static_assert(kMaxElements >= 1 && kMaxElements <= 32, "FJ_MAX_ELEMENTS must be in 1..32 (bit masks)");
   static constexpr int kMaxRings = 8;
   static constexpr int kMaxSectors = 32;
 
@@ -51,7 +58,15 @@ public:
 
   // Lumped polar moment sum_e A_e |c_e|^2 on the unit disc: the layout's own
   // twisting stiffness factor (M_t = k_s R_b^4 * this * theta_t), -> pi/2 when refined.
-  double lumped_polar_moment() const;
+  double lumped_polar_moment() const { return polar_; }
+
+  // Sums over all elements on the unit disc (closed-form evaluation of intact bonds).
+  double area() const { return area_; }
+  const Vec2& first_moment() const { return first_; }
+  double ixx() const { return ixx_; }
+  double ixy() const { return ixy_; }
+  double iyy() const { return iyy_; }
+  double max_centroid_radius() const { return cmax_; }
 
   // "" when (n_rings, n_sectors) fits a bond's history, else a sentence naming the limit.
   static std::string check(int n_rings, int n_sectors);
@@ -59,6 +74,8 @@ public:
 private:
   int n_r_ = 0, n_alpha_ = 0;
   std::vector<Element> elements_;
+  double area_ = 0, ixx_ = 0, ixy_ = 0, iyy_ = 0, polar_ = 0, cmax_ = 0;
+  Vec2 first_ = Vec2::Zero();
 };
 
 // ---------------------------------------------------------------------------
@@ -79,7 +96,9 @@ enum : int {
   kStepLast = 14,     // time step of the last element failure (-1: none)
   kTensile = 15,      // local tensile strength t of this bond [Pa]
   kCohesion = 16,     // local cohesion c of this bond [Pa]
-  kShear = 17,        // element shear forces on body 2 in (t1,t2) [N] (2 per element)
+  kSlip = 17,         // intact bond: accumulated tangential displacement U in (t1,t2) [m] (2 slots)
+  kShear = 19,        // once an element failed: element shear forces on body 2 in (t1,t2) [N]
+                      // (2 per element); while intact they follow from kSlip and the twist
   kSize = kShear + 2 * Layout::kMaxElements  // what the adapter reserves per contact
 };
 }  // namespace slot
@@ -133,7 +152,7 @@ struct Result {
   int new_shear = 0;            // elements that failed in shear in this update
   double released = 0;          // strain energy released by those failures [J]
   double friction = 0;          // energy dissipated by friction in this update [J]
-  double stored = 0;            // strain energy stored in the bond after the update [J]
+  double stored = 0;            // strain energy in the bond after the update [J] (with_energy)
 };
 
 // True if the surface gap is within the installation gap.
@@ -143,9 +162,10 @@ bool within_installation_gap(const Pair& p, double gap);
 void install(double* h, const Layout& layout, const Pair& p, double tensile, double cohesion);
 
 // One update of a bond over dt. commit=false evaluates the forces of the stored state
-// (dt is ignored) without changing h: used for setup passes and output.
+// (dt is ignored) without changing h: used for setup passes and output. Result::stored is
+// filled only with with_energy (the time-stepping loop does not pay for it).
 Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layout,
-              double dt, bool commit, long step);
+              double dt, bool commit, long step, bool with_energy = false);
 
 // Fails every still-bonded element in tension (the pair has left the bond range).
 Result break_remaining(double* h, const Pair& p, const BondParams& bp, const Layout& layout,

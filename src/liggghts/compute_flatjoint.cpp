@@ -34,7 +34,7 @@ void ComputeFlatJoint::compute_vector() {
     local[intact == layout.size() ? 1 : (intact > 0 ? 2 : 3)] += 1;
     const fj::Pair p = bond->canonical_pair(i, j);
     const fj::Result r = fj::update(h, p, bond->params(atom->type[i], atom->type[j], p.r1, p.r2),
-                                    layout, 0.0, false, update->ntimestep);
+                                    layout, 0.0, false, update->ntimestep, true);
     local[4] += r.stored;
   });
   double global[5];

@@ -132,6 +132,7 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
 }
 
 void FlatJointBond::fit_history_pages() {
+  dnum_ = static_cast<PairGran*>(force->pair)->dnum();
   // LIGGGHTS 3.8.0's fix contact/history allocates pages of neighbor->pgsize doubles for
   // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page; with a
   // bond's history (dnum ~ 90) the default 2000 x 90 > 100000. Lower 'one' to what fits.
@@ -346,6 +347,10 @@ bool FlatJointBond::is_owner_copy(int i, int j) const {
 bool FlatJointBond::claims(SurfacesCloseData& d) {
   if (!d.contact_history) return false;
   double* h = d.contact_history + offset_;
+  // the next neighbour's history follows this one: fetch its hot slots early (memory bound)
+  __builtin_prefetch(h + dnum_);
+  __builtin_prefetch(h + dnum_ + 8);
+  __builtin_prefetch(h + dnum_ + 16);
   if (h[fj::slot::kFlag] == 1.0) return true;
   if (!installing_) return false;
   const Law& law = laws_[d.itype * (ntypes_ + 1) + d.jtype];

@@ -68,6 +68,7 @@ private:
   [[noreturn]] void non_finite(int a, int b);
 
   int offset_ = -1;
+  int dnum_ = 0;  // history doubles per contact (all models)
   fj::Layout layout_;
   int ntypes_ = 0;
   std::vector<Law> laws_;  // (ntypes+1)^2, 1-based

@@ -42,10 +42,10 @@ struct Bond {
     bp = make_params(m, R, R);
     install(h.data(), layout, p, m.tensile, m.cohesion);
   }
-  Result advance(double dt) { return update(h.data(), p, bp, layout, dt, true, ++step); }
+  Result advance(double dt) { return update(h.data(), p, bp, layout, dt, true, ++step, true); }
   Result peek() const {
     std::vector<double> copy = h;
-    return update(copy.data(), p, bp, layout, 0.0, false, step);
+    return update(copy.data(), p, bp, layout, 0.0, false, step, true);
   }
   Vec3 n() const { return (p.x2 - p.x1).normalized(); }
 };
@@ -84,7 +84,8 @@ TEST_CASE("layout limits are reported with the keyword", "[layout]") {
   CHECK(Layout::check(2, 8).empty());
   CHECK(Layout::check(0, 8) == "fj_nr 0: allowed 1..8");
   CHECK(Layout::check(2, 33) == "fj_nal 33: allowed 1..32");
-  CHECK(Layout::check(4, 16) == "fj_nr x fj_nal = 64: allowed at most 32 elements");
+  CHECK(Layout::check(8, 32) == "fj_nr x fj_nal = 256: allowed at most " +
+                                   std::to_string(Layout::kMaxElements) + " elements");
   CHECK_THROWS_AS(Layout(0, 1), std::invalid_argument);
 }
 
@@ -110,7 +111,7 @@ TEST_CASE("intact bond: shear force k_s A du", "[elastic]") {
 }
 
 TEST_CASE("intact bond: bending moment k_n (pi R^4/4) theta", "[elastic]") {
-  for (auto lay : {std::pair<int, int>{2, 8}, {1, 3}, {4, 8}}) {
+  for (auto lay : {std::pair<int, int>{2, 8}, {1, 3}, {4, 4}}) {
     Bond b(glassy(), lay.first, lay.second);
     const double dt = 1e-8, w = 0.01;  // theta = 1e-10 rad about y
     b.p.w2 = Vec3(0, w, 0);
@@ -124,7 +125,7 @@ TEST_CASE("intact bond: bending moment k_n (pi R^4/4) theta", "[elastic]") {
 }
 
 TEST_CASE("intact bond: twisting moment, layout closed form and refinement", "[elastic]") {
-  for (auto lay : {std::pair<int, int>{1, 4}, {2, 8}, {2, 16}, {4, 8}}) {
+  for (auto lay : {std::pair<int, int>{1, 4}, {2, 8}, {4, 4}, {1, 16}}) {
     Bond b(glassy(), lay.first, lay.second);
     const double dt = 1e-8, w = 0.01;
     b.p.w2 = Vec3(w, 0, 0);
