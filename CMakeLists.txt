@@ -64,5 +64,8 @@ if(FJ_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+add_executable(fj_kernel_bench bench/kernel_bench.cpp)
+target_link_libraries(fj_kernel_bench PRIVATE fj_kernel)
+
 add_executable(fj_lattice tools/fj_lattice.cpp)
 target_compile_options(fj_lattice PRIVATE ${FJ_WARNINGS})

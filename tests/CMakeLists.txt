@@ -49,3 +49,15 @@ fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not sup
 add_test(NAME "invariance: 1 vs 2 ranks and restart"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/invariance.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
                  "${CMAKE_CURRENT_BINARY_DIR}/invariance")
+
+# ---- the executable: styles survive 'clear'; a stock deck gives the stock numbers
+add_test(NAME "liggghts-fj: styles survive clear"
+         COMMAND liggghts-fj -log none -echo none -var decks "${FJ_DECKS}" -var motion 1 -var vx 0.01
+                 -in "${FJ_DECKS}/clear.in")
+set_tests_properties("liggghts-fj: styles survive clear" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "CLEAR-OK bonds before 1 after 1" FAIL_REGULAR_EXPRESSION "ERROR")
+add_test(NAME "liggghts-fj: stock packing deck equals /usr/bin/liggghts"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/stock_deck.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/stock")
+add_test(NAME "liggghts-fj: -h lists the add-on styles" COMMAND liggghts-fj -h)
+set_tests_properties("liggghts-fj: -h lists the add-on styles" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cohesion flatjoint.*compute ID all flatjoint/local")

@@ -56,6 +56,17 @@ Frame orthonormal(const Vec3& t1_guess, const Vec3& n) {
   return f;
 }
 
+// Same for a t1 already within round-off of unit length and normal to n (the turned frame):
+// one Newton step of 1/sqrt(|t|^2) instead of a square root and a division.
+Frame reorthonormal(const Vec3& t1_turned, const Vec3& n) {
+  Frame f;
+  f.n = n;
+  const Vec3 t = t1_turned - t1_turned.dot(n) * n;
+  f.t1 = t * (1.5 - 0.5 * t.squaredNorm());
+  f.t2 = n.cross(f.t1);
+  return f;
+}
+
 // Strain energy of one element: 1/2 k_n int u^2 dA (exact for the linear opening field
 // u = dn + B.rho_u on the unit element, B = R_b b) plus 1/2 |F_s|^2 / (k_s A).
 double element_energy(const Element& el, double rb, const BondParams& bp, double dn, double bx,
@@ -216,6 +227,7 @@ namespace {
 struct Kinematics {
   Frame f;
   double dist, c1, c2;
+  double gap;    // surface gap dist - R1 - R2
   double dn;     // normal opening at the centre, total: dist - d0
   Vec3 theta;    // relative rotation in the new frame, after the increment
   Vec2 du;       // tangential relative displacement increment at the centre (t1,t2)
@@ -230,17 +242,19 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
   const Vec3 n_old(h[slot::kNormal], h[slot::kNormal + 1], h[slot::kNormal + 2]);
   Vec3 t1 = rotate_between(Vec3(h[slot::kT1], h[slot::kT1 + 1], h[slot::kT1 + 2]), n_old, n);
   if (advance) {
-    // spin of the pair about the mid-step normal turns the frame (objectivity)
-    const Vec3 n_mid = (n_old + n).normalized();
+    // spin of the pair about the mid-step normal turns the frame (objectivity); the mean of
+    // the two unit normals has unit length to O(turn angle^2), far below round-off per step
+    const Vec3 n_mid = 0.5 * (n_old + n);
     const double dphi = 0.5 * (p.w1 + p.w2).dot(n_mid) * dt;
     const double p2 = dphi * dphi;  // series to phi^4: exact in double below 1e-3 rad
     const double c = std::fabs(dphi) < 1e-3 ? 1.0 - 0.5 * p2 + p2 * p2 / 24.0 : std::cos(dphi);
     const double sn = std::fabs(dphi) < 1e-3 ? dphi * (1.0 - p2 / 6.0 + p2 * p2 / 120.0) : std::sin(dphi);
     t1 = t1 * c + n.cross(t1) * sn;
   }
-  k.f = orthonormal(t1, n);
+  k.f = reorthonormal(t1, n);
   k.c1 = 0.5 * (k.dist + p.r1 - p.r2);  // interface centre on the line of centres
   k.c2 = k.dist - k.c1;
+  k.gap = k.dist - p.r1 - p.r2;
   k.dn = k.dist - h[slot::kD0];
   k.theta = Vec3(h[slot::kTheta], h[slot::kTheta + 1], h[slot::kTheta + 2]);
   k.du.setZero();
@@ -271,6 +285,7 @@ Result assemble(const Kinematics& k, double fn_sum, const Vec2& q_sum, const Vec
   r.torque2 = r.moment2 + (-k.c2 * f.n).cross(force2);
   r.torque1 = -r.moment2 + (k.c1 * f.n).cross(r.force1);
   r.normal_force = fn_sum;
+  r.gap = k.gap;
   return r;
 }
 

@@ -148,6 +148,7 @@ struct Result {
   Vec3 force2 = Vec3::Zero(), torque2 = Vec3::Zero();  // on body 2
   Vec3 moment2 = Vec3::Zero();  // moment on body 2 about the interface centre
   double normal_force = 0;      // sum of element normal forces, tension positive [N]
+  double gap = 0;               // surface gap of the pair, |x2 - x1| - R1 - R2 [m]
   int new_tension = 0;          // elements that failed in tension in this update
   int new_shear = 0;            // elements that failed in shear in this update
   double released = 0;          // strain energy released by those failures [J]

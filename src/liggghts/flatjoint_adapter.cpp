@@ -33,8 +33,10 @@ namespace {
 constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
 constexpr const char* kLedgerId = "FJ_LEDGER";
 constexpr double kPi = 3.14159265358979323846;
-// A time step is accepted up to this fraction of the critical one (docs/cohesion_flatjoint.md).
-constexpr double kSafeFraction = 1.0;
+// A time step is accepted up to this fraction of the critical one unless the deck sets
+// flatjointTimestepFraction (docs/cohesion_flatjoint.md, "Time step").
+constexpr double kDefaultSafeFraction = 1.0;
+constexpr double kMaxSafeFraction = 4.0;
 
 std::map<LAMMPS*, FlatJointBond*>& instances() {
   static std::map<LAMMPS*, FlatJointBond*> m;
@@ -222,6 +224,20 @@ void FlatJointBond::read_properties() {
     nr = static_cast<int>(r);
     nal = static_cast<int>(a);
   }
+  safe_fraction_ = kDefaultSafeFraction;
+  if (FixPropertyGlobal* p = find_property(lmp, "flatjointTimestepFraction")) {
+    if (!p->check_fix("flatjointTimestepFraction", "scalar", 0, 0, kCaller, false))
+      error->all(FLERR, (std::string(kCaller) + ": property flatjointTimestepFraction must be a scalar").c_str());
+    safe_fraction_ = p->compute_scalar();
+    if (!(safe_fraction_ > 0 && safe_fraction_ <= kMaxSafeFraction))
+      error->all(FLERR, (std::string(kCaller) + ": flatjointTimestepFraction " + num(safe_fraction_) +
+                         ": allowed (0, " + num(kMaxSafeFraction) + "]")
+                            .c_str());
+    if (safe_fraction_ > 1.0)
+      error->warning(FLERR, ("flatjoint: flatjointTimestepFraction " + num(safe_fraction_) +
+                             " > 1 allows time steps above the critical one; runs may blow up")
+                                .c_str());
+  }
   const std::string why = fj::Layout::check(nr, nal);
   if (!why.empty())
     error->all(FLERR, (std::string(kCaller) + ": flatjointElements: " + why).c_str());
@@ -291,12 +307,12 @@ void FlatJointBond::check_time_step() {
   const double dt = update->dt;
   say(lmp, "flatjoint: critical time step " + num(crit) + " s (translational " + num(global[0]) +
                " s, rotational " + num(global[1]) + " s); time step " + num(dt) + " s = " +
-               num(dt / crit) + " of it (limit " + num(kSafeFraction) + ")");
-  if (dt > kSafeFraction * crit)
+               num(dt / crit) + " of it (limit " + num(safe_fraction_) + ")");
+  if (dt > safe_fraction_ * crit)
     error->all(FLERR, ("flatjoint: timestep " + num(dt) + " s is above the stable limit " +
-                       num(kSafeFraction * crit) + " s of the stiffest bond (critical time step " +
-                       num(crit) + " s x safe fraction " + num(kSafeFraction) +
-                       "); set timestep <= " + num(kSafeFraction * crit))
+                       num(safe_fraction_ * crit) + " s of the stiffest bond (critical time step " +
+                       num(crit) + " s x safe fraction " + num(safe_fraction_) +
+                       "); set timestep <= " + num(safe_fraction_ * crit))
                           .c_str());
 }
 
@@ -324,8 +340,10 @@ fj::BondParams FlatJointBond::params(int itype, int jtype, double r1, double r2)
 }
 
 fj::Pair FlatJointBond::canonical_pair(int i, int j) const {
-  const bool i_first = atom->tag[i] < atom->tag[j];
-  const int a = i_first ? i : j, b = i_first ? j : i;
+  return canonical_pair_ordered(atom->tag[i] < atom->tag[j] ? i : j, atom->tag[i] < atom->tag[j] ? j : i);
+}
+
+fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   fj::Pair p;
   p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
   p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
@@ -375,13 +393,13 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   double* h = d.contact_history + offset_;
   const int i = d.i, j = d.j;
   const bool i_first = atom->tag[i] < atom->tag[j];
-  const fj::Pair p = canonical_pair(i, j);
+  const fj::Pair p = canonical_pair_ordered(i_first ? i : j, i_first ? j : i);
   const fj::BondParams bp = params(d.itype, d.jtype, p.r1, p.r2);
   const bool commit = d.computeflag && d.shearupdate;
   const long step = static_cast<long>(update->ntimestep);
 
   fj::Result r = fj::update(h, p, bp, layout_, update->dt, commit, step);
-  if (commit && (p.x2 - p.x1).norm() - p.r1 - p.r2 > range_gap_)
+  if (commit && r.gap > range_gap_)
     r = fj::break_remaining(h, p, bp, layout_, step);  // leaving the tracked range
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
@@ -397,12 +415,13 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   d.has_force_update = true;
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
 
-  if (commit && (r.new_tension || r.new_shear) && is_owner_copy(i, j)) {
+  const bool owner = j < atom->nlocal || i_first;  // is_owner_copy(i, j)
+  if (commit && (r.new_tension || r.new_shear) && owner) {
     ledger_->add(FixFlatJointLedger::kFailedTension, r.new_tension);
     ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
     ledger_->add(FixFlatJointLedger::kReleased, r.released);
   }
-  if (commit && r.friction > 0 && is_owner_copy(i, j))
+  if (commit && r.friction > 0 && owner)
     ledger_->add(FixFlatJointLedger::kFriction, r.friction);
   if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
 }

@@ -45,7 +45,8 @@ public:
   int history_offset() const { return offset_; }
   const fj::Layout& layout() const { return layout_; }
   fj::BondParams params(int itype, int jtype, double r1, double r2) const;
-  fj::Pair canonical_pair(int i, int j) const;
+  fj::Pair canonical_pair(int i, int j) const;           // lower tag first
+  fj::Pair canonical_pair_ordered(int a, int b) const;   // a has the lower tag
   bool is_owner_copy(int i, int j) const;  // the one copy of a pair that counts
   double range_gap() const { return range_gap_; }
   // critical time step found at the last setup [s] (0 before the first run or with no bond)
@@ -74,6 +75,7 @@ private:
   std::vector<Law> laws_;  // (ntypes+1)^2, 1-based
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
   double critical_dt_ = 0;
+  double safe_fraction_ = 1.0;  // accepted dt / critical dt
   FixFlatJointLedger* ledger_ = nullptr;
 
   // per pass

@@ -101,3 +101,15 @@ TEST_CASE("two spheres: a large rigid rotation of the loaded pair changes no for
   const fj::Vec3 after(s.f(2, 0), s.f(2, 1), s.f(2, 2));
   CHECK((after - expected).norm() < 1e-8 * expected.norm());  // measured 7e-11
 }
+
+TEST_CASE("two spheres across a periodic boundary: same closed forms", "[deck][periodic]") {
+  const std::vector<std::string> motion = {"motion index 1", "vx index 0.01", "vz index 0.004", "periodic index 1"};
+  const Held p = run_two(motion);
+  const Held f = run_two({"motion index 1", "vx index 0.01", "vz index 0.004"});
+  const double du = 0.01 * kSteps * kDt;
+  CHECK(p.f[0] == Approx(kn * A * du).epsilon(1e-6));
+  for (int c = 0; c < 3; ++c) {
+    CHECK(p.f[c] == Approx(f.f[c]).epsilon(1e-6).margin(1e-12));
+    CHECK(p.t[c] == Approx(f.t[c]).epsilon(1e-6).margin(1e-15));
+  }
+}
