@@ -38,6 +38,14 @@ last_snapshot np1.txt 4000 > np1.last
 last_snapshot np2.txt 4000 > np2.last
 compare "1 vs 2 ranks" np1.last np2.last
 
+# the same across periodic boundaries (x and y): bonds between images, on 1 and 2 ranks
+run 1 -var every 4000 -var nrun 4000 -var out p1.txt -var xyperiodic 1
+run 2 -var every 4000 -var nrun 4000 -var out p2.txt -var xyperiodic 1
+last_snapshot p1.txt 4000 > p1.last
+last_snapshot p2.txt 4000 > p2.last
+compare "periodic x y, 1 vs 2 ranks" p1.last p2.last
+[ "$(wc -l < p1.last)" -gt "$(wc -l < np1.last)" ] || { echo "FAIL periodic: no bonds across the boundaries"; exit 1; }
+
 run 1 -var every 2000 -var nrun 2000 -var out first.txt -var write 1
 run 1 -var every 2000 -var nrun 0 -var out restored.txt -var from_restart 1 -var restart_file split.restart
 run 1 -var every 2000 -var nrun 2000 -var out second.txt -var from_restart 1 -var restart_file split.restart
