@@ -23,7 +23,7 @@ fj_generate_contact_style_headers("${LIGGGHTS_INCLUDE_DIR}" "${CMAKE_BINARY_DIR}
 set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 # ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
-add_library(fj_kernel STATIC src/kernel/flatjoint.cpp)
+add_library(fj_kernel STATIC src/kernel/flatjoint.cpp src/kernel/weibull.cpp)
 target_include_directories(fj_kernel PUBLIC src/kernel)
 target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})
 target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
@@ -39,6 +39,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_models_stiffness.cpp
   src/liggghts/flatjoint_adapter.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
+  src/liggghts/fix_flatjoint_weibull.cpp
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp)
 target_include_directories(fj_liggghts PUBLIC src/liggghts)

@@ -1,5 +1,5 @@
 find_package(Catch2 2 REQUIRED)
-add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp)
+add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp)
 target_link_libraries(fj_kernel_tests PRIVATE fj_kernel Catch2::Catch2)
 target_compile_options(fj_kernel_tests PRIVATE ${FJ_WARNINGS})
 include(Catch)
@@ -7,14 +7,15 @@ catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")
 
 # ---- in-process LIGGGHTS decks (same library and registration as liggghts-fj)
 set(FJ_TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
-add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp)
+add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp
+                                 liggghts/test_weibull.cpp)
 target_link_libraries(fj_liggghts_tests PRIVATE fj_liggghts Catch2::Catch2)
 target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
                                                      FJ_TEST_DATA="${FJ_TEST_DATA}")
 target_compile_options(fj_liggghts_tests PRIVATE -Wall -Wextra)
 # the assembly for the stiff/extreme cases: 4 x 4 x 8 FCC cells, alumina-like inclusion of 2.5 mm
 add_test(NAME "data: extreme assembly"
-         COMMAND ${CMAKE_COMMAND} -E env bash -c "mkdir -p '${FJ_TEST_DATA}' && '$<TARGET_FILE:fj_lattice>' '${FJ_TEST_DATA}/extreme.data' 4 4 8 0.001 0.05 0.95 7 0.0025")
+         COMMAND ${CMAKE_COMMAND} -E env bash -c "mkdir -p '${FJ_TEST_DATA}' && '$<TARGET_FILE:fj_lattice>' '${FJ_TEST_DATA}/extreme.data' 4 4 8 0.001 0.05 0.95 7 0.0025 && '$<TARGET_FILE:fj_lattice>' '${FJ_TEST_DATA}/weibull.data' 13 13 13 0.001")
 set_tests_properties("data: extreme assembly" PROPERTIES FIXTURES_SETUP fj_data)
 catch_discover_tests(fj_liggghts_tests TEST_PREFIX "liggghts: " PROPERTIES FIXTURES_REQUIRED fj_data)
 
@@ -43,6 +44,12 @@ fj_bad_input("time step too large" "timestep 1e-06 s is above the stable limit 2
 fj_bad_input("newton on" "requires newton pair off" -var newton on)
 fj_bad_input("atom style without radius" "requires atom style sphere" -var atomic 1 -var style atomic)
 fj_bad_input("unsupported normal model" "model luding tangential history rolling_friction off surface default is not supported with cohesion flatjoint" -var model luding)
+fj_bad_input("weibull m <= 0" "fix flatjoint/weibull: global law: m 0: must be > 0 \\(or inf\\)" -var weibull 2)
+fj_bad_input("weibull sigma0 <= 0" "fix flatjoint/weibull: global law: sigma0 -1: must be > 0" -var weibull 3)
+fj_bad_input("weibull missing seed" "fix flatjoint/weibull: missing keyword seed" -var weibull 4)
+fj_bad_input("weibull conflicting keywords" "fix flatjoint/weibull: keyword scatter given twice" -var weibull 5)
+fj_bad_input("weibull unknown keyword" "fix flatjoint/weibull: unknown keyword modulus" -var weibull 6)
+fj_bad_input("weibull after installation" "fix flatjoint/weibull: the bonds were installed at step 0 without it" -var weibull 7)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart

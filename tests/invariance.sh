@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Invariance of the bond states of a bonded assembly loaded into partial failure:
 #   1 vs 2 MPI ranks, and a run split by write_restart/read_restart vs a continuous one.
-# Integer columns (ids, bonded elements, failures by mode, state, failure steps) must be
-# identical; bond forces may differ by round-off amplified through the dynamics (the
+# Integer columns (ids, bonded elements, failures by mode, state, failure steps) and the
+# Weibull-drawn tensile strength of every bond (17 digits) must be identical; bond forces may differ by round-off amplified through the dynamics (the
 # summation order of forces differs), bounded by TOL x the largest bond force.
 # usage: invariance.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -euo pipefail
@@ -22,13 +22,13 @@ compare() {  # compare NAME FILE_A FILE_B (regular files)
   local n_a n_b
   n_a=$(wc -l < "$2"); n_b=$(wc -l < "$3")
   if [ "$n_a" -eq 0 ] || [ "$n_a" -ne "$n_b" ]; then echo "FAIL $1: $n_a vs $n_b bonds"; return 1; fi
-  if ! cmp -s <(cut -d' ' -f1-8 "$2") <(cut -d' ' -f1-8 "$3"); then
-    echo "FAIL $1: bond states differ"; diff <(cut -d' ' -f1-8 "$2") <(cut -d' ' -f1-8 "$3") | head -5; return 1
+  if ! cmp -s <(cut -d' ' -f1-9 "$2") <(cut -d' ' -f1-9 "$3"); then
+    echo "FAIL $1: bond states differ"; diff <(cut -d' ' -f1-9 "$2") <(cut -d' ' -f1-9 "$3") | head -5; return 1
   fi
   paste -d' ' "$2" "$3" | awk -v name="$1" -v tol="$TOL" -v n="$n_a" '
-    { for (c = 9; c <= 10; c++) { d = $c - $(c + 10); if (d < 0) d = -d; m = $c < 0 ? -$c : $c;
+    { for (c = 10; c <= 11; c++) { d = $c - $(c + 11); if (d < 0) d = -d; m = $c < 0 ? -$c : $c;
         if (m > mx) mx = m; if (d > md) md = d } ; if ($6 > 0) dmg++ }
-    END { rel = md / mx; printf "%s: %d bonds (%d damaged), states identical, max force difference %.3g of the largest bond force (tolerance %g)\n", name, n, dmg, rel, tol;
+    END { rel = md / mx; printf "%s: %d bonds (%d damaged), states and strengths identical, max force difference %.3g of the largest bond force (tolerance %g)\n", name, n, dmg, rel, tol;
           exit (rel <= tol && dmg > 0) ? 0 : 1 }'
 }
 

@@ -10,7 +10,7 @@
 namespace fjl {
 
 namespace {
-constexpr int kRestartDoubles = 4 + FixFlatJointLedger::kTotals;  // flag, step, nr, nal, totals
+constexpr int kRestartDoubles = 5 + FixFlatJointLedger::kTotals;  // flag, step, nr, nal, weibull, totals
 }
 
 FixFlatJointLedger::FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
@@ -19,7 +19,8 @@ FixFlatJointLedger::FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** 
   restart_global = 1;
 }
 
-void FixFlatJointLedger::mark_installed(long step, int n_rings, int n_sectors) {
+void FixFlatJointLedger::mark_installed(long step, int n_rings, int n_sectors, double weibull_signature) {
+  weibull_ = weibull_signature;
   installed_ = 1;
   install_step_ = step;
   rings_ = n_rings;
@@ -37,7 +38,8 @@ void FixFlatJointLedger::write_restart(FILE* fp) {
   list[1] = static_cast<double>(install_step_);
   list[2] = rings_;
   list[3] = sectors_;
-  totals(list + 4);
+  list[4] = weibull_;
+  totals(list + 5);
   if (comm->me == 0) {
     int size = kRestartDoubles * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -51,8 +53,9 @@ void FixFlatJointLedger::restart(char* buf) {
   install_step_ = static_cast<long>(list[1]);
   rings_ = static_cast<int>(list[2]);
   sectors_ = static_cast<int>(list[3]);
+  weibull_ = list[4];
   for (int k = 0; k < kTotals; ++k) {
-    base_[k] = list[4 + k];
+    base_[k] = list[5 + k];
     local_[k] = 0;
   }
 }

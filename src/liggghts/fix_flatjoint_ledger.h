@@ -19,7 +19,9 @@ public:
 
   bool installed() const { return installed_ != 0; }
   long install_step() const { return install_step_; }
-  void mark_installed(long step, int n_rings, int n_sectors);
+  void mark_installed(long step, int n_rings, int n_sectors, double weibull_signature);
+  // Parameters of the fix flatjoint/weibull the bonds were installed with (0: none).
+  double weibull_signature() const { return weibull_; }
   // Layout of the installed bonds: 0 if none installed yet.
   int rings() const { return rings_; }
   int sectors() const { return sectors_; }
@@ -32,6 +34,7 @@ private:
   int installed_ = 0;
   long install_step_ = -1;
   int rings_ = 0, sectors_ = 0;
+  double weibull_ = 0;
   double base_[kTotals] = {0, 0, 0, 0, 0};   // from a restart file
   double local_[kTotals] = {0, 0, 0, 0, 0};  // this rank, since creation
 };

@@ -12,6 +12,7 @@
 #include "contact_model_constants.h"
 #include "error.h"
 #include "fix_flatjoint_ledger.h"
+#include "fix_flatjoint_weibull.h"
 #include "fix_property_global.h"
 #include "force.h"
 #include "modify.h"
@@ -129,8 +130,33 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
                        " differs from the layout " + std::to_string(ledger_->rings()) + " " +
                        std::to_string(ledger_->sectors()) + " the bonds were installed with")
                           .c_str());
+  find_weibull();
   set_contact_range();
   fit_history_pages();
+}
+
+void FlatJointBond::find_weibull() {
+  weibull_ = nullptr;
+  for (int k = 0; k < modify->nfix; ++k) {
+    if (strcmp(modify->fix[k]->style, "flatjoint/weibull") != 0) continue;
+    if (weibull_) error->all(FLERR, "fix flatjoint/weibull: only one may be defined (use its pair keyword for type pairs)");
+    weibull_ = static_cast<FixFlatJointWeibull*>(modify->fix[k]);
+  }
+  if (weibull_) weibull_->init();  // its per-type table is needed before Modify::init
+  if (!ledger_->installed()) return;
+  const double installed_with = ledger_->weibull_signature();
+  if (weibull_ && installed_with == 0)
+    error->all(FLERR, ("fix flatjoint/weibull: the bonds were installed at step " +
+                       std::to_string(ledger_->install_step()) +
+                       " without it; strengths are drawn once, at installation: define the fix "
+                       "before the first run")
+                          .c_str());
+  if (weibull_ && installed_with != weibull_->signature())
+    error->all(FLERR, ("fix flatjoint/weibull: the bonds were installed at step " +
+                       std::to_string(ledger_->install_step()) +
+                       " with other Weibull parameters; keep the fix as it was (or remove it: "
+                       "the drawn strengths are in the restart file)")
+                          .c_str());
 }
 
 void FlatJointBond::fit_history_pages() {
@@ -262,6 +288,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   setup_pass_ = sidata.computeflag && update->setupflag;
   installing_ = sidata.computeflag && ledger_ && !ledger_->installed();
   installed_here_ = 0;
+  if (installing_) drawn_.assign((ntypes_ + 1) * (ntypes_ + 1), Drawn{});
   if (setup_pass_) {
     k_trans_.assign(atom->nlocal, 0.0);
     k_rot_.assign(atom->nlocal, 0.0);
@@ -271,8 +298,10 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
 void FlatJointBond::endPass(SurfacesIntersectData&) {
   if (installing_) {
     ledger_->add(FixFlatJointLedger::kInstalled, static_cast<double>(installed_here_));
-    ledger_->mark_installed(update->ntimestep, layout_.rings(), layout_.sectors());
+    ledger_->mark_installed(update->ntimestep, layout_.rings(), layout_.sectors(),
+                            weibull_ ? weibull_->signature() : 0.0);
     report_installation();
+    if (weibull_) report_weibull();
     installing_ = false;
   }
   if (setup_pass_) check_time_step();
@@ -287,6 +316,27 @@ void FlatJointBond::report_installation() {
                " (mean bond coordination " + num(natoms > 0 ? 2.0 * all / natoms : 0.0) + ", " +
                std::to_string(layout_.rings()) + " x " + std::to_string(layout_.sectors()) +
                " elements); no bond is installed later");
+}
+
+void FlatJointBond::report_weibull() {
+  // drawn values beside the law's own mean and CoV (seed D3.1 section 4.1; formulas.md)
+  const int n = ntypes_ + 1;
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      const Drawn& s = drawn_[i * n + j];
+      double sums[3] = {s.n, s.sum, s.sum2}, all[3], lo, hi;
+      MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, world);
+      MPI_Allreduce(&s.min, &lo, 1, MPI_DOUBLE, MPI_MIN, world);
+      MPI_Allreduce(&s.max, &hi, 1, MPI_DOUBLE, MPI_MAX, world);
+      if (all[0] == 0) continue;
+      const double mean = all[1] / all[0];
+      const double cov = mean > 0 ? std::sqrt(std::max(0.0, all[2] / all[0] - mean * mean)) / mean : 0;
+      const fj::WeibullLaw& law = weibull_->law(i, j);
+      say(lmp, "flatjoint/weibull: types " + std::to_string(i) + "-" + std::to_string(j) + ": " + num(all[0]) +
+                   " bonds drawn (m " + num(law.m) + ", sigma0 " + num(law.scale) + ", " + weibull_->describe() +
+                   "): mean " + num(mean) + " (law " + num(law.mean()) + "), CoV " + num(cov) + " (law " +
+                   num(law.cov()) + "), min " + num(lo) + ", max " + num(hi));
+    }
 }
 
 void FlatJointBond::check_time_step() {
@@ -374,8 +424,21 @@ bool FlatJointBond::claims(SurfacesCloseData& d) {
   const Law& law = laws_[d.itype * (ntypes_ + 1) + d.jtype];
   const fj::Pair p = canonical_pair(d.i, d.j);
   if (!fj::within_installation_gap(p, law.m.gap)) return false;
-  fj::install(h, layout_, p, law.m.tensile, law.m.cohesion);
-  if (is_owner_copy(d.i, d.j)) ++installed_here_;
+  double tensile = law.m.tensile, cohesion = law.m.cohesion;
+  if (weibull_) weibull_->draw(d.itype, d.jtype, atom->tag[d.i], atom->tag[d.j], tensile, cohesion);
+  fj::install(h, layout_, p, tensile, cohesion);
+  if (is_owner_copy(d.i, d.j)) {
+    ++installed_here_;
+    if (weibull_) {
+      const double v = weibull_->scatter() == FixFlatJointWeibull::kCohesion ? cohesion : tensile;
+      Drawn& s = drawn_[std::min(d.itype, d.jtype) * (ntypes_ + 1) + std::max(d.itype, d.jtype)];
+      s.n += 1;
+      s.sum += v;
+      s.sum2 += v * v;
+      s.min = std::min(s.min, v);
+      s.max = std::max(s.max, v);
+    }
+  }
   return true;
 }
 

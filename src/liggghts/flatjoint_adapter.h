@@ -24,6 +24,7 @@ namespace fjl {
 constexpr int kCohesionFlatJoint = 40;
 
 class FixFlatJointLedger;
+class FixFlatJointWeibull;
 
 class FlatJointBond : protected LAMMPS_NS::Pointers {
 public:
@@ -77,6 +78,13 @@ private:
   double critical_dt_ = 0;
   double safe_fraction_ = 1.0;  // accepted dt / critical dt
   FixFlatJointLedger* ledger_ = nullptr;
+  FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
+  struct Drawn {                            // statistics of the drawn strengths, per type pair
+    double n = 0, sum = 0, sum2 = 0, min = 1e300, max = -1e300;
+  };
+  std::vector<Drawn> drawn_;
+  void find_weibull();
+  void report_weibull();
 
   // per pass
   bool installing_ = false;

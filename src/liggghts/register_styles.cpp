@@ -7,6 +7,7 @@
 #include "compute_flatjoint.h"
 #include "compute_flatjoint_local.h"
 #include "fix_flatjoint_ledger.h"
+#include "fix_flatjoint_weibull.h"
 #include "flatjoint_contact_model.h"
 #include "input.h"
 #include "lammps.h"
@@ -58,6 +59,7 @@ void add_modify_styles(LAMMPS* lmp) {
   if (!lmp->modify) return;
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag()));
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
+  fixes["flatjoint/weibull"] = &make_fix<FixFlatJointWeibull>;
   auto& computes = *(lmp->modify->*member(ComputeMapTag()));
   computes["flatjoint"] = &make_compute<ComputeFlatJoint>;
   computes["flatjoint/local"] = &make_compute<ComputeFlatJointLocal>;
@@ -192,6 +194,8 @@ std::string styles_help() {
              "      ") + kSupported + "\n"
              "  compute ID all flatjoint         bond counts, failures and energies (global vector)\n"
              "  compute ID all flatjoint/local   one row per bond for dump local\n"
+             "  fix ID all flatjoint/weibull seed S m M sigma0 X [scatter tensile|cohesion|both] [pair I J m M sigma0 X]\n"
+             "                                   Weibull local strengths, drawn at installation\n"
              "  fix flatjoint/ledger             internal (created by cohesion flatjoint)\n";
 }
 

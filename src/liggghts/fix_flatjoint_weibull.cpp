@@ -1,0 +1,143 @@
+#include "fix_flatjoint_weibull.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "atom.h"
+#include "error.h"
+
+namespace fjl {
+
+namespace {
+constexpr const char* kUsage =
+    "fix ID group flatjoint/weibull seed S m M sigma0 X [scatter tensile|cohesion|both] "
+    "[pair I J m M sigma0 X ...]";
+
+bool parse_double(const char* s, double& v) {
+  if (!strcmp(s, "inf") || !strcmp(s, "INF")) {
+    v = std::numeric_limits<double>::infinity();
+    return true;
+  }
+  char* end = nullptr;
+  v = strtod(s, &end);
+  return end && *end == '\0' && end != s;
+}
+}  // namespace
+
+void FixFlatJointWeibull::fail(const std::string& what) const {
+  error->all(FLERR, ("fix flatjoint/weibull: " + what + " (usage: " + kUsage + ")").c_str());
+  __builtin_unreachable();
+}
+
+fj::WeibullLaw FixFlatJointWeibull::parse_law(int narg, char** arg, int& iarg, const std::string& where) const {
+  fj::WeibullLaw law{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  for (int k = 0; k < 2; ++k) {
+    if (iarg + 1 >= narg) fail(where + ": m and sigma0 both needed");
+    const std::string key = arg[iarg];
+    double v;
+    if (!parse_double(arg[iarg + 1], v)) fail(where + ": " + key + " " + arg[iarg + 1] + " is not a number");
+    if (key == "m" && std::isnan(law.m)) law.m = v;
+    else if (key == "sigma0" && std::isnan(law.scale)) law.scale = v;
+    else fail(where + ": expected m and sigma0 once each, got " + key);
+    iarg += 2;
+  }
+  const std::string why = fj::check(law);
+  if (!why.empty()) fail(where + ": " + why);
+  return law;
+}
+
+FixFlatJointWeibull::FixFlatJointWeibull(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  std::set<std::string> seen;
+  bool have_law = false;
+  int iarg = 3;
+  std::ostringstream sig;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "seed") {
+      if (seen.count(key)) fail("keyword seed given twice");
+      if (iarg + 1 >= narg) fail("seed needs a value");
+      char* end = nullptr;
+      const long long s = strtoll(arg[iarg + 1], &end, 10);
+      if (!end || *end || s <= 0) fail(std::string("seed ") + arg[iarg + 1] + ": must be a positive integer");
+      seed_ = static_cast<uint64_t>(s);
+      iarg += 2;
+    } else if (key == "m" || key == "sigma0") {
+      if (have_law) fail("keywords m and sigma0 given twice");
+      global_ = parse_law(narg, arg, iarg, "global law");
+      have_law = true;
+      continue;
+    } else if (key == "scatter") {
+      if (seen.count(key)) fail("keyword scatter given twice");
+      if (iarg + 1 >= narg) fail("scatter needs a value");
+      const std::string v = arg[iarg + 1];
+      if (v == "tensile") scatter_ = kTensile;
+      else if (v == "cohesion") scatter_ = kCohesion;
+      else if (v == "both") scatter_ = kBoth;
+      else fail("scatter " + v + ": allowed tensile, cohesion, both");
+      iarg += 2;
+    } else if (key == "pair") {
+      if (iarg + 2 >= narg) fail("pair needs two atom types");
+      const int i = atoi(arg[iarg + 1]), j = atoi(arg[iarg + 2]);
+      if (i < 1 || j < 1) fail(std::string("pair ") + arg[iarg + 1] + " " + arg[iarg + 2] + ": atom types are >= 1");
+      iarg += 3;
+      const fj::WeibullLaw law = parse_law(narg, arg, iarg, "pair " + std::to_string(i) + " " + std::to_string(j));
+      for (const PairLaw& p : pairs_)
+        if ((p.i == i && p.j == j) || (p.i == j && p.j == i))
+          fail("pair " + std::to_string(i) + " " + std::to_string(j) + " given twice");
+      pairs_.push_back({i, j, law});
+      sig << " pair " << i << " " << j << " " << law.m << " " << law.scale;
+      continue;
+    } else {
+      fail("unknown keyword " + key);
+    }
+    seen.insert(key);
+  }
+  if (!seed_) fail("missing keyword seed");
+  if (!have_law) fail("missing keywords m and sigma0");
+  sig << seed_ << " " << global_.m << " " << global_.scale << " " << scatter_;
+  // 52-bit FNV-1a of the parameters: exact as a double in the restart file
+  uint64_t h = 1469598103934665603ull;
+  for (char c : sig.str()) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  signature_ = static_cast<double>((h >> 12) | 1);
+}
+
+void FixFlatJointWeibull::init() {
+  ntypes_ = atom->ntypes;
+  table_.assign((ntypes_ + 1) * (ntypes_ + 1), global_);
+  for (const PairLaw& p : pairs_) {
+    if (p.i > ntypes_ || p.j > ntypes_)
+      fail("pair " + std::to_string(p.i) + " " + std::to_string(p.j) + ": the box has " +
+           std::to_string(ntypes_) + " atom types");
+    table_[p.i * (ntypes_ + 1) + p.j] = table_[p.j * (ntypes_ + 1) + p.i] = p.law;
+  }
+}
+
+const fj::WeibullLaw& FixFlatJointWeibull::law(int itype, int jtype) const {
+  return table_[itype * (ntypes_ + 1) + jtype];
+}
+
+void FixFlatJointWeibull::draw(int itype, int jtype, long tag_a, long tag_b, double& tensile,
+                               double& cohesion) const {
+  const fj::WeibullLaw& l = law(itype, jtype);
+  const double value = l.quantile(fj::bond_uniform(seed_, tag_a, tag_b));
+  switch (scatter_) {
+    case kTensile: tensile = value; break;
+    case kCohesion: cohesion = value; break;
+    case kBoth:  // one draw scales both: t = sigma_0 w, c = c_deck w
+      cohesion *= value / l.scale;
+      tensile = value;
+      break;
+  }
+}
+
+std::string FixFlatJointWeibull::describe() const {
+  std::ostringstream s;
+  s << "seed " << seed_ << ", scatter " << (scatter_ == kTensile ? "tensile" : scatter_ == kCohesion ? "cohesion" : "both");
+  return s.str();
+}
+
+}  // namespace fjl
