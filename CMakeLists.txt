@@ -68,5 +68,12 @@ endif()
 add_executable(fj_kernel_bench bench/kernel_bench.cpp)
 target_link_libraries(fj_kernel_bench PRIVATE fj_kernel)
 
+# ---------------------------------------------------------------- post-processing tools
+find_package(CLI11 REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+add_executable(fj_bonds post/fj_bonds.cpp)
+target_link_libraries(fj_bonds PRIVATE CLI11::CLI11 ${VTK_LIBRARIES})
+target_compile_options(fj_bonds PRIVATE ${FJ_WARNINGS})
+
 add_executable(fj_lattice tools/fj_lattice.cpp)
 target_compile_options(fj_lattice PRIVATE ${FJ_WARNINGS})

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Weibull strengths for m = inf, 5, 3 (sigma_0 = 6 MPa) on a 16,384-sphere specimen: the log
+# line of each (count, mean, CoV, min, max beside the law's), a histogram CSV and a VTK file of
+# the bond strengths (open strengths_m*.vtp in ParaView, colour by c_fjl[15]).
+# usage: examples/weibull/run.sh [mpi ranks]    (after scripts/setup.sh)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$here/../../build
+np=${1:-1}
+out=${FJ_OUT:-$here/out}
+mkdir -p "$out" && cd "$out"
+"$build/fj_lattice" weibull.data 16 16 16 0.001
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+for m in inf 5 3; do
+  mpirun -np "$np" "$build/liggghts-fj" -log "log.m$m" -echo none -var m "$m" -in "$here/in.weibull" > "screen.m$m" 2>&1 || {
+    tail -n 20 "screen.m$m"; exit 1; }
+  grep -a "^flatjoint/weibull:" "screen.m$m"
+  "$build/fj_bonds" "bonds_m$m.dump" --vtk "strengths_m$m.vtp" --histogram "histogram_m$m.csv" --column "c_fjl[15]" \
+    --centre "c_fjl[3],c_fjl[4],c_fjl[5]" --bins 30
+done
