@@ -68,3 +68,7 @@ add_test(NAME "liggghts-fj: stock packing deck equals /usr/bin/liggghts"
 add_test(NAME "liggghts-fj: -h lists the add-on styles" COMMAND liggghts-fj -h)
 set_tests_properties("liggghts-fj: -h lists the add-on styles" PROPERTIES
                      PASS_REGULAR_EXPRESSION "cohesion flatjoint.*compute ID all flatjoint/local")
+
+# ---- post-processing tools
+add_test(NAME "fj_bonds: known table and bad input"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fj_bonds.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/fj_bonds")

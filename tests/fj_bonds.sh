@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# fj_bonds on synthetic dumps: a known histogram, and a clear error (file and line) for bad input,
+# never overwriting a file it did not create.   usage: fj_bonds.sh BUILD_DIR WORK_DIR
+set -euo pipefail
+bin=$1/fj_bonds work=$2
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+snap() {  # snap STEP N: header of a snapshot with N entries
+  printf "ITEM: TIMESTEP\n%s\nITEM: NUMBER OF ENTRIES\n%s\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\nITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[3] c_fjl[4] c_fjl[5] c_fjl[15]\n" "$1" "$2"
+}
+{ snap 0 2; echo "1 2 0 0 0 9"; echo "1 3 0 0 1 9"
+  snap 10 4; echo "1 2 0 0 0 1"; echo "1 3 0 0 1 2"; echo "2 3 0 1 0 2"; echo "3 4 1 0 0 4"; } > good.dump
+"$bin" good.dump --histogram h.csv --column "c_fjl[15]" --bins 3 --vtk b.vtp
+# last snapshot: values 1 2 2 4 in 3 bins of width 1 -> counts 1 2 1
+got=$(awk -F, 'NR > 2 { printf "%s ", $3 }' h.csv)
+[ "$got" = "1 2 1 " ] || { echo "FAIL histogram counts '$got'"; exit 1; }
+grep -q 'NumberOfPoints="4"' b.vtp || { echo "FAIL vtk points"; exit 1; }
+"$bin" good.dump --step 0 --histogram h0.csv --bins 1 > /dev/null
+[ "$(awk -F, 'NR == 3 { print $3 }' h0.csv)" = 2 ] || { echo "FAIL --step 0"; exit 1; }
+expect_error() {  # expect_error REGEX ARGS...
+  local re=$1; shift
+  if "$bin" "$@" > out.txt 2>&1; then echo "FAIL: accepted $*"; exit 1; fi
+  grep -Eq "$re" out.txt || { echo "FAIL: '$*' said: $(cat out.txt)"; exit 1; }
+}
+{ snap 0 3; echo "1 2 0 0 0 1"; } > truncated.dump
+expect_error "truncated.dump:.*has 1 entries, its header says 3" truncated.dump --histogram t.csv
+: > empty.dump
+expect_error "empty.dump: not a LIGGGHTS dump" empty.dump --histogram e.csv
+echo "hello world" > text.dump
+expect_error "text.dump: not a LIGGGHTS dump" text.dump --histogram x.csv
+expect_error "no column c_fjl\[99\]" good.dump --histogram c.csv --column "c_fjl[99]"
+{ snap 0 1; echo "1 2 0 0"; } > short.dump
+expect_error "short.dump:10: entry has 4 values, header names 6" short.dump --histogram s.csv
+{ snap 10 1; echo "1 2 0 0 0 1"; snap 5 1; echo "1 2 0 0 0 1"; } > back.dump
+expect_error "back.dump:.*time steps go backwards" back.dump --histogram b2.csv
+expect_error "would overwrite the input" good.dump --histogram good.dump
+[ ! -e t.csv ] && [ ! -e e.csv ] && [ ! -e c.csv ] && [ ! -e s.csv ] || { echo "FAIL: output written on error"; exit 1; }
+echo "fj_bonds: histogram and VTK of a known table right; 7 bad inputs refused with file and line"
