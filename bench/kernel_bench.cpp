@@ -18,7 +18,6 @@ int main() {
     Pair& p = pairs[b];
     p.x1 = Vec3(0, 0, 0);
     p.x2 = Vec3(2e-3, 1e-5 * (b % 7), -1e-5 * (b % 5));
-    p.v1 = Vec3(1e-3, 0, 0); p.v2 = Vec3(0, 2e-3, 1e-3);
     p.w1 = Vec3(0.1, 0.2, 0.3); p.w2 = Vec3(-0.2, 0.1, 0.0);
     p.r1 = p.r2 = 1e-3;
     install(&h[b * history_size(layout)], layout, p, m.tensile, m.cohesion);

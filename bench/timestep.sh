@@ -15,7 +15,7 @@ for f in 0.5 0.9 1.0 1.2 1.5 2.0 2.5 3.0; do
   "$build/liggghts-fj" -log none -echo none -var decks "$here/../tests/decks" -var data ts.data \
     -var emod2 340e9 -var kratio "$kratio" -var fraction "$f" -in "$here/timestep.in" > "run_$f.out" 2>&1 || true
   awk -v f="$f" '
-    /^ *Step/ { on = 1; next } /^Loop time/ { on = 0 }
+    /^ *Step/ { on = 1; e0 = ""; m = 0; next } /^Loop time/ { on = 0 }
     on && /^ *[0-9]+ +[-0-9.e+]+ *$/ { if (e0 == "") e0 = $2; d = ($2 - e0) / e0; if (d < 0) d = -d;
                                       if (d > m) m = d; last = $1 }
     /non-finite|ERROR/ { err = 1 }

@@ -140,6 +140,7 @@ std::vector<std::string> history_names() {
   n[slot::kCohesion] = "fj_cohesion";
   n[slot::kSlip] = "fj_slip_1";
   n[slot::kSlip + 1] = "fj_slip_2";
+  n[slot::kDistPrev] = "fj_dist_prev";
   for (int e = 0; e < Layout::kMaxElements; ++e) {
     n[slot::kShear + 2 * e] = "fj_fs" + std::to_string(e) + "_1";
     n[slot::kShear + 2 * e + 1] = "fj_fs" + std::to_string(e) + "_2";
@@ -211,6 +212,7 @@ void install(double* h, const Layout& layout, const Pair& p, double tensile, dou
   const Frame f = orthonormal(Vec3::Unit(axis), n);
   h[slot::kFlag] = 1;
   h[slot::kD0] = dist;
+  h[slot::kDistPrev] = dist;
   for (int c = 0; c < 3; ++c) {
     h[slot::kT1 + c] = f.t1[c];
     h[slot::kNormal + c] = n[c];
@@ -260,9 +262,18 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
   k.du.setZero();
   k.dtwist = 0;
   if (advance) {
-    const Vec3 vrel = (p.v2 - p.v1) - (k.c2 * p.w2 + k.c1 * p.w1).cross(n);
+    // LIGGGHTS passes chord (half-step) velocities with end-of-step positions. A point at
+    // lever r on a sphere turning by alpha = |w| dt moves by 2 tan(alpha/2) w_hat x r_mid,
+    // r_mid the mean of its old and new positions (Cayley's midpoint form of a rotation):
+    // so the lever uses the mean normal, unnormalised, and (2/alpha) tan(alpha/2) = 1 + alpha^2/12.
+    // A rigid rotation of the pair then produces no slip, whatever the turn per step.
+    const Vec3 n_avg = 0.5 * (n_old + n);
+    const double f1 = 1.0 + p.w1.squaredNorm() * dt * dt / 12.0;
+    const double f2 = 1.0 + p.w2.squaredNorm() * dt * dt / 12.0;
+    const Vec3 d_step = d - h[slot::kDistPrev] * n_old;  // change of x2 - x1 over the step
+    const Vec3 slip = d_step - dt * (k.c2 * f2 * p.w2 + k.c1 * f1 * p.w1).cross(n_avg);
     const Vec3 dw = (p.w2 - p.w1) * dt;
-    k.du = Vec2(vrel.dot(k.f.t1), vrel.dot(k.f.t2)) * dt;
+    k.du = Vec2(slip.dot(k.f.t1), slip.dot(k.f.t2));
     k.dtwist = dw.dot(n);
     k.theta += Vec3(dw.dot(k.f.t1), dw.dot(k.f.t2), k.dtwist);
   }
@@ -346,17 +357,18 @@ Result intact_result(double* h, const Kinematics& k, const BondParams& bp, const
     }
     h[slot::kSlip] = in.ux;
     h[slot::kSlip + 1] = in.uy;
+    h[slot::kDistPrev] = k.dist;
   }
   return r;
 }
 
-// Element shear forces of the stored intact state, -k_s A_e (U + R_b theta_t n x c_e).
-void materialize_shear(double* h, const BondParams& bp, const Layout& layout) {
+// Element shear forces of the stored intact state, -k_s A_e (U + R_b theta_t n x c_e), into fs.
+void materialize_shear(const double* h, const BondParams& bp, const Layout& layout, double* fs) {
   const double rb2 = bp.rb * bp.rb, t = h[slot::kTheta + 2] * bp.rb;
   for (int e = 0; e < layout.size(); ++e) {
     const Element& el = layout[e];
-    h[slot::kShear + 2 * e] = -bp.ks * rb2 * el.area * (h[slot::kSlip] - t * el.centroid.y());
-    h[slot::kShear + 2 * e + 1] = -bp.ks * rb2 * el.area * (h[slot::kSlip + 1] + t * el.centroid.x());
+    fs[2 * e] = -bp.ks * rb2 * el.area * (h[slot::kSlip] - t * el.centroid.y());
+    fs[2 * e + 1] = -bp.ks * rb2 * el.area * (h[slot::kSlip + 1] + t * el.centroid.x());
   }
 }
 
@@ -377,11 +389,17 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
   uint32_t mt = mask(h, slot::kMaskTension), ms = mask(h, slot::kMaskShear);
   const double ten = h[slot::kTensile], coh = h[slot::kCohesion];
 
-  if ((mt | ms) == 0) {
-    const Intact in = intact_state(h, k, bp, layout);
+  // element shear forces before this update: stored once an element has failed; derived
+  // from the accumulated slip while the bond is intact (then kSlip stays the state)
+  const bool intact_on_entry = (mt | ms) == 0;
+  double derived[2 * Layout::kMaxElements];
+  const double* fs_before = h + slot::kShear;
+  Intact in{};
+  if (intact_on_entry) {
+    in = intact_state(h, k, bp, layout);
     if (in.safe) return intact_result(h, k, bp, layout, in, commit, with_energy);
-    // an element may fail: element shear forces of the state before this update
-    materialize_shear(h, bp, layout);
+    materialize_shear(h, bp, layout, derived);  // an element may fail: run the element loop
+    fs_before = derived;
   }
 
   double fn_sum = 0, qx = 0, qy = 0, fsx_sum = 0, fsy_sum = 0, twist = 0;
@@ -391,7 +409,7 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
   for (int e = 0; e < n; ++e) {
     const Element& el = layout[e];
     const uint32_t bit = 1u << e;
-    double* fs = h + slot::kShear + 2 * e;
+    const double* fs = fs_before + 2 * e;
     // incremental shear force on body 2 at the element centroid: centre motion + twist x rho
     // (Potyondy 2012, element force-displacement law)
     const double ka = ks_a * el.area;
@@ -406,8 +424,9 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
       const double sigma = bp.kn * u_c;  // mean normal stress of the element, tension positive
       const double strength = coh - sigma * bp.tan_phi;  // tau_c = c - sigma tan(phi), tension +
       const double fs2 = fsx * fsx + fsy * fsy;
-      const bool tensile = sigma >= ten;
-      const bool shear = !tensile && (strength <= 0 || fs2 >= strength * strength * area * area);
+      // an unstressed element never fails (t = 0 or c = 0 mean: no strength, not broken)
+      const bool tensile = sigma >= ten && sigma > 0;
+      const bool shear = !tensile && (strength < 0 || (fs2 > 0 && fs2 >= strength * strength * area * area));
       if (tensile || shear) {
         const double before = element_energy(el, rb, bp, dn, bx, by, fsx, fsy);
         if (tensile) {
@@ -453,8 +472,8 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
     fsy_sum += fsy;
     twist += rb * (el.centroid.x() * fsy - el.centroid.y() * fsx);
     if (commit) {
-      fs[0] = fsx;
-      fs[1] = fsy;
+      h[slot::kShear + 2 * e] = fsx;
+      h[slot::kShear + 2 * e + 1] = fsy;
     }
   }
 
@@ -473,6 +492,11 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
     if (new_t + new_s > 0) record_failure(h, step);
     set_mask(h, slot::kMaskTension, mt);
     set_mask(h, slot::kMaskShear, ms);
+    if (intact_on_entry) {  // the slip advances whether or not an element failed now
+      h[slot::kSlip] = in.ux;
+      h[slot::kSlip + 1] = in.uy;
+    }
+    h[slot::kDistPrev] = k.dist;
   }
   return r;
 }

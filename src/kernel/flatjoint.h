@@ -97,7 +97,8 @@ enum : int {
   kTensile = 15,      // local tensile strength t of this bond [Pa]
   kCohesion = 16,     // local cohesion c of this bond [Pa]
   kSlip = 17,         // intact bond: accumulated tangential displacement U in (t1,t2) [m] (2 slots)
-  kShear = 19,        // once an element failed: element shear forces on body 2 in (t1,t2) [N]
+  kDistPrev = 19,     // centre distance at the last update [m] (with kNormal: x2 - x1 then)
+  kShear = 20,        // once an element failed: element shear forces on body 2 in (t1,t2) [N]
                       // (2 per element); while intact they follow from kSlip and the twist
   kSize = kShear + 2 * Layout::kMaxElements  // what the adapter reserves per contact
 };
@@ -138,8 +139,11 @@ BondParams make_params(const Material& m, double tan_phi, double r1, double r2);
 // ---------------------------------------------------------------------------
 // Kinematics of the pair in canonical order (x, v, omega of body 1 and 2).
 // ---------------------------------------------------------------------------
+// Relative translation is taken from the positions (x2 - x1 now and at the last update), so it
+// holds for integrated spheres (half-step velocities) and prescribed ones (fix move) alike;
+// rotation from the spins w, as LIGGGHTS keeps no orientation.
 struct Pair {
-  Vec3 x1, x2, v1, v2, w1, w2;
+  Vec3 x1, x2, w1, w2;
   double r1, r2;
 };
 

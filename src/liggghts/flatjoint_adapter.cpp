@@ -277,9 +277,10 @@ void FlatJointBond::set_contact_range() {
   if (rmin >= 1e300) return;  // no atoms yet: the range is set at the next init
   double gmax = 0;
   for (const Law& l : laws_) gmax = std::max(gmax, l.m.gap);
-  // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range")
+  // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range"); the
+  // contact distance reaches 10 % beyond it, so every pair is still visited when it leaves
   range_gap_ = 2.0 * gmax + 0.05 * rmin;
-  neighbor->register_contact_dist_factor(1.0 + range_gap_ / (2.0 * rmin));
+  neighbor->register_contact_dist_factor(1.0 + 1.1 * range_gap_ / (2.0 * rmin));
 }
 
 // ------------------------------------------------------------------ per pass
@@ -397,8 +398,6 @@ fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   fj::Pair p;
   p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
   p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
-  p.v1 = fj::Vec3(atom->v[a][0], atom->v[a][1], atom->v[a][2]);
-  p.v2 = fj::Vec3(atom->v[b][0], atom->v[b][1], atom->v[b][2]);
   p.w1 = fj::Vec3(atom->omega[a][0], atom->omega[a][1], atom->omega[a][2]);
   p.w2 = fj::Vec3(atom->omega[b][0], atom->omega[b][1], atom->omega[b][2]);
   p.r1 = atom->radius[a];
@@ -423,7 +422,9 @@ bool FlatJointBond::claims(SurfacesCloseData& d) {
   if (!installing_) return false;
   const Law& law = laws_[d.itype * (ntypes_ + 1) + d.jtype];
   const fj::Pair p = canonical_pair(d.i, d.j);
-  if (!fj::within_installation_gap(p, law.m.gap)) return false;
+  // the two copies of a pair across a periodic boundary differ in the last bits of x2 - x1:
+  // a tolerance of 1e-9 (R1 + R2) keeps them from disagreeing on an exactly touching pair
+  if (!fj::within_installation_gap(p, law.m.gap + 1e-9 * (p.r1 + p.r2))) return false;
   double tensile = law.m.tensile, cohesion = law.m.cohesion;
   if (weibull_) weibull_->draw(d.itype, d.jtype, atom->tag[d.i], atom->tag[d.j], tensile, cohesion);
   fj::install(h, layout_, p, tensile, cohesion);
@@ -462,8 +463,17 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   const long step = static_cast<long>(update->ntimestep);
 
   fj::Result r = fj::update(h, p, bp, layout_, update->dt, commit, step);
-  if (commit && r.gap > range_gap_)
-    r = fj::break_remaining(h, p, bp, layout_, step);  // leaving the tracked range
+  bool retire = false;
+  if (commit && r.gap > range_gap_) {  // leaving the tracked range: whatever holds breaks
+    const fj::Result b = fj::break_remaining(h, p, bp, layout_, step);
+    r.new_tension += b.new_tension;
+    r.released += b.released;
+    r.force1 = b.force1;
+    r.force2 = b.force2;
+    r.torque1 = b.torque1;
+    r.torque2 = b.torque2;
+    retire = true;
+  }
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
 
@@ -487,6 +497,12 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   if (commit && r.friction > 0 && owner)
     ledger_->add(FixFlatJointLedger::kFriction, r.friction);
   if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
+  if (retire) {
+    // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an
+    // unbonded contact of the deck's models, and LIGGGHTS drops the history at the next build
+    h[fj::slot::kFlag] = 0;
+    if (d.contact_flags) *d.contact_flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+  }
 }
 
 }  // namespace fjl

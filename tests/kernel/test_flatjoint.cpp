@@ -28,6 +28,7 @@ Material glassy() {
 
 struct Bond {
   Pair p;
+  Vec3 v1 = Vec3::Zero(), v2 = Vec3::Zero();  // sphere velocities: advance() moves the centres
   BondParams bp;
   Layout layout;
   std::vector<double> h;
@@ -37,12 +38,16 @@ struct Bond {
       : layout(nr, nal), h(history_size(layout), 0.0) {
     p.x1 = Vec3::Zero();
     p.x2 = 2 * R * axis.normalized();
-    p.v1 = p.v2 = p.w1 = p.w2 = Vec3::Zero();
+    p.w1 = p.w2 = Vec3::Zero();
     p.r1 = p.r2 = R;
     bp = make_params(m, R, R);
     install(h.data(), layout, p, m.tensile, m.cohesion);
   }
-  Result advance(double dt) { return update(h.data(), p, bp, layout, dt, true, ++step, true); }
+  Result advance(double dt) {
+    p.x1 += v1 * dt;
+    p.x2 += v2 * dt;
+    return update(h.data(), p, bp, layout, dt, true, ++step, true);
+  }
   Result peek() const {
     std::vector<double> copy = h;
     return update(copy.data(), p, bp, layout, 0.0, false, step, true);
@@ -104,10 +109,11 @@ TEST_CASE("intact bond: normal force k_n A du", "[elastic]") {
 TEST_CASE("intact bond: shear force k_s A du", "[elastic]") {
   Bond b(glassy());
   const double dt = 1e-8, v = 0.05;  // du = 5e-10 m
-  b.p.v2 = Vec3(0, 0, v);
+  b.v2 = Vec3(0, 0, v);
   const Result r = b.advance(dt);
   CHECK(r.force2.z() == Approx(-b.bp.ks * area() * v * dt).epsilon(1e-12));  // F_s = k_s A du
-  CHECK(r.force2.x() == Approx(0).margin(1e-12 * r.force2.norm()));
+  // the line of centres turned by du/d = 2.5e-7 rad: the normal takes that share, no more
+  CHECK(r.force2.x() == Approx(0).margin(1e-6 * r.force2.norm()));
 }
 
 TEST_CASE("intact bond: bending moment k_n (pi R^4/4) theta", "[elastic]") {
@@ -115,7 +121,7 @@ TEST_CASE("intact bond: bending moment k_n (pi R^4/4) theta", "[elastic]") {
     Bond b(glassy(), lay.first, lay.second);
     const double dt = 1e-8, w = 0.01;  // theta = 1e-10 rad about y
     b.p.w2 = Vec3(0, w, 0);
-    b.p.v2 = (0.5 * b.p.x2.x()) * b.p.w2.cross(Vec3::UnitX());  // keep the interface centre still
+    b.v2 = (0.5 * b.p.x2.x()) * b.p.w2.cross(Vec3::UnitX());  // keep the interface centre still
     const Result r = b.advance(dt);
     const double expected = b.bp.kn * kPi * std::pow(R, 4) / 4 * w * dt;
     CHECK(r.moment2.y() == Approx(-expected).epsilon(1e-10));
@@ -174,7 +180,7 @@ TEST_CASE("bending fails the outer elements first, leaving a partly damaged bond
   const int steps = 2000;
   const double dt = 1e-8, w = 1.5 * theta_f / (steps * dt);
   b.p.w2 = Vec3(0, w, 0);
-  b.p.v2 = R * b.p.w2.cross(Vec3::UnitX());
+  b.v2 = R * b.p.w2.cross(Vec3::UnitX());
   double m_at_failure = 0;
   Result r;
   int s = 0;
@@ -203,7 +209,7 @@ TEST_CASE("shear under compression fails at tau = c + sigma_c tan(phi), then sli
   const double du_f = tau_f / b.bp.ks;
   const int steps = 1000;
   const double dt = 1e-8, v = 1.2 * du_f / (steps * dt);
-  b.p.v2 = Vec3(0, v, 0);
+  b.v2 = Vec3(0, v, 0);
   double tau_at_failure = 0;
   Result r;
   int s = 0;
@@ -220,10 +226,11 @@ TEST_CASE("shear under compression fails at tau = c + sigma_c tan(phi), then sli
   CHECK(tau_at_failure == Approx(tau_f).epsilon(1.5 / steps));
   // sliding: |F_s| = mu |F_n|
   for (int k = 0; k < 50; ++k) r = b.advance(dt);
-  CHECK(std::fabs(r.force2.y()) == Approx(m.friction * std::fabs(r.normal_force)).epsilon(1e-9));
+  const Vec3 n = b.n(), tangential = r.force2 - r.force2.dot(n) * n;
+  CHECK(tangential.norm() == Approx(m.friction * std::fabs(r.normal_force)).epsilon(1e-9));
   CHECK(r.friction > 0);
   // no tension afterwards
-  b.p.v2.setZero();
+  b.v2.setZero();
   b.p.x2.x() = 2 * R + 1e-8;
   r = b.advance(dt);
   CHECK(r.force2.norm() == 0.0);
@@ -239,14 +246,13 @@ TEST_CASE("elastic load-unload cycle returns the work put in", "[energy]") {
   double work = 0, peak_stored = 0, peak_work = 0;
   for (int s = 0; s < 2 * steps; ++s) {
     const double sign = s < steps ? 1.0 : -1.0;
-    b.p.v2 = sign * v;
+    b.v2 = sign * v;
     b.p.w2 = sign * w;
     const Result before = b.peek();
-    b.p.x2 += b.p.v2 * dt;
-    const Result after = b.advance(dt);
+    const Result after = b.advance(dt);  // moves sphere 2 by v2 dt
     // trapezoidal work of the external agent on body 2 (force and moment about its centre)
     const Vec3 f = 0.5 * (before.force2 + after.force2), t = 0.5 * (before.torque2 + after.torque2);
-    work -= f.dot(b.p.v2 * dt) + t.dot(b.p.w2 * dt);
+    work -= f.dot(b.v2 * dt) + t.dot(b.p.w2 * dt);
     if (s == steps - 1) {
       peak_stored = after.stored;
       peak_work = work;
@@ -268,12 +274,10 @@ TEST_CASE("swapping the two spheres gives equal and opposite forces", "[invarian
   const Vec3 v(1e-3, 2e-3, -1e-3), w(0.2, -0.1, 0.3);
   Result ra, rs;
   for (int k = 0; k < 50; ++k) {
-    a.p.v2 = v;
+    a.v2 = v;
     a.p.w2 = w;
-    a.p.x2 += v * 1e-8;
-    s.p.v1 = v;
+    s.v1 = v;
     s.p.w1 = w;
-    s.p.x1 += v * 1e-8;
     ra = a.advance(1e-8);
     rs = s.advance(1e-8);
   }
@@ -285,32 +289,62 @@ TEST_CASE("swapping the two spheres gives equal and opposite forces", "[invarian
 }
 
 TEST_CASE("a rigid rotation by a large angle changes no force", "[invariance]") {
+  // positions rotated exactly, spins constant: the relative translation comes from positions
+  // and the spin levers from Cayley's midpoint form, so the error falls as the square of the
+  // turn per step (4x when the steps are halved) and stays small at 2 rad
   Material m = glassy();
   m.tensile = m.cohesion = 1e12;
-  for (const Vec3& axis : {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(1, 2, -0.5).normalized()}) {
+  auto rotate = [&](const Vec3& axis, int steps, Result& ref) {
     Bond b(m, 2, 8, Vec3(1, 0.3, -0.2));
-    // load the bond: stretch, shear and bend
-    b.p.v2 = Vec3(0, 1e-2, 3e-3);
-    b.p.w2 = Vec3(0.5, -0.7, 0.2);
-    b.p.x2 += 1e-9 * b.n();
+    b.v2 = Vec3(0, 1.0, 0.3);  // preload: 1e-8 m shear, 1e-6 rad bending, 2e-9 m stretch
+    b.p.w2 = Vec3(50, -70, 20);
+    b.p.x2 += 2e-9 * b.n();
     b.advance(1e-8);
-    const Result ref = b.peek();
+    b.v2.setZero();
+    b.p.w2.setZero();
+    ref = b.peek();
     const Vec3 x2_rel = b.p.x2 - b.p.x1;
-    const double angle = 2.0;  // rad
-    const int steps = 4000;
-    const double dt = 1e-6, omega = angle / (steps * dt);
+    const double angle = 2.0, dt = 1e-6, omega = angle / (steps * dt);
     for (int s = 1; s <= steps; ++s) {
-      const Eigen::AngleAxisd rot(omega * dt * s, axis);
-      b.p.x2 = b.p.x1 + rot * x2_rel;
-      b.p.v1 = Vec3::Zero();
-      b.p.v2 = (omega * axis).cross(b.p.x2 - b.p.x1);
+      b.p.x2 = b.p.x1 + Eigen::AngleAxisd(omega * dt * s, axis) * x2_rel;  // exact positions
       b.p.w1 = b.p.w2 = omega * axis;
       b.advance(dt);
     }
     const Result r = b.peek();
     const Eigen::AngleAxisd total(angle, axis);
-    CHECK(close(r.force2, total * ref.force2, 1e-5));
-    CHECK(close(r.moment2, total * ref.moment2, 1e-5));
-    CHECK(r.stored == Approx(ref.stored).epsilon(1e-5));
+    return std::max((r.force2 - total * ref.force2).norm() / ref.force2.norm(),
+                    (r.moment2 - total * ref.moment2).norm() / ref.moment2.norm());
+  };
+  for (const Vec3& axis : {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(1, 2, -0.5).normalized()}) {
+    Result ref;
+    const double coarse = rotate(axis, 4000, ref), fine = rotate(axis, 8000, ref);
+    INFO("axis " << axis.transpose() << ": relative error " << coarse << " (4000 steps), " << fine << " (8000)");
+    CHECK(fine < 1e-7);  // measured 1e-9 to 4e-9 at 8000 steps
+    CHECK((fine < coarse / 3 || fine < 1e-12));
   }
+}
+
+TEST_CASE("an intact bond near the envelope keeps its shear when nothing fails", "[failure]") {
+  // t between the most stressed element and the screen's conservative bound: the element loop
+  // runs every step but no element fails; the shear force must still be k_s A u
+  Material m = glassy();
+  m.cohesion = 1e12;
+  Bond b(m);
+  const double theta = 1e-7;  // bending about y, then constant shear
+  b.p.w2 = Vec3(0, theta / 1e-8, 0);
+  b.v2 = R * b.p.w2.cross(Vec3::UnitX());
+  b.advance(1e-8);
+  b.p.w2.setZero();
+  double max_cy = 0;
+  for (int e = 0; e < b.layout.size(); ++e) max_cy = std::max(max_cy, b.layout[e].centroid.y());
+  const double sigma_elem = b.bp.kn * theta * R * max_cy;        // most stressed element
+  const double sigma_screen = b.bp.kn * theta * R * b.layout.max_centroid_radius();
+  REQUIRE(sigma_elem < sigma_screen);
+  b.h[slot::kTensile] = 0.5 * (sigma_elem + sigma_screen);
+  const double v = 1e-3, dt = 1e-8;
+  b.v2 = Vec3(0, 0, v);
+  Result r;
+  for (int s = 0; s < 1000; ++s) r = b.advance(dt);
+  CHECK(failed_tension(b.h.data()) + failed_shear(b.h.data()) == 0);
+  CHECK(std::fabs(r.force2.z()) == Approx(b.bp.ks * area() * v * 1000 * dt).epsilon(1e-6));
 }

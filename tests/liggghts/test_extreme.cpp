@@ -45,7 +45,7 @@ double energy_drift(const std::vector<std::string>& vars, int steps) {
   Sim s(base(vars));
   prepare(s);
   s.cmd("displace_atoms inner random 2e-9 2e-9 2e-9 15485863 units box");  // all modes excited
-  s.cmd("run 0");
+  s.cmd("run 1");  // the bonds take up the displacement (shear included) in the first step
   const double e0 = energy(s);
   REQUIRE(e0 > 0);
   double first_half = 0, second_half = 0;
