@@ -41,7 +41,7 @@ struct Element {
 class Layout {
 public:
   // Elements a bond's history has room for: every contact of the pair style reserves
-  // 19 + 2 x kMaxElements doubles, so the cap is a build option, not a run-time one.
+  // 20 + 2 x kMaxElements doubles, so the cap is a build option, not a run-time one.
   static constexpr int kMaxElements = FJ_MAX_ELEMENTS;
   static_assert(kMaxElements >= 1 && kMaxElements <= 32, "FJ_MAX_ELEMENTS must be in 1..32 (bit masks)");
   static constexpr int kMaxRings = 8;
