@@ -40,6 +40,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_adapter.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/fix_flatjoint_weibull.cpp
+  src/liggghts/fix_damping_local.cpp
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp)
 target_include_directories(fj_liggghts PUBLIC src/liggghts)

@@ -8,7 +8,7 @@ catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")
 # ---- in-process LIGGGHTS decks (same library and registration as liggghts-fj)
 set(FJ_TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp
-                                 liggghts/test_weibull.cpp)
+                                 liggghts/test_weibull.cpp liggghts/test_damping.cpp)
 target_link_libraries(fj_liggghts_tests PRIVATE fj_liggghts Catch2::Catch2)
 target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
                                                      FJ_TEST_DATA="${FJ_TEST_DATA}")
@@ -50,6 +50,9 @@ fj_bad_input("weibull missing seed" "fix flatjoint/weibull: missing keyword seed
 fj_bad_input("weibull conflicting keywords" "fix flatjoint/weibull: keyword scatter given twice" -var weibull 5)
 fj_bad_input("weibull unknown keyword" "fix flatjoint/weibull: unknown keyword modulus" -var weibull 6)
 fj_bad_input("weibull after installation" "fix flatjoint/weibull: the bonds were installed at step 0 without it" -var weibull 7)
+fj_bad_input("damping alpha out of range" "fix damping/local: alpha 1.5: must be a number in \\[0, 1\\)" -var damping 1)
+fj_bad_input("damping missing alpha" "fix damping/local: missing keyword alpha" -var damping 2)
+fj_bad_input("damping bad rotation value" "fix damping/local: rotation maybe: allowed yes, no" -var damping 3)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart
