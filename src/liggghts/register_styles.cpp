@@ -189,7 +189,7 @@ std::string styles_help() {
   return std::string(
              "liggghts-fj: LIGGGHTS 3.8.0 with the flat-joint bond of liggghts-fj\n"
              "Add-on styles:\n"
-             "  pair_style gran model <m> tangential <t> [rolling_friction <r>] cohesion flatjoint\n"
+             "  pair_style gran model <m> tangential <t> cohesion flatjoint [rolling_friction <r>]\n"
              "      properties: flatjointYoungsModulus flatjointStiffnessRatio flatjointTensileStrength\n"
              "                  flatjointCohesion flatjointFrictionAngle flatjointFriction flatjointInstallGap\n"
              "                  [flatjointRadiusMultiplier] [flatjointElements]  (docs/cohesion_flatjoint.md)\n"

@@ -113,3 +113,16 @@ TEST_CASE("two spheres across a periodic boundary: same closed forms", "[deck][p
     CHECK(p.t[c] == Approx(f.t[c]).epsilon(1e-6).margin(1e-15));
   }
 }
+
+TEST_CASE("every registered model combination runs the same bond", "[deck][models]") {
+  const double du = 0.01 * kSteps * kDt;
+  for (const char* model : {"hertz", "hooke", "hertz/stiffness", "hooke/stiffness"})
+    for (const char* tangential : {"history", "no_history"})
+      for (int rolling = 0; rolling <= 4; ++rolling) {
+        const Held h = run_two({"motion index 1", "vx index 0.01", std::string("model index ") + model,
+                                std::string("tangential index ") + tangential,
+                                "rolling index " + std::to_string(rolling)});
+        INFO(model << " " << tangential << " rolling " << rolling);
+        CHECK(h.f[0] == Approx(kn * A * du).epsilon(1e-9));
+      }
+}
