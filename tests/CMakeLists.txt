@@ -8,7 +8,7 @@ catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")
 # ---- in-process LIGGGHTS decks (same library and registration as liggghts-fj)
 set(FJ_TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp
-                                 liggghts/test_weibull.cpp liggghts/test_damping.cpp)
+                                 liggghts/test_weibull.cpp liggghts/test_damping.cpp liggghts/test_lattice.cpp)
 target_link_libraries(fj_liggghts_tests PRIVATE fj_liggghts Catch2::Catch2)
 target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
                                                      FJ_TEST_DATA="${FJ_TEST_DATA}")
