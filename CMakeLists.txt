@@ -76,5 +76,11 @@ add_executable(fj_bonds post/fj_bonds.cpp)
 target_link_libraries(fj_bonds PRIVATE CLI11::CLI11 ${VTK_LIBRARIES})
 target_compile_options(fj_bonds PRIVATE ${FJ_WARNINGS})
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+add_executable(fj_plot post/fj_plot.cpp)
+target_link_libraries(fj_plot PRIVATE CLI11::CLI11 PkgConfig::PLPLOT)
+target_compile_options(fj_plot PRIVATE ${FJ_WARNINGS})
+
 add_executable(fj_lattice tools/fj_lattice.cpp)
 target_compile_options(fj_lattice PRIVATE ${FJ_WARNINGS})

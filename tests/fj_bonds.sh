@@ -35,3 +35,12 @@ expect_error "back.dump:.*time steps go backwards" back.dump --histogram b2.csv
 expect_error "would overwrite the input" good.dump --histogram good.dump
 [ ! -e t.csv ] && [ ! -e e.csv ] && [ ! -e c.csv ] && [ ! -e s.csv ] || { echo "FAIL: output written on error"; exit 1; }
 echo "fj_bonds: histogram and VTK of a known table right; 7 bad inputs refused with file and line"
+# fj_plot: a PNG from a table; a short table refused
+plot=$(dirname "$bin")/fj_plot
+printf "# x y\n0 0\n1 1\n2 4\n" > curve.txt
+"$plot" curve.txt curve.png --x 1 --y 2 > /dev/null
+[ "$(head -c 8 curve.png | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || { echo "FAIL fj_plot: not a PNG"; exit 1; }
+printf "0 0\n" > one.txt
+if "$plot" one.txt one.png > out.txt 2>&1 || ! grep -q "fewer than 2 data lines" out.txt || [ -e one.png ]; then
+  echo "FAIL fj_plot: one-line table"; exit 1; fi
+echo "fj_plot: PNG written; a one-line table refused"

@@ -14,5 +14,16 @@ mpirun -np "$np" "$build/liggghts-fj" -log log.pull -echo none -in "$here/in.pul
   tail -n 20 screen.pull; echo "pull: LIGGGHTS stopped; see $out/log.pull"; exit 1; }
 end=$(date +%s.%N)
 grep -a -E "^flatjoint:|^PULL:" screen.pull
-awk '/^ *Step/{on=1} on && /^ *[0-9]/{if ($3 > m) m = $3} END{printf "PULL: peak grip stress %.4g MPa\n", m / 1e6}' screen.pull
+# apparent modulus: least-squares slope through the origin of the curve below 40 % of the peak,
+# before the peak; strength: peak stress; secant modulus at the peak (formulas.md)
+awk '!/^#/ { n++; e[n] = $1; s[n] = $2; if ($2 > pk) { pk = $2; ipk = n } }
+     END { for (i = 1; i <= ipk; i++) if (s[i] <= 0.4 * pk) { sxy += e[i] * s[i]; sxx += e[i] * e[i]; m++ }
+           eap = sxy / sxx; es = pk / e[ipk];
+           printf "PULL: apparent Young modulus E_ap %.4g GPa (fit of %d points below 40 %% of the peak)\n", eap / 1e9, m;
+           printf "PULL: apparent tensile strength %.4g MPa at strain %.4g; secant modulus E_s %.4g GPa; E_s / E_ap %.3f\n",
+                  pk / 1e6, e[ipk], es / 1e9, es / eap }' pull_series.txt
+"$build/fj_plot" pull_series.txt stress_strain.png --x 1 --y 2 --yscale 1e-6 --xlabel "strain" \
+  --ylabel "stress [MPa]" --title "uniaxial tension, 3,484 flat joints" > /dev/null
+echo "PULL: stress-strain curve in $out/stress_strain.png"
+
 awk -v s="$start" -v e="$end" -v np="$np" -v out="$out" 'BEGIN{printf "PULL: wall time %.1f s on %s MPI rank(s); log in %s\n", e - s, np, out}'
