@@ -391,7 +391,8 @@ fj::BondParams FlatJointBond::params(int itype, int jtype, double r1, double r2)
 }
 
 fj::Pair FlatJointBond::canonical_pair(int i, int j) const {
-  return canonical_pair_ordered(atom->tag[i] < atom->tag[j] ? i : j, atom->tag[i] < atom->tag[j] ? j : i);
+  const bool i_first = atom->tag[i] < atom->tag[j];
+  return canonical_pair_ordered(i_first ? i : j, i_first ? j : i);
 }
 
 fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
@@ -488,14 +489,12 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   d.has_force_update = true;
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
 
-  const bool owner = j < atom->nlocal || i_first;  // is_owner_copy(i, j)
-  if (commit && (r.new_tension || r.new_shear) && owner) {
+  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) {
     ledger_->add(FixFlatJointLedger::kFailedTension, r.new_tension);
     ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
     ledger_->add(FixFlatJointLedger::kReleased, r.released);
-  }
-  if (commit && r.friction > 0 && owner)
     ledger_->add(FixFlatJointLedger::kFriction, r.friction);
+  }
   if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
   if (retire) {
     // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an
