@@ -84,3 +84,11 @@ target_compile_options(fj_plot PRIVATE ${FJ_WARNINGS})
 
 add_executable(fj_lattice tools/fj_lattice.cpp)
 target_compile_options(fj_lattice PRIVATE ${FJ_WARNINGS})
+
+# ---------------------------------------------------------------- specimen generation (no LIGGGHTS)
+add_library(fj_pack_lib STATIC src/pack/packing.cpp)
+target_include_directories(fj_pack_lib PUBLIC src/pack)
+target_compile_options(fj_pack_lib PRIVATE ${FJ_WARNINGS})
+add_executable(fj_pack tools/fj_pack.cpp)
+target_link_libraries(fj_pack PRIVATE fj_pack_lib CLI11::CLI11)
+target_compile_options(fj_pack PRIVATE ${FJ_WARNINGS})

@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
-add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp)
-target_link_libraries(fj_kernel_tests PRIVATE fj_kernel Catch2::Catch2)
+add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp kernel/test_packing.cpp)
+target_link_libraries(fj_kernel_tests PRIVATE fj_kernel fj_pack_lib Catch2::Catch2)
 target_compile_options(fj_kernel_tests PRIVATE ${FJ_WARNINGS})
 include(Catch)
 catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")

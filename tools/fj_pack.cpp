@@ -1,0 +1,121 @@
+// fj_pack: dense random sphere packing -> LIGGGHTS data file (atom_style granular).
+// Thin command line over src/pack/packing.h; see docs/fj_pack.md.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "packing.h"
+
+namespace {
+
+bool write_data(const std::string& path, const fj::pack::Packing& p, const std::string& title, double density) {
+  const std::string tmp = path + ".part";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n1 atom types\n\n", title.c_str(), p.spheres.size());
+  const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) std::fprintf(f, "0 %.17g %slo %shi\n", p.box[d], axis[d], axis[d]);
+  std::fprintf(f, "\nAtoms\n\n");
+  for (size_t n = 0; n < p.spheres.size(); ++n) {
+    const auto& s = p.spheres[n];
+    std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", n + 1, 2 * s.r, density, s.x[0], s.x[1], s.x[2]);
+  }
+  const bool ok = std::fclose(f) == 0;
+  if (!ok) return std::remove(tmp.c_str()), false;
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fj_pack: dense random sphere packing (FIRE minimisation of overlaps) as a LIGGGHTS data file"};
+  fj::pack::Spec spec;
+  std::string out, periodic = "none", container = "box", faces = "cut";
+  double gap = 0, density = 2500;
+  bool force = false;
+  app.add_option("out", out, "data file to write (atom_style granular, one atom type)")->required();
+  app.add_option("--count", spec.count, "number of spheres")->capture_default_str();
+  app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")->capture_default_str();
+  app.add_option("--rmax", spec.rmax, "largest radius [m]")->capture_default_str();
+  app.add_option("--phi", spec.phi, "solid fraction of the container, (0, 0.66]")->capture_default_str();
+  app.add_option("--aspect", spec.aspect, "container edge ratios x y z (cylinder: diameter diameter height)")
+      ->capture_default_str();
+  app.add_option("--periodic", periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")->capture_default_str();
+  app.add_option("--container", container, "box or cylinder (axis z)")->capture_default_str();
+  app.add_option("--faces", faces,
+                 "non-periodic faces: cut (from a periodic cell, uniform porosity) or wall (packed against walls)")
+      ->capture_default_str();
+  app.add_option("--seed", spec.seed, "random seed")->capture_default_str();
+  app.add_option("--tolerance", spec.tolerance, "largest overlap left, over the mean radius")->capture_default_str();
+  app.add_option("--max-steps", spec.max_steps, "FIRE iterations before giving up")->capture_default_str();
+  app.add_option("--gap", gap, "report the coordination for this installation gap [m]")->capture_default_str();
+  app.add_option("--density", density, "particle density written to the file [kg/m^3]")->capture_default_str();
+  app.add_flag("--force", force, "overwrite an existing output file");
+  CLI11_PARSE(app, argc, argv);
+
+  if (periodic != "none") {
+    for (char c : periodic) {
+      if (c < 'x' || c > 'z') {
+        std::fprintf(stderr, "fj_pack: --periodic %s: allowed none or letters x, y, z\n", periodic.c_str());
+        return 2;
+      }
+      spec.periodic[c - 'x'] = true;
+    }
+  }
+  if (container == "cylinder") spec.container = fj::pack::Container::cylinder;
+  else if (container != "box") {
+    std::fprintf(stderr, "fj_pack: --container %s: allowed box, cylinder\n", container.c_str());
+    return 2;
+  }
+  if (faces == "wall") spec.faces = fj::pack::Faces::wall;
+  else if (faces != "cut") {
+    std::fprintf(stderr, "fj_pack: --faces %s: allowed cut, wall\n", faces.c_str());
+    return 2;
+  }
+  if (!(density > 0) || gap < 0) {
+    std::fprintf(stderr, "fj_pack: --density must be > 0 and --gap >= 0\n");
+    return 2;
+  }
+  if (const std::string e = fj::pack::validate(spec); !e.empty()) {
+    std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
+    return 2;
+  }
+  if (!force && std::filesystem::exists(out)) {
+    std::fprintf(stderr, "fj_pack: %s exists; give --force to overwrite it\n", out.c_str());
+    return 2;
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const fj::pack::Packing p = fj::pack::make_packing(spec);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!p.converged) {
+    std::fprintf(stderr,
+                 "fj_pack: no overlap-free packing at phi %.4g after %ld FIRE steps (largest overlap %.3g of the mean "
+                 "radius); lower --phi or raise --max-steps; nothing written\n",
+                 spec.phi, p.steps, p.max_overlap / (0.5 * (spec.rmin + spec.rmax)));
+    return 1;
+  }
+  char title[512];
+  std::snprintf(title, sizeof title,
+                "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu",
+                static_cast<int>(p.spheres.size()), spec.rmin, spec.rmax, p.phi, container.c_str(), periodic.c_str(), faces.c_str(),
+                static_cast<unsigned long long>(spec.seed));
+  if (!write_data(out, p, title, density)) {
+    std::fprintf(stderr, "fj_pack: could not write %s\n", out.c_str());
+    return 1;
+  }
+  std::printf("fj_pack: %zu spheres in %.6g x %.6g x %.6g m (%s, periodic %s)\n", p.spheres.size(), p.box[0], p.box[1],
+              p.box[2], container.c_str(), periodic.c_str());
+  std::printf("fj_pack: solid fraction %.4f, porosity %.4f; largest overlap %.2g m; %ld FIRE steps, %.2f s\n", p.phi,
+              1 - p.phi, p.max_overlap, p.steps, seconds);
+  if (gap > 0)
+    std::printf("fj_pack: installation gap %.3g m: mean coordination %.3f, spheres with < 3 neighbours %.2f %%\n", gap,
+                fj::pack::coordination(p, gap), 100 * fj::pack::rattler_fraction(p, gap, 3));
+  std::printf("fj_pack: wrote %s\n", out.c_str());
+  return 0;
+}
