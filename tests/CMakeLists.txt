@@ -75,3 +75,8 @@ set_tests_properties("liggghts-fj: -h lists the add-on styles" PROPERTIES
 # ---- post-processing tools
 add_test(NAME "fj_bonds: known table and bad input"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fj_bonds.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/fj_bonds")
+
+# ---- quasi-static tension (examples/tension deck): rate halving and 1 vs 2 ranks
+add_test(NAME "tension: rate halving and 1 vs 2 ranks"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tension.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/tension")
+set_tests_properties("tension: rate halving and 1 vs 2 ranks" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

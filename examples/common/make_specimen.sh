@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Makes the 16 x 16 x 40 mm prismatic tension specimen with build/fj_pack: COUNT spheres, radii
+# uniform in [0.5, 0.83] mm at 5,000 spheres and scaled by (5000 / COUNT)^(1/3) so the specimen keeps
+# its size, solid fraction 0.63 (faces cut from a periodic cell). Prints "rmin rmax gap" last, the
+# installation gap being 0.15 of the mean radius.
+# usage: make_specimen.sh BUILD_DIR COUNT SEED OUT.data
+set -euo pipefail
+build=$1 count=$2 seed=$3 out=$4
+read -r rmin rmax gap < <(awk -v n="$count" 'BEGIN { s = (5000 / n) ^ (1 / 3); printf "%.6g %.6g %.6g\n", 0.5e-3 * s, 0.83e-3 * s, 1e-4 * s }')
+"$build/fj_pack" "$out" --count "$count" --rmin "$rmin" --rmax "$rmax" --phi 0.63 --aspect 1 1 2.5 \
+  --seed "$seed" --gap "$gap" --force | grep -v wrote >&2
+echo "$rmin $rmax $gap"

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Cyclic uniaxial tension (in.cyclic): six load-unload cycles at increasing grip strain on the
+# tension example's specimen with Weibull m = 2 local strengths (seed Fig. 13-14). Prints per
+# cycle the peak stress, unloading modulus, damage 1 - E / E_ap and residual strain; writes the
+# stress-strain curve and the damage per cycle as PNG.
+# usage: examples/cyclic/run.sh [mpi ranks]      (after scripts/setup.sh)
+#   FJ_COUNT  spheres [5000]   FJ_ERATE  strain rate [1/s] [0.2]   FJ_M  Weibull modulus [2]
+#   FJ_EREF   grip strain of the last cycle [5.5e-5]   FJ_SEED packing seed [7]
+#   FJ_OUT    output directory (replaced whole at the end of the run) [examples/cyclic/out]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "$here/../../build" && pwd)
+np=${1:-1}
+count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.2} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
+out=${FJ_OUT:-$here/out}
+mkdir -p "$(dirname "$out")"
+work=$(mktemp -d "${out%/}.run.XXXXXX")
+trap 'echo "cyclic: stopped; partial results kept in $work" >&2' ERR
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
+export OMPI_MCA_hwloc_base_binding_policy=none
+cd "$work"
+read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" "$seed" specimen.data)
+start=$(date +%s.%N)
+mpirun -np "$np" "$build/liggghts-fj" -log log.cyclic -echo none -var common "$here/../common" -var data specimen.data \
+  -var erate "$erate" -var m "$m" -var gap "$gap" -var eref "$eref" -in "$here/in.cyclic" > screen.cyclic 2>&1 || {
+  tail -n 15 screen.cyclic >&2; echo "cyclic: LIGGGHTS stopped; see $work/log.cyclic" >&2; exit 1; }
+end=$(date +%s.%N)
+grep -a "^SPECIMEN:\|^CYCLIC:" screen.cyclic
+awk -f "$here/analyse.awk" cyclic_series.txt > cycles.txt
+awk '/^# E_ap/ { sub(/,/, "", $7); printf "cyclic: E_ap %.2f GPa (first loading, fit R^2 %s)\n", $3 / 1e9, $7 }' cycles.txt
+printf "| cycle | peak stress [MPa] | reversal gauge strain | unloading modulus [GPa] | damage 1 - E/E_ap | residual gauge strain |\n"
+printf "| --- | --- | --- | --- | --- | --- |\n"
+awk '!/^#/ { printf "| %d | %.3f | %.3g | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3, $4 / 1e9, $6, $7 }' cycles.txt
+"$build/fj_plot" cyclic_series.txt stress_strain.png --x 4 --y 5 --yscale 1e-6 --xlabel "gauge strain" \
+  --ylabel "stress [MPa]" --title "cyclic tension, $count spheres, m = $m" > /dev/null
+"$build/fj_plot" cycles.txt damage.png --x 1 --y 6 --xlabel "cycle" --ylabel "damage 1 - E/E_ap" \
+  --title "damage per cycle" > /dev/null
+awk -v s="$start" -v e="$end" -v np="$np" 'BEGIN{printf "cyclic: LIGGGHTS run %.1f s on %s MPI rank(s)\n", e - s, np}'
+trap - ERR
+rm -rf "$out" && mv "$work" "$out"
+echo "cyclic: results in $out (stress_strain.png, damage.png, cycles.txt, cyclic_series.txt, cyclic_bonds.dump)"

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Uniaxial tension of an MgO-like bonded random packing: uniform local tensile strength (m = inf)
+# and Weibull m = 5 and m = 3 with sigma_0 = 6 MPa (seed section 4.1, Fig. 12). Prints the table
+# E_ap, strength, peak strain, E_s / E_ap per case and writes the curves as PNG. The cases run
+# side by side on the free cores (each on `ranks` MPI ranks).
+# usage: examples/tension/run.sh [ranks per case]      (after scripts/setup.sh)
+#   FJ_COUNT   spheres in the 16 x 16 x 40 mm specimen (radii scale with it)  [5000]
+#   FJ_ERATE   grip strain rate [1/s]                                         [0.1]
+#   FJ_CASES   Weibull moduli to run                                          ["inf 5 3"]
+#   FJ_SEED    packing seed                                                   [7]
+#   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
+#   FJ_OUT     output directory (replaced whole at the end of the run)        [examples/tension/out]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "$here/../../build" && pwd)
+np=${1:-1}
+count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7}
+jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
+out=${FJ_OUT:-$here/out}
+mkdir -p "$(dirname "$out")"
+work=$(mktemp -d "${out%/}.run.XXXXXX")
+trap 'echo "tension: stopped; partial results kept in $work" >&2' ERR
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
+export OMPI_MCA_hwloc_base_binding_policy=none
+cd "$work"
+read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" "$seed" specimen.data)
+one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
+  mkdir -p "m_$1" && cd "m_$1"
+  local start end
+  start=$(date +%s.%N)
+  mpirun -np "$np" "$build/liggghts-fj" -log log.tension -echo none -var common "$here/../common" \
+    -var data ../specimen.data -var erate "$erate" -var m "$1" -var gap "$gap" -in "$here/in.tension" > screen.tension 2>&1 || {
+    tail -n 15 screen.tension >&2; echo "tension: LIGGGHTS stopped (m = $1); see $work/m_$1/log.tension" >&2; return 1; }
+  end=$(date +%s.%N)
+  grep -a "^TENSION:\|^SPECIMEN:" screen.tension > summary.txt
+  awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
+}
+pids=()
+for m in $cases; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
+  one_case "$m" & pids+=($!)
+done
+for p in "${pids[@]}"; do wait "$p"; done
+sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep SPECIMEN
+printf "| case | E_ap [GPa] | fit R^2 | strength [MPa] | peak gauge strain | E_s [GPa] | E_s / E_ap | grip imbalance | run [s] |\n"
+printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+plots=() labels=()
+for m in $cases; do
+  awk -f "$here/analyse.awk" "m_$m/tension_series.txt" | awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" \
+    '{ printf "| m = %s | %.2f | %.4f | %.3f | %.3g | %.2f | %.3f | %.3f | %s |\n", m, $1 / 1e9, $2, $3 / 1e6, $4, $5 / 1e9, $6, $7, t }'
+  plots+=("m_$m/tension_series.txt") labels+=(--label "m = $m")
+  "$build/fj_bonds" "m_$m/tension_bonds.dump" --vtk "m_$m/bonds.vtp" > /dev/null
+done
+also=()
+for p in "${plots[@]:1}"; do also+=(--also "$p"); done
+"$build/fj_plot" "${plots[0]}" stress_strain.png --x 4 --y 5 --yscale 1e-6 --xlabel "gauge strain" --ylabel "stress [MPa]" \
+  --title "uniaxial tension, $count spheres, strain rate $erate /s" "${also[@]}" "${labels[@]}" > /dev/null
+trap - ERR
+rm -rf "$out" && mv "$work" "$out"
+echo "tension: E_ap from the gauge strain (fit 10-50 % of the peak), E_s = peak / gauge strain at the peak"
+echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/bonds.vtp)"

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The tension example deck on a 2,500-sphere specimen:
+#  (1) halving the grip strain rate from the default 0.1 /s changes the strength and E_ap by < 2 %;
+#  (2) 1 vs 2 MPI ranks give the same stress-strain curve (rate 0.4 /s): before the first element
+#      failure the stress agrees within 1e-4 of the peak (round-off of the force sums, amplified by
+#      the sign(v) of Cundall's local damping: 1.7e-5 measured; 6e-11 with alpha 0), the peak
+#      stresses within 1 %, and every point after the first failure (fracture amplifies the
+#      differences further) within 5 % of the peak.
+# usage: tension.sh BUILD_DIR WORK_DIR
+set -euo pipefail
+build=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
+ex=$here/../examples/tension
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+read -r _ _ gap < <(bash "$here/../examples/common/make_specimen.sh" "$build" 2500 7 specimen.data 2> pack.txt)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
+export OMPI_MCA_hwloc_base_binding_policy=none
+run() {  # dir np rate
+  mkdir -p "$1" && (cd "$1" && mpirun -np "$2" "$build/liggghts-fj" -log log -echo none -var common "$here/../examples/common" \
+    -var data ../specimen.data -var erate "$3" -var gap "$gap" -in "$ex/in.tension" > screen 2>&1) || { tail "$1/screen"; exit 1; }
+}
+run slow 1 0.05 & pid=$!; run default 1 0.1; wait "$pid"
+read -r e1 _ s1 _ < <(awk -f "$ex/analyse.awk" default/tension_series.txt)
+read -r e2 _ s2 _ < <(awk -f "$ex/analyse.awk" slow/tension_series.txt)
+awk -v e1="$e1" -v e2="$e2" -v s1="$s1" -v s2="$s2" 'BEGIN {
+  de = (e1 - e2) / e2; ds = (s1 - s2) / s2
+  printf "rate 0.1 vs 0.05 /s: E_ap %.5g vs %.5g Pa (%+.2f %%), strength %.5g vs %.5g Pa (%+.2f %%)\n", e1, e2, 100 * de, s1, s2, 100 * ds
+  if (de * de > 4e-4 || ds * ds > 4e-4) { print "FAIL: halving the rate changed E_ap or the strength by 2 % or more"; exit 1 } }'
+run np1 1 0.4 & pid=$!; run np2 2 0.4; wait "$pid"
+paste np1/tension_series.txt np2/tension_series.txt | awk '!/^#/ {
+    n++; if ($1 != $15) { print "FAIL: series lines differ in step: " $1 " vs " $15; exit 1 }
+    d = $5 - $19; if (d < 0) d = -d; if ($5 > pk) pk = $5; if ($19 > pk2) pk2 = $19
+    if ($13 + $14 == 0 && $27 + $28 == 0) { if (d > pre) pre = d } else if (d > post) post = d }
+  END {
+    dp = (pk - pk2) / pk; if (dp < 0) dp = -dp
+    printf "1 vs 2 ranks, %d lines: largest stress difference before the first failure %.3g of the peak, after it %.3g; peaks %.6g vs %.6g Pa (%.3g)\n", n, pre / pk, post / pk, pk, pk2, dp
+    if (n < 10 || pre > 1e-4 * pk || dp > 0.01 || post > 0.05 * pk) { print "FAIL: 1 and 2 ranks give different curves"; exit 1 }
+    print "PASS" }'
