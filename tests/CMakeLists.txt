@@ -80,3 +80,14 @@ add_test(NAME "fj_bonds: known table and bad input"
 add_test(NAME "tension: rate halving and 1 vs 2 ranks"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tension.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/tension")
 set_tests_properties("tension: rate halving and 1 vs 2 ranks" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+
+# ---- fj_pack command line: errors name the option, value and range; nothing half-written
+function(fj_pack_case name regex)
+  add_test(NAME "fj_pack: ${name}" COMMAND fj_pack ${ARGN})
+  set_tests_properties("fj_pack: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+fj_pack_case("phi out of range" "--phi 0.7: allowed \\(0, 0.66\\]" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --phi 0.7)
+fj_pack_case("bad periodic axes" "--periodic xq: allowed none or letters x, y, z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xq)
+fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
+             "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)

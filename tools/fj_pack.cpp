@@ -2,7 +2,9 @@
 // Thin command line over src/pack/packing.h; see docs/fj_pack.md.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
                 static_cast<int>(p.spheres.size()), spec.rmin, spec.rmax, p.phi, container.c_str(), periodic.c_str(), faces.c_str(),
                 static_cast<unsigned long long>(spec.seed));
   if (!write_data(out, p, title, density)) {
-    std::fprintf(stderr, "fj_pack: could not write %s\n", out.c_str());
+    std::fprintf(stderr, "fj_pack: could not write %s: %s\n", out.c_str(), std::strerror(errno));
     return 1;
   }
   std::printf("fj_pack: %zu spheres in %.6g x %.6g x %.6g m (%s, periodic %s)\n", p.spheres.size(), p.box[0], p.box[1],

@@ -4,14 +4,14 @@
 # cycle the peak stress, unloading modulus, damage 1 - E / E_ap and residual strain; writes the
 # stress-strain curve and the damage per cycle as PNG.
 # usage: examples/cyclic/run.sh [mpi ranks]      (after scripts/setup.sh)
-#   FJ_COUNT  spheres [5000]   FJ_ERATE  strain rate [1/s] [0.2]   FJ_M  Weibull modulus [2]
+#   FJ_COUNT  spheres [5000]   FJ_ERATE  strain rate [1/s] [0.1]   FJ_M  Weibull modulus [2]
 #   FJ_EREF   grip strain of the last cycle [5.5e-5]   FJ_SEED packing seed [7]
 #   FJ_OUT    output directory (replaced whole at the end of the run) [examples/cyclic/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "$here/../../build" && pwd)
 np=${1:-1}
-count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.2} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
+count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
 out=${FJ_OUT:-$here/out}
 mkdir -p "$(dirname "$out")"
 work=$(mktemp -d "${out%/}.run.XXXXXX")
