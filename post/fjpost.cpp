@@ -1,0 +1,364 @@
+// fjpost: LIGGGHTS series tables and bond dumps -> moduli, strength, damage, fracture energy,
+// brittleness, crack measures; a table on stdout (or --json), CSV of every curve, PNG plots, VTK.
+// Thin command line over post/lib (readers.h, analysis.h, plot.h); docs/fjpost.md.
+#include <CLI/CLI.hpp>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis.h"
+#include "plot.h"
+#include "readers.h"
+
+namespace fs = std::filesystem;
+using namespace fj::post;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> inputs;
+  std::string out, kind, strain = "gauge", crack_axis = "z";
+  bool json = false, no_png = false, have_plane = false;
+  double lo = 0.1, hi = 0.5, plane = 0;
+  WstGeometry wst;
+};
+
+// Output directory: created by fjpost (marked by .fjpost) or refused; files written whole.
+class Outputs {
+ public:
+  explicit Outputs(const std::string& dir) : dir_(dir) {
+    if (fs::exists(dir_) && !fs::exists(dir_ / ".fjpost"))
+      throw std::runtime_error(dir + ": exists and was not made by fjpost; give another --out");
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / ".fjpost") << "made by fjpost\n";
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void text(const std::string& name, const std::string& body) {
+    const std::string p = path(name), part = p + ".part";
+    {
+      std::ofstream f(part);
+      f << body;
+      if (!f.good()) throw std::runtime_error(p + ": cannot write");
+    }
+    fs::rename(part, p);
+    written.push_back(p);
+  }
+  std::vector<std::string> written;
+
+ private:
+  fs::path dir_;
+};
+
+std::string num(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string csv(const std::vector<std::string>& head, const std::vector<const std::vector<double>*>& cols) {
+  std::ostringstream s;
+  for (size_t c = 0; c < head.size(); ++c) s << (c ? "," : "") << head[c];
+  s << "\n";
+  for (size_t r = 0; r < cols[0]->size(); ++r) {
+    for (size_t c = 0; c < cols.size(); ++c) s << (c ? "," : "") << num((*cols[c])[r]);
+    s << "\n";
+  }
+  return s.str();
+}
+
+// Results as ordered key/value pairs: printed as a table or as JSON.
+struct Report {
+  std::string file, kind;
+  std::vector<std::pair<std::string, std::string>> values;
+  std::vector<std::string> notes;
+  void add(const std::string& k, double v) { values.emplace_back(k, num(v)); }
+};
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+const std::vector<double>& strain_column(const Series& s, const Options& o) {
+  return s.column(o.strain == "grip" ? "grip_strain" : "gauge_strain");
+}
+
+Report tension(const Series& s, const Options& o, Outputs& out) {
+  Report r{s.path, "tension", {}, {}};
+  const auto& e = strain_column(s, o);
+  const auto& sg = s.column("stress_Pa");
+  const TensionResult t = analyse_tension(e, sg, {o.lo, o.hi});
+  r.add("E_ap_Pa", t.fit.slope);
+  r.add("E_ap_fit_R2", t.fit.r2);
+  r.add("E_ap_fit_points", t.fit.points);
+  r.add("strength_Pa", t.peak_stress);
+  r.add("peak_strain", t.peak_strain);
+  r.add("E_s_Pa", t.secant);
+  r.add("E_s_over_E_ap", t.ratio);
+  r.add("post_peak_slope_Pa", t.softening);
+  r.add("final_stress_Pa", t.final_stress);
+  r.notes.push_back("E_ap: least-squares line of stress against " + o.strain + " strain before the peak, stress in [" +
+                    num(o.lo) + ", " + num(o.hi) + "] x peak; E_s = peak / strain at the peak");
+  if (s.has("grip_imbalance")) {
+    const auto& q = s.column("grip_imbalance");
+    double m = 0;
+    for (size_t i = 0; i <= t.peak_index; ++i) m += q[i];
+    m /= t.peak_index + 1;
+    r.add("grip_imbalance_before_peak", m);
+    if (m > 0.05) r.notes.push_back("warning: mean grip-force imbalance " + num(m) + " > 0.05: loading too fast to be quasi-static");
+  }
+  out.text("stress_strain.csv", csv({o.strain + "_strain", "stress_Pa"}, {&e, &sg}));
+  if (!o.no_png) {
+    std::vector<double> mpa(sg.size());
+    for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
+    Curve c{e, mpa, "", false, false};
+    Curve fit{{0, t.peak_strain}, {t.fit.intercept * 1e-6, (t.fit.intercept + t.fit.slope * t.peak_strain) * 1e-6},
+              "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false};
+    plot_png(out.path("stress_strain.png"), {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
+    out.written.push_back(out.path("stress_strain.png"));
+  }
+  return r;
+}
+
+Report cyclic(const Series& s, const Options& o, Outputs& out) {
+  Report r{s.path, "cyclic", {}, {}};
+  const auto& e = strain_column(s, o);
+  const auto& sg = s.column("stress_Pa");
+  const CyclicResult c = analyse_cyclic(e, sg, s.column("cycle"), s.column("phase"));
+  r.add("E_ap_Pa", c.first_loading.slope);
+  r.add("E_ap_fit_R2", c.first_loading.r2);
+  std::vector<double> k, pk, eu, d, res;
+  for (const CycleResult& cr : c.cycles) {
+    const std::string p = "cycle" + std::to_string(cr.cycle) + "_";
+    r.add(p + "peak_stress_Pa", cr.peak_stress);
+    r.add(p + "unloading_modulus_Pa", cr.unloading.slope);
+    r.add(p + "damage", cr.damage);
+    r.add(p + "residual_strain", cr.residual_strain);
+    k.push_back(cr.cycle), pk.push_back(cr.peak_stress), eu.push_back(cr.unloading.slope), d.push_back(cr.damage);
+    res.push_back(cr.residual_strain);
+  }
+  r.notes.push_back("E_ap: first loading, stress in [0.2, 0.9] x its reversal stress; E per cycle: unloading in [0.2, 0.8] x its reversal stress; D = 1 - E / E_ap");
+  out.text("stress_strain.csv", csv({o.strain + "_strain", "stress_Pa"}, {&e, &sg}));
+  out.text("cycles.csv", csv({"cycle", "peak_stress_Pa", "unloading_modulus_Pa", "damage", "residual_strain"}, {&k, &pk, &eu, &d, &res}));
+  if (!o.no_png) {
+    std::vector<double> mpa(sg.size());
+    for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
+    plot_png(out.path("stress_strain.png"), {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
+    plot_png(out.path("damage.png"), {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
+    out.written.push_back(out.path("stress_strain.png"));
+    out.written.push_back(out.path("damage.png"));
+  }
+  return r;
+}
+
+Report wst(const Series& s, const Options& o, Outputs& out) {
+  Report r{s.path, "wst", {}, {}};
+  WstGeometry g = o.wst;
+  auto meta = [&](const char* key, double& v) {  // an option given on the command line wins
+    if (v == 0 && s.meta.count(key)) v = s.meta.at(key);
+  };
+  meta("ligament_width", g.ligament_width);
+  meta("ligament_height", g.ligament_height);
+  meta("lever", g.lever);
+  meta("youngs_modulus", g.youngs_modulus);
+  if (s.meta.count("wedge_angle_deg") && o.wst.wedge_angle_deg == 10) g.wedge_angle_deg = s.meta.at("wedge_angle_deg");
+  const auto& d = s.column("opening");
+  std::vector<double> fh;
+  if (s.has("fh")) fh = s.column("fh");
+  else for (double fv : s.column("fv")) fh.push_back(splitting_force(fv, g.wedge_angle_deg, g.wedge_friction));
+  const WstResult w = analyse_wst(d, fh, g);
+  r.add("F_H_max_N", w.fh_max);
+  r.add("opening_at_F_H_max_m", w.opening_at_max);
+  r.add("G_f_J_per_m2", w.gf);
+  r.add("cutoff_opening_m", w.cutoff_opening);
+  r.add("sigma_NT_Pa", w.sigma_nt);
+  if (g.youngs_modulus > 0) r.add("l_ch_m", w.lch), r.add("brittleness_B", w.brittleness);
+  else r.notes.push_back("no Young's modulus (--E or '# @youngs_modulus'): l_ch and B not computed");
+  r.notes.push_back("G_f integrates F_H d(opening) up to F_H = " + num(g.cutoff) + " F_max after the peak" +
+                    (w.reached_cutoff ? "" : " (not reached: G_f is a lower bound)"));
+  out.text("fh_opening.csv", csv({"opening_m", "F_H_N"}, {&d, &fh}));
+  if (!o.no_png) {
+    Curve area{{}, {}, "G_f area", true, false};
+    for (size_t i = 0; i < d.size() && d[i] <= w.cutoff_opening; ++i) area.x.push_back(d[i]), area.y.push_back(fh[i]);
+    std::vector<Curve> cs;
+    if (area.x.size() > 1) cs.push_back(area);
+    cs.push_back({d, fh, "F_H", false, false});
+    plot_png(out.path("fh_opening.png"), cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
+    out.written.push_back(out.path("fh_opening.png"));
+  }
+  return r;
+}
+
+Report bonds(const std::string& path, const Options& o, Outputs& out) {
+  Report r{path, "bonds", {}, {}};
+  DumpReader reader(path);
+  Snapshot snap, last;
+  while (reader.next(snap)) std::swap(snap, last);
+  for (const auto& w : reader.warnings()) r.notes.push_back("warning: " + w);
+  if (!last.local) throw ParseError(path + ": a dump of atoms, not of bonds (dump local of compute flatjoint/local)");
+  auto col = [&](const char* name) {
+    const int i = last.index(name);
+    if (i < 0) throw ParseError(path + ":" + std::to_string(last.first_line) + ": missing column " + name);
+    return i;
+  };
+  const int cx = col("c_fjl[3]"), cy = col("c_fjl[4]"), cz = col("c_fjl[5]"), cst = col("c_fjl[12]");
+  const int ct = col("c_fjl[10]"), cs = col("c_fjl[11]"), cfirst = col("c_fjl[13]");
+  const int crad = last.index("c_fjl[17]"), cstr = last.index("c_fjl[15]");
+  std::vector<BondRow> rows(last.rows);
+  for (size_t i = 0; i < last.rows; ++i)
+    rows[i] = {{last.at(i, cx), last.at(i, cy), last.at(i, cz)}, static_cast<int>(last.at(i, cst)),
+               static_cast<int>(last.at(i, ct)), static_cast<int>(last.at(i, cs)), crad >= 0 ? last.at(i, crad) : 0};
+  const int axis = o.crack_axis[0] - 'x';
+  const CrackResult c = analyse_cracks(rows, axis, o.have_plane ? &o.plane : nullptr);
+  r.add("snapshot_step", last.step);
+  r.add("bonds", c.bonds);
+  r.add("partly_damaged", c.damaged);
+  r.add("broken", c.broken);
+  r.add("element_failures_tension", c.tension_elements);
+  r.add("element_failures_shear", c.shear_elements);
+  r.add("crack_plane_m", c.plane);
+  r.add("crack_spread_m", c.spread);
+  if (crad >= 0) r.add("crack_spread_over_bond_radius", c.spread_over_size);
+  r.notes.push_back(std::string("crack spread: RMS distance along ") + o.crack_axis + " of damaged and broken bonds from " +
+                    (o.have_plane ? "the given plane" : "their median plane") + "; small: a straight crack, large: deviated or branched");
+  // failures over time (cumulative bonds whose first failure happened by each step), by dominant mode
+  std::map<long, std::pair<long, long>> by_step;
+  for (size_t i = 0; i < last.rows; ++i) {
+    const long first = static_cast<long>(last.at(i, cfirst));
+    if (first < 0) continue;
+    auto& p = by_step[first];
+    (rows[i].tension >= rows[i].shear ? p.first : p.second)++;
+  }
+  std::vector<double> st, ten, she;
+  long a = 0, b = 0;
+  for (const auto& [step, p] : by_step) a += p.first, b += p.second, st.push_back(step), ten.push_back(a), she.push_back(b);
+  if (!st.empty()) out.text("failures_over_time.csv", csv({"step", "bonds_failed_tension", "bonds_failed_shear"}, {&st, &ten, &she}));
+  // failed bonds for ParaView: points coloured by state, mode and first-failure step
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIntArray> state, mode;
+  vtkNew<vtkDoubleArray> first, strength;
+  state->SetName("state"), mode->SetName("mode_tension0_shear1"), first->SetName("first_failure_step"), strength->SetName("tensile_strength_Pa");
+  for (size_t i = 0; i < last.rows; ++i) {
+    if (rows[i].state < 1) continue;
+    pts->InsertNextPoint(rows[i].x);
+    state->InsertNextValue(rows[i].state);
+    mode->InsertNextValue(rows[i].tension >= rows[i].shear ? 0 : 1);
+    first->InsertNextValue(last.at(i, cfirst));
+    strength->InsertNextValue(cstr >= 0 ? last.at(i, cstr) : 0);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->GetPointData()->AddArray(state);
+  pd->GetPointData()->AddArray(mode);
+  pd->GetPointData()->AddArray(first);
+  pd->GetPointData()->AddArray(strength);
+  const std::string vtp = out.path("cracks.vtp"), part = vtp + ".part";
+  vtkNew<vtkXMLPolyDataWriter> wr;
+  wr->SetFileName(part.c_str());
+  wr->SetInputData(pd);
+  if (wr->Write() != 1) throw std::runtime_error(vtp + ": cannot write");
+  fs::rename(part, vtp);
+  out.written.push_back(vtp);
+  return r;
+}
+
+void print_table(const std::vector<Report>& reps) {
+  for (const Report& r : reps) {
+    std::printf("fjpost: %s: recognised a %s %s\n", r.file.c_str(), r.kind.c_str(), r.kind == "bonds" ? "dump (cracks)" : "series");
+    for (const auto& [k, v] : r.values) std::printf("  %-34s %s\n", k.c_str(), v.c_str());
+    for (const auto& n : r.notes) std::printf("  # %s\n", n.c_str());
+  }
+}
+
+void print_json(const std::vector<Report>& reps, const std::vector<std::string>& files) {
+  std::printf("{\"results\": [");
+  for (size_t i = 0; i < reps.size(); ++i) {
+    const Report& r = reps[i];
+    std::printf("%s\n  {\"file\": \"%s\", \"kind\": \"%s\"", i ? "," : "", json_escape(r.file).c_str(), r.kind.c_str());
+    for (const auto& [k, v] : r.values) std::printf(", \"%s\": %s", k.c_str(), v.c_str());
+    std::printf(", \"notes\": [");
+    for (size_t n = 0; n < r.notes.size(); ++n) std::printf("%s\"%s\"", n ? ", " : "", json_escape(r.notes[n]).c_str());
+    std::printf("]}");
+  }
+  std::printf("],\n \"written\": [");
+  for (size_t i = 0; i < files.size(); ++i) std::printf("%s\"%s\"", i ? ", " : "", json_escape(files[i]).c_str());
+  std::printf("]}\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fjpost: LIGGGHTS series and bond dumps of the liggghts-fj decks -> moduli, strength, damage, G_f, B, cracks"};
+  Options o;
+  app.add_option("inputs", o.inputs, "series tables (fix print) and bond dumps (dump local)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", o.out, "output directory (default: <first input>.fjpost); must be new or made by fjpost");
+  app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst"}));
+  app.add_flag("--json", o.json, "print JSON instead of the table");
+  app.add_flag("--no-png", o.no_png, "skip the plots");
+  app.add_option("--strain", o.strain, "strain measure: gauge (extensometer) or grip")->check(CLI::IsMember({"gauge", "grip"}))->capture_default_str();
+  app.add_option("--window-lo", o.lo, "E_ap window: lowest stress over the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--window-hi", o.hi, "E_ap window: highest stress over the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--wedge-angle", o.wst.wedge_angle_deg, "WST wedge angle [deg]")->check(CLI::Range(0.1, 179.0))->capture_default_str();
+  app.add_option("--wedge-friction", o.wst.wedge_friction, "WST friction coefficient at the wedge")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--ligament-width", o.wst.ligament_width, "WST ligament width b [m]")->check(CLI::PositiveNumber);
+  app.add_option("--ligament-height", o.wst.ligament_height, "WST ligament height h [m]")->check(CLI::PositiveNumber);
+  app.add_option("--lever", o.wst.lever, "WST lever y of F_H to the ligament centroid [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--E", o.wst.youngs_modulus, "Young's modulus for l_ch and B [Pa]")->check(CLI::PositiveNumber);
+  app.add_option("--cutoff", o.wst.cutoff, "G_f cut-off: fraction of F_max after the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--crack-axis", o.crack_axis, "axis normal to the crack plane")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
+  auto* plane = app.add_option("--crack-plane", o.plane, "crack plane position along the axis [m] (default: median of the failed bonds)");
+  CLI11_PARSE(app, argc, argv);
+  o.have_plane = plane->count() > 0;
+  if (o.lo >= o.hi) {
+    std::fprintf(stderr, "fjpost: --window-lo %g must be below --window-hi %g\n", o.lo, o.hi);
+    return 2;
+  }
+  try {
+    Outputs out(o.out.empty() ? o.inputs.front() + ".fjpost" : o.out);
+    for (const auto& in : o.inputs)
+      if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.path("")) )
+        throw std::runtime_error(in + ": lies in the output directory; give another --out");
+    std::vector<Report> reps;
+    for (const auto& in : o.inputs) {
+      const std::string what = sniff(in);
+      if (what == "dump") {
+        reps.push_back(bonds(in, o, out));
+        continue;
+      }
+      if (what == "empty") throw ParseError(in + ": empty file");
+      if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
+      const Series s = read_series(in);
+      const std::string kind = o.kind.empty() ? s.kind : o.kind;
+      if (kind == "tension") reps.push_back(tension(s, o, out));
+      else if (kind == "cyclic") reps.push_back(cyclic(s, o, out));
+      else if (kind == "wst") reps.push_back(wst(s, o, out));
+      else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst (or give --kind)");
+    }
+    if (o.json) print_json(reps, out.written);
+    else {
+      print_table(reps);
+      for (const auto& f : out.written) std::printf("fjpost: wrote %s\n", f.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fjpost: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

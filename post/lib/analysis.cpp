@@ -1,0 +1,151 @@
+#include "analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fj::post {
+
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<size_t>& idx) {
+  LineFit f;
+  f.points = static_cast<int>(idx.size());
+  if (idx.size() < 2) return f;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  const double n = static_cast<double>(idx.size());
+  for (size_t i : idx) sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i], syy += y[i] * y[i];
+  const double dxx = n * sxx - sx * sx, dxy = n * sxy - sx * sy, dyy = n * syy - sy * sy;
+  if (dxx <= 0) return f;
+  f.slope = dxy / dxx;
+  f.intercept = (sy - f.slope * sx) / n;
+  f.r2 = dyy > 0 ? dxy * dxy / (dxx * dyy) : 1.0;
+  return f;
+}
+
+TensionResult analyse_tension(const std::vector<double>& strain, const std::vector<double>& stress, TensionWindow w) {
+  if (strain.size() != stress.size() || strain.size() < 3) throw std::invalid_argument("tension: fewer than 3 points");
+  TensionResult r;
+  r.peak_index = static_cast<size_t>(std::max_element(stress.begin(), stress.end()) - stress.begin());
+  r.peak_stress = stress[r.peak_index];
+  r.peak_strain = strain[r.peak_index];
+  if (!(r.peak_stress > 0)) throw std::invalid_argument("tension: no positive stress");
+  std::vector<size_t> idx;
+  for (size_t i = 0; i <= r.peak_index; ++i)
+    if (stress[i] >= w.lo * r.peak_stress && stress[i] <= w.hi * r.peak_stress) idx.push_back(i);
+  if (idx.size() < 3) throw std::invalid_argument("tension: fewer than 3 points in the E_ap window");
+  r.fit = fit_line(strain, stress, idx);
+  r.secant = r.peak_stress / r.peak_strain;  // seed section 4.2.1
+  r.ratio = r.secant / r.fit.slope;
+  r.final_stress = stress.back();
+  const double de = strain.back() - r.peak_strain;
+  r.softening = (r.peak_index + 1 < stress.size() && de != 0) ? (stress.back() - r.peak_stress) / de : 0;
+  return r;
+}
+
+CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector<double>& stress,
+                            const std::vector<double>& cycle, const std::vector<double>& phase) {
+  const size_t n = strain.size();
+  if (stress.size() != n || cycle.size() != n || phase.size() != n) throw std::invalid_argument("cyclic: column lengths differ");
+  CyclicResult out;
+  const int ncycles = n ? static_cast<int>(*std::max_element(cycle.begin(), cycle.end())) : 0;
+  if (ncycles < 1) throw std::invalid_argument("cyclic: no cycle numbers");
+  auto rows_of = [&](int c, int p) {
+    std::vector<size_t> r;
+    for (size_t i = 0; i < n; ++i)
+      if (static_cast<int>(cycle[i]) == c && static_cast<int>(phase[i]) == p) r.push_back(i);
+    return r;
+  };
+  for (int c = 1; c <= ncycles; ++c) {
+    const auto load = rows_of(c, 1), unload = rows_of(c, -1);
+    if (load.empty() || unload.empty()) continue;
+    CycleResult cr;
+    cr.cycle = c;
+    for (size_t i : load) cr.peak_stress = std::max(cr.peak_stress, stress[i]);
+    const double srev = stress[unload.front()];
+    cr.reversal_strain = strain[unload.front()];
+    if (c == 1) {
+      std::vector<size_t> w;
+      const double s1 = stress[load.back()];
+      for (size_t i : load)
+        if (stress[i] >= 0.2 * s1 && stress[i] <= 0.9 * s1) w.push_back(i);
+      out.first_loading = fit_line(strain, stress, w);
+    }
+    std::vector<size_t> w;
+    for (size_t i : unload)
+      if (stress[i] >= 0.2 * srev && stress[i] <= 0.8 * srev) w.push_back(i);
+    cr.unloading = fit_line(strain, stress, w);
+    cr.damage = out.first_loading.slope > 0 ? 1 - cr.unloading.slope / out.first_loading.slope : 0;  // formulas.md
+    cr.residual_strain = strain[unload.back()];
+    out.cycles.push_back(cr);
+  }
+  if (out.cycles.empty()) throw std::invalid_argument("cyclic: no complete load-unload cycle");
+  return out;
+}
+
+double splitting_force(double fv, double alpha_deg, double mu) {
+  const double t = std::tan(0.5 * alpha_deg * M_PI / 180.0);
+  return fv * (1 - mu * t) / (2 * (t + mu));  // wedge equilibrium with Coulomb friction on both faces
+}
+
+WstResult analyse_wst(const std::vector<double>& opening, const std::vector<double>& fh, const WstGeometry& g) {
+  if (opening.size() != fh.size() || fh.size() < 3) throw std::invalid_argument("wst: fewer than 3 points");
+  if (!(g.ligament_width > 0 && g.ligament_height > 0)) throw std::invalid_argument("wst: ligament width and height must be > 0");
+  WstResult r;
+  const size_t imax = static_cast<size_t>(std::max_element(fh.begin(), fh.end()) - fh.begin());
+  r.fh_max = fh[imax];
+  r.opening_at_max = opening[imax];
+  const double limit = g.cutoff * r.fh_max;
+  size_t end = fh.size() - 1;
+  for (size_t i = imax; i < fh.size(); ++i)
+    if (fh[i] < limit) {
+      end = i, r.reached_cutoff = true;
+      break;
+    }
+  double work = 0, stop = opening[end];
+  for (size_t i = 1; i <= end; ++i) {
+    double x0 = opening[i - 1], x1 = opening[i], f0 = fh[i - 1], f1 = fh[i];
+    if (i == end && r.reached_cutoff && f0 != f1) {  // stop where F_H crosses the cut-off (linear)
+      const double s = (f0 - limit) / (f0 - f1);
+      x1 = x0 + s * (x1 - x0), f1 = limit, stop = x1;
+    }
+    work += 0.5 * (f0 + f1) * (x1 - x0);  // trapezoidal rule
+  }
+  r.work = work;
+  r.cutoff_opening = stop;
+  const double area = g.ligament_width * g.ligament_height;
+  r.gf = work / area;                                                      // G_f = W / A_lig
+  r.sigma_nt = r.fh_max / area * (1 + 6 * g.lever / g.ligament_height);    // Harmuth: sigma_NT
+  if (g.youngs_modulus > 0 && r.gf > 0) {
+    r.lch = r.gf * g.youngs_modulus / (r.sigma_nt * r.sigma_nt);           // l_ch = G_f E / sigma_NT^2
+    r.brittleness = g.ligament_height / r.lch;                             // B = sigma_NT^2 h / (G_f E)
+  }
+  return r;
+}
+
+CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const double* plane) {
+  CrackResult r;
+  r.bonds = static_cast<long>(bonds.size());
+  std::vector<double> pos;
+  double rsum = 0;
+  for (const BondRow& b : bonds) {
+    r.tension_elements += b.tension, r.shear_elements += b.shear;
+    rsum += b.radius;
+    if (b.state == 1) ++r.damaged;
+    if (b.state == 2) ++r.broken;
+    if (b.state >= 1) pos.push_back(b.x[axis]);
+  }
+  if (pos.empty()) return r;
+  if (plane) {
+    r.plane = *plane;
+  } else {
+    std::vector<double> s = pos;
+    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+    r.plane = s[s.size() / 2];
+  }
+  double ss = 0;
+  for (double p : pos) ss += (p - r.plane) * (p - r.plane);
+  r.spread = std::sqrt(ss / pos.size());
+  r.spread_over_size = rsum > 0 ? r.spread / (rsum / bonds.size()) : 0;
+  return r;
+}
+
+}  // namespace fj::post
