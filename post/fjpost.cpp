@@ -235,6 +235,7 @@ Report bonds(const std::string& path, const Options& o, Outputs& out) {
   r.add("element_failures_shear", c.shear_elements);
   r.add("crack_plane_m", c.plane);
   r.add("crack_spread_m", c.spread);
+  r.add("crack_spread_broken_m", c.spread_broken);
   if (crad >= 0) r.add("crack_spread_over_bond_radius", c.spread_over_size);
   r.notes.push_back(std::string("crack spread: RMS distance along ") + o.crack_axis + " of damaged and broken bonds from " +
                     (o.have_plane ? "the given plane" : "their median plane") + "; small: a straight crack, large: deviated or branched");

@@ -5,8 +5,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(cmake g++ make liggghts libliggghts-dev libopenmpi-dev openmpi-bin
           libeigen3-dev catch2 libcli11-dev libvtk9-dev libplplot-dev
-          plplot-driver-cairo pkg-config
-          liggghts-doc)  # liggghts-doc: its packing tutorial is a test deck; cairo: PNG plots
+          plplot-driver-cairo pkg-config time
+          liggghts-doc)  # liggghts-doc: its packing tutorial is a test deck; cairo: PNG plots;
+                         # time: peak memory in bench/fjpost_read.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

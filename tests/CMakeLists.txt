@@ -91,3 +91,33 @@ fj_pack_case("bad periodic axes" "--periodic xq: allowed none or letters x, y, z
 fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
 fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
              "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)
+
+# ---- fjpost: formulas against known curves, readers against malformed files, the command line
+add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp)
+target_link_libraries(fjpost_tests PRIVATE fjpost_lib Catch2::Catch2)
+target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")
+set(FJ_POST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/post/data")
+set(FJ_POST_OUT "${CMAKE_CURRENT_BINARY_DIR}/fjpost_out")
+function(fjpost_case name regex)
+  list(JOIN ARGN " " args)
+  add_test(NAME "fjpost cli: ${name}" COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "rm -rf '${FJ_POST_OUT}/${name}' && '$<TARGET_FILE:fjpost>' ${args} --out '${FJ_POST_OUT}/${name}' 2>&1")
+  set_tests_properties("fjpost cli: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+# bilinear curve: E_ap 50 GPa, peak 8 MPa at 2e-4, E_s 40 GPa
+fjpost_case("tension values" "E_ap_Pa +5e\\+10\n.*strength_Pa +8e\\+06\n +peak_strain +0.0002\n +E_s_Pa +4e\\+10\n +E_s_over_E_ap +0.8\n"
+            "${FJ_POST_DATA}/bilinear_series.txt")
+# triangle F_H(opening) from F_V through a 10 degree wedge: G_f 61.375, sigma_NT 625 kPa, B 0.016972
+fjpost_case("wst values" "F_H_max_N +2000\n.*G_f_J_per_m2 +61.375\n.*sigma_NT_Pa +625000\n +l_ch_m +4.7136\n +brittleness_B +0.016972"
+            "${FJ_POST_DATA}/triangle_wst.txt")
+fjpost_case("json" "\"kind\": \"tension\", \"E_ap_Pa\": 5e\\+10" "${FJ_POST_DATA}/bilinear_series.txt" --json --no-png)
+fjpost_case("truncated bonds dump" "warning: .*truncated_bonds.dump:12: last snapshot truncated.*\n|bonds +2\n +partly_damaged +1\n +broken +1"
+            "${FJ_POST_DATA}/truncated_bonds.dump")
+fjpost_case("not a dump" "not_a_dump.txt:1: neither a LIGGGHTS dump" "${FJ_POST_DATA}/not_a_dump.txt")
+fjpost_case("empty file" "empty.txt: empty file" "${FJ_POST_DATA}/empty.txt")
+fjpost_case("missing column" "no_strain.txt: missing column 'gauge_strain'" "${FJ_POST_DATA}/no_strain.txt")
+add_test(NAME "fjpost cli: foreign output directory refused"
+         COMMAND fjpost "${FJ_POST_DATA}/bilinear_series.txt" --out "${FJ_POST_DATA}")
+set_tests_properties("fjpost cli: foreign output directory refused" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "exists and was not made by fjpost; give another --out")

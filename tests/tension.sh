@@ -21,8 +21,9 @@ run() {  # dir np rate
     -var data ../specimen.data -var erate "$3" -var gap "$gap" -in "$ex/in.tension" > screen 2>&1) || { tail "$1/screen"; exit 1; }
 }
 run slow 1 0.05 & pid=$!; run default 1 0.1; wait "$pid"
-read -r e1 _ s1 _ < <(awk -f "$ex/analyse.awk" default/tension_series.txt)
-read -r e2 _ s2 _ < <(awk -f "$ex/analyse.awk" slow/tension_series.txt)
+post() { "$build/fjpost" "$1/tension_series.txt" --out "$1/fjpost" --no-png | awk '{ v[$1] = $2 } END { print v["E_ap_Pa"], v["strength_Pa"] }'; }
+read -r e1 s1 < <(post default)
+read -r e2 s2 < <(post slow)
 awk -v e1="$e1" -v e2="$e2" -v s1="$s1" -v s2="$s2" 'BEGIN {
   de = (e1 - e2) / e2; ds = (s1 - s2) / s2
   printf "rate 0.1 vs 0.05 /s: E_ap %.5g vs %.5g Pa (%+.2f %%), strength %.5g vs %.5g Pa (%+.2f %%)\n", e1, e2, 100 * de, s1, s2, 100 * ds

@@ -27,16 +27,14 @@ mpirun -np "$np" "$build/liggghts-fj" -log log.cyclic -echo none -var common "$h
   tail -n 15 screen.cyclic >&2; echo "cyclic: LIGGGHTS stopped; see $work/log.cyclic" >&2; exit 1; }
 end=$(date +%s.%N)
 grep -a "^SPECIMEN:\|^CYCLIC:" screen.cyclic
-awk -f "$here/analyse.awk" cyclic_series.txt > cycles.txt
-awk '/^# E_ap/ { sub(/,/, "", $7); printf "cyclic: E_ap %.2f GPa (first loading, fit R^2 %s)\n", $3 / 1e9, $7 }' cycles.txt
-printf "| cycle | peak stress [MPa] | reversal gauge strain | unloading modulus [GPa] | damage 1 - E/E_ap | residual gauge strain |\n"
-printf "| --- | --- | --- | --- | --- | --- |\n"
-awk '!/^#/ { printf "| %d | %.3f | %.3g | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3, $4 / 1e9, $6, $7 }' cycles.txt
-"$build/fj_plot" cyclic_series.txt stress_strain.png --x 4 --y 5 --yscale 1e-6 --xlabel "gauge strain" \
-  --ylabel "stress [MPa]" --title "cyclic tension, $count spheres, m = $m" > /dev/null
-"$build/fj_plot" cycles.txt damage.png --x 1 --y 6 --xlabel "cycle" --ylabel "damage 1 - E/E_ap" \
-  --title "damage per cycle" > /dev/null
+# fjpost: E_ap, unloading modulus, damage and residual strain per cycle, plots (docs/fjpost.md)
+"$build/fjpost" cyclic_series.txt cyclic_bonds.dump --out fjpost > fjpost.txt
+awk '$1 == "E_ap_Pa" { e = $2 } $1 == "E_ap_fit_R2" { printf "cyclic: E_ap %.2f GPa (first loading, fit R^2 %.4f)\n", e / 1e9, $2 }' fjpost.txt
+printf "| cycle | peak stress [MPa] | unloading modulus [GPa] | damage 1 - E/E_ap | residual gauge strain |\n"
+printf "| --- | --- | --- | --- | --- |\n"
+awk -F, 'NR > 1 { printf "| %d | %.3f | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3 / 1e9, $4, $5 }' fjpost/cycles.csv
+cp fjpost/stress_strain.png fjpost/damage.png .
 awk -v s="$start" -v e="$end" -v np="$np" 'BEGIN{printf "cyclic: LIGGGHTS run %.1f s on %s MPI rank(s)\n", e - s, np}'
 trap - ERR
 rm -rf "$out" && mv "$work" "$out"
-echo "cyclic: results in $out (stress_strain.png, damage.png, cycles.txt, cyclic_series.txt, cyclic_bonds.dump)"
+echo "cyclic: results in $out (stress_strain.png, damage.png, fjpost/cycles.csv, cyclic_series.txt, cyclic_bonds.dump, fjpost/cracks.vtp)"

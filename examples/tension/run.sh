@@ -47,10 +47,12 @@ printf "| case | E_ap [GPa] | fit R^2 | strength [MPa] | peak gauge strain | E_s
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
 plots=() labels=()
 for m in $cases; do
-  awk -f "$here/analyse.awk" "m_$m/tension_series.txt" | awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" \
-    '{ printf "| m = %s | %.2f | %.4f | %.3f | %.3g | %.2f | %.3f | %.3f | %s |\n", m, $1 / 1e9, $2, $3 / 1e6, $4, $5 / 1e9, $6, $7, t }'
+  # fjpost: E_ap, strength, E_s, crack measures, CSV and cracks.vtp (docs/fjpost.md)
+  "$build/fjpost" "m_$m/tension_series.txt" "m_$m/tension_bonds.dump" --out "m_$m/fjpost" --no-png > "m_$m/fjpost.txt"
+  awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" '{ v[$1] = $2 } END {
+      printf "| m = %s | %.2f | %.4f | %.3f | %.3g | %.2f | %.3f | %.3f | %s |\n", m, v["E_ap_Pa"] / 1e9, v["E_ap_fit_R2"],
+             v["strength_Pa"] / 1e6, v["peak_strain"], v["E_s_Pa"] / 1e9, v["E_s_over_E_ap"], v["grip_imbalance_before_peak"], t }' "m_$m/fjpost.txt"
   plots+=("m_$m/tension_series.txt") labels+=(--label "m = $m")
-  "$build/fj_bonds" "m_$m/tension_bonds.dump" --vtk "m_$m/bonds.vtp" > /dev/null
 done
 also=()
 for p in "${plots[@]:1}"; do also+=(--also "$p"); done
@@ -58,5 +60,5 @@ for p in "${plots[@]:1}"; do also+=(--also "$p"); done
   --title "uniaxial tension, $count spheres, strain rate $erate /s" "${also[@]}" "${labels[@]}" > /dev/null
 trap - ERR
 rm -rf "$out" && mv "$work" "$out"
-echo "tension: E_ap from the gauge strain (fit 10-50 % of the peak), E_s = peak / gauge strain at the peak"
-echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/bonds.vtp)"
+echo "tension: E_ap from the gauge strain (fit 10-50 % of the peak), E_s = peak / gauge strain at the peak (fjpost)"
+echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/fjpost/: CSV, cracks.vtp)"

@@ -124,7 +124,7 @@ WstResult analyse_wst(const std::vector<double>& opening, const std::vector<doub
 CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const double* plane) {
   CrackResult r;
   r.bonds = static_cast<long>(bonds.size());
-  std::vector<double> pos;
+  std::vector<double> pos, broken;
   double rsum = 0;
   for (const BondRow& b : bonds) {
     r.tension_elements += b.tension, r.shear_elements += b.shear;
@@ -132,6 +132,7 @@ CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const do
     if (b.state == 1) ++r.damaged;
     if (b.state == 2) ++r.broken;
     if (b.state >= 1) pos.push_back(b.x[axis]);
+    if (b.state == 2) broken.push_back(b.x[axis]);
   }
   if (pos.empty()) return r;
   if (plane) {
@@ -144,6 +145,9 @@ CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const do
   double ss = 0;
   for (double p : pos) ss += (p - r.plane) * (p - r.plane);
   r.spread = std::sqrt(ss / pos.size());
+  double sb = 0;
+  for (double p : broken) sb += (p - r.plane) * (p - r.plane);
+  r.spread_broken = broken.empty() ? 0 : std::sqrt(sb / broken.size());
   r.spread_over_size = rsum > 0 ? r.spread / (rsum / bonds.size()) : 0;
   return r;
 }

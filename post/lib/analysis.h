@@ -76,6 +76,7 @@ struct CrackResult {
   double plane = 0;        // position of the crack plane along the axis (given, or the median)
   double spread = 0;       // RMS distance of damaged and broken bonds from the plane [m]
   double spread_over_size = 0;  // spread / mean interface radius: ~1 a straight crack, larger deviated
+  double spread_broken = 0;     // the same over the fully broken bonds only (the macro-crack) [m]
 };
 struct BondRow {
   double x[3];

@@ -1,0 +1,106 @@
+// fjpost formulas against curves of known answer.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "analysis.h"
+
+using namespace fj::post;
+
+TEST_CASE("tension: bilinear curve gives the exact E_ap, peak and E_s") {
+  // linear to (1e-4, 5 MPa) with E = 50 GPa, hardening to the peak (2e-4, 8 MPa), then softening
+  std::vector<double> e, s;
+  for (int i = 0; i <= 100; ++i) e.push_back(1e-6 * i), s.push_back(50e9 * 1e-6 * i);
+  for (int i = 1; i <= 100; ++i) e.push_back(1e-4 + 1e-6 * i), s.push_back(5e6 + 3e10 * 1e-6 * i);
+  for (int i = 1; i <= 50; ++i) e.push_back(2e-4 + 1e-6 * i), s.push_back(8e6 - 1e11 * 1e-6 * i);
+  const TensionResult t = analyse_tension(e, s, {0.1, 0.5});  // window 0.8-4 MPa: on the linear part
+  CHECK(t.fit.slope == Approx(50e9).epsilon(1e-12));
+  CHECK(t.fit.r2 == Approx(1).epsilon(1e-12));
+  CHECK(t.peak_stress == Approx(8e6));
+  CHECK(t.peak_strain == Approx(2e-4));
+  CHECK(t.secant == Approx(4e10));  // 8 MPa / 2e-4
+  CHECK(t.ratio == Approx(0.8));
+  CHECK(t.softening == Approx(-1e11));
+}
+
+TEST_CASE("tension: too few points in the window is an error, not a number") {
+  std::vector<double> e{0, 1e-5, 2e-5}, s{0, 1e6, 0.5e6};
+  CHECK_THROWS_WITH(analyse_tension(e, s, {0.1, 0.5}), Catch::Contains("fewer than 3 points in the E_ap window"));
+}
+
+TEST_CASE("cyclic: known unloading moduli give the damage per cycle") {
+  // E_ap 40 GPa; cycle k unloads with modulus 40 GPa (1 - 0.1 k) from strain k x 1e-5
+  // each cycle loads linearly from the previous residual strain to (k x 1e-5, srev_k), then unloads
+  // linearly with modulus 40 GPa (1 - 0.1 k) to zero stress
+  std::vector<double> e, s, c, p;
+  double res = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const double peak_e = k * 1e-5, ek = 40e9 * (1 - 0.1 * k), srev = 40e9 * peak_e * (1 - 0.05 * (k - 1));
+    for (int i = 0; i <= 20; ++i)
+      e.push_back(res + (peak_e - res) * i / 20.0), s.push_back(srev * i / 20.0), c.push_back(k), p.push_back(1);
+    for (int i = 1; i <= 20; ++i) {
+      const double si = srev * (1 - i / 20.0);
+      e.push_back(peak_e - (srev - si) / ek), s.push_back(si), c.push_back(k), p.push_back(-1);
+    }
+    res = e.back();
+  }
+  const CyclicResult r = analyse_cyclic(e, s, c, p);
+  REQUIRE(r.cycles.size() == 3);
+  CHECK(r.first_loading.slope == Approx(40e9).epsilon(1e-9));
+  for (int k = 1; k <= 3; ++k) {
+    CHECK(r.cycles[k - 1].unloading.slope == Approx(40e9 * (1 - 0.1 * k)).epsilon(1e-9));
+    CHECK(r.cycles[k - 1].damage == Approx(0.1 * k).epsilon(1e-9));
+  }
+  CHECK(r.cycles[0].residual_strain == Approx(1e-5 - 40e9 * 1e-5 / 36e9).epsilon(1e-9));
+}
+
+TEST_CASE("wst: splitting force of a frictionless and of a rough wedge") {
+  const double t = std::tan(5 * M_PI / 180);
+  CHECK(splitting_force(1000, 10, 0) == Approx(1000 / (2 * t)));
+  // Coulomb friction mu on both faces: F_H = F_V (1 - mu tan) / (2 (tan + mu))
+  CHECK(splitting_force(1000, 10, 0.1) == Approx(1000 * (1 - 0.1 * t) / (2 * (t + 0.1))));
+  CHECK(splitting_force(1000, 10, 0.1) < splitting_force(1000, 10, 0));
+}
+
+TEST_CASE("wst: triangular F_H-opening curve gives the exact area, sigma_NT, l_ch and B") {
+  // rise to 2 kN at 0.1 mm, fall linearly to 0 at 0.5 mm; cut-off 15 % of F_max
+  std::vector<double> d, f;
+  for (int i = 0; i <= 500; ++i) {
+    const double x = 1e-6 * i;
+    d.push_back(x), f.push_back(x <= 1e-4 ? 2000 * x / 1e-4 : 2000 * (5e-4 - x) / 4e-4);
+  }
+  WstGeometry g;
+  g.ligament_width = 0.1, g.ligament_height = 0.08, g.lever = 0.02, g.youngs_modulus = 30e9, g.cutoff = 0.15;
+  const WstResult r = analyse_wst(d, f, g);
+  // area up to F_H = 300 N on the falling branch: at x = 5e-4 - 0.15 x 4e-4 = 4.4e-4
+  const double full = 0.5 * 2000 * 5e-4, tail = 0.5 * 300 * 0.6e-4;
+  CHECK(r.reached_cutoff);
+  CHECK(r.cutoff_opening == Approx(4.4e-4).epsilon(1e-9));
+  CHECK(r.work == Approx(full - tail).epsilon(1e-9));
+  CHECK(r.gf == Approx((full - tail) / (0.1 * 0.08)).epsilon(1e-9));
+  const double snt = 2000 / (0.1 * 0.08) * (1 + 6 * 0.02 / 0.08);
+  CHECK(r.sigma_nt == Approx(snt));
+  CHECK(r.lch == Approx(r.gf * 30e9 / (snt * snt)));
+  CHECK(r.brittleness == Approx(snt * snt * 0.08 / (r.gf * 30e9)));
+  g.cutoff = 0;  // no cut-off: the whole triangle
+  CHECK(analyse_wst(d, f, g).work == Approx(full).epsilon(1e-9));
+}
+
+TEST_CASE("cracks: spread about a plane, counts by state and mode") {
+  std::vector<BondRow> b;
+  for (int i = 0; i < 10; ++i) b.push_back({{0, 0, 0.01 * i}, 0, 0, 0, 1e-3});       // intact, far away
+  b.push_back({{0, 0, 0.050}, 2, 16, 0, 1e-3});
+  b.push_back({{0, 0, 0.052}, 2, 12, 4, 1e-3});
+  b.push_back({{0, 0, 0.048}, 1, 3, 0, 1e-3});
+  const double plane = 0.05;
+  const CrackResult r = analyse_cracks(b, 2, &plane);
+  CHECK(r.broken == 2);
+  CHECK(r.damaged == 1);
+  CHECK(r.tension_elements == 31);
+  CHECK(r.shear_elements == 4);
+  CHECK(r.spread == Approx(std::sqrt((0 + 4e-6 + 4e-6) / 3)).epsilon(1e-9));
+  CHECK(r.spread_over_size == Approx(r.spread / 1e-3));
+  CHECK(r.spread_broken == Approx(std::sqrt((0 + 4e-6) / 2)).epsilon(1e-9));
+  const CrackResult m = analyse_cracks(b, 2, nullptr);  // median plane of the failed bonds
+  CHECK(m.plane == Approx(0.050));
+}
