@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -206,6 +207,22 @@ Report wst(const Series& s, const Options& o, Outputs& out) {
   return r;
 }
 
+// Points with integer and double arrays as VTK XML PolyData, written whole or not at all.
+void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initializer_list<vtkIntArray*> ints,
+               std::initializer_list<vtkDoubleArray*> doubles) {
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  for (auto* a : ints) pd->GetPointData()->AddArray(a);
+  for (auto* a : doubles) pd->GetPointData()->AddArray(a);
+  const std::string vtp = out.path(name), part = vtp + ".part";
+  vtkNew<vtkXMLPolyDataWriter> wr;
+  wr->SetFileName(part.c_str());
+  wr->SetInputData(pd);
+  if (wr->Write() != 1) throw std::runtime_error(vtp + ": cannot write");
+  fs::rename(part, vtp);
+  out.written.push_back(vtp);
+}
+
 Report bonds(const std::string& path, const Options& o, Outputs& out) {
   Report r{path, "bonds", {}, {}};
   DumpReader reader(path);
@@ -264,25 +281,76 @@ Report bonds(const std::string& path, const Options& o, Outputs& out) {
     first->InsertNextValue(last.at(i, cfirst));
     strength->InsertNextValue(cstr >= 0 ? last.at(i, cstr) : 0);
   }
-  vtkNew<vtkPolyData> pd;
-  pd->SetPoints(pts);
-  pd->GetPointData()->AddArray(state);
-  pd->GetPointData()->AddArray(mode);
-  pd->GetPointData()->AddArray(first);
-  pd->GetPointData()->AddArray(strength);
-  const std::string vtp = out.path("cracks.vtp"), part = vtp + ".part";
-  vtkNew<vtkXMLPolyDataWriter> wr;
-  wr->SetFileName(part.c_str());
-  wr->SetInputData(pd);
-  if (wr->Write() != 1) throw std::runtime_error(vtp + ": cannot write");
-  fs::rename(part, vtp);
-  out.written.push_back(vtp);
+  write_vtp(out, "cracks.vtp", pts, {state, mode}, {first, strength});
+  // every bond: its state and local strengths (the seed's Fig. 11 strength map)
+  vtkNew<vtkPoints> all;
+  vtkNew<vtkIntArray> all_state;
+  vtkNew<vtkDoubleArray> all_strength;
+  all_state->SetName("state"), all_strength->SetName("tensile_strength_Pa");
+  for (size_t i = 0; i < last.rows; ++i) {
+    all->InsertNextPoint(rows[i].x);
+    all_state->InsertNextValue(rows[i].state);
+    all_strength->InsertNextValue(cstr >= 0 ? last.at(i, cstr) : 0);
+  }
+  write_vtp(out, "bonds.vtp", all, {all_state}, {all_strength});
+  return r;
+}
+
+// A dump of atoms (dump custom with id x y z): displacements of the last snapshot from the first,
+// as a DIC-like map for ParaView (the seed compares crack paths with DIC, Fig. 15).
+Report atoms(const std::string& path, Outputs& out) {
+  Report r{path, "atoms", {}, {}};
+  DumpReader reader(path);
+  Snapshot first, snap, last;
+  if (!reader.next(first)) throw ParseError(path + ": no complete snapshot");
+  auto cols = [&](const Snapshot& sn) {
+    static const char* names[4] = {"id", "x", "y", "z"};
+    std::array<int, 4> c{};
+    for (int k = 0; k < 4; ++k)
+      if ((c[k] = sn.index(names[k])) < 0)
+        throw ParseError(path + ":" + std::to_string(sn.first_line) + ": missing column " + names[k] +
+                         " (dump custom ... id x y z ...)");
+    return c;
+  };
+  const auto c0 = cols(first);
+  std::map<long, std::array<double, 3>> start;
+  for (size_t i = 0; i < first.rows; ++i)
+    start[static_cast<long>(first.at(i, c0[0]))] = {first.at(i, c0[1]), first.at(i, c0[2]), first.at(i, c0[3])};
+  last = first;
+  while (reader.next(snap)) std::swap(snap, last);
+  for (const auto& w : reader.warnings()) r.notes.push_back("warning: " + w);
+  const auto c1 = cols(last);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIntArray> ids;
+  vtkNew<vtkDoubleArray> disp, mag;
+  ids->SetName("id"), disp->SetName("displacement"), disp->SetNumberOfComponents(3), mag->SetName("displacement_magnitude");
+  double umax = 0, usum = 0;
+  long matched = 0;
+  for (size_t i = 0; i < last.rows; ++i) {
+    const auto it = start.find(static_cast<long>(last.at(i, c1[0])));
+    if (it == start.end()) continue;
+    const double x[3] = {last.at(i, c1[1]), last.at(i, c1[2]), last.at(i, c1[3])};
+    const double u[3] = {x[0] - it->second[0], x[1] - it->second[1], x[2] - it->second[2]};
+    const double m = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    pts->InsertNextPoint(x);
+    ids->InsertNextValue(static_cast<int>(it->first));
+    disp->InsertNextTuple(u);
+    mag->InsertNextValue(m);
+    umax = std::max(umax, m), usum += m, ++matched;
+  }
+  r.add("snapshots", reader.snapshots());
+  r.add("first_step", first.step);
+  r.add("last_step", last.step);
+  r.add("atoms_matched", matched);
+  r.add("max_displacement_m", umax);
+  r.add("mean_displacement_m", matched ? usum / matched : 0);
+  write_vtp(out, "displacements.vtp", pts, {ids}, {disp, mag});
   return r;
 }
 
 void print_table(const std::vector<Report>& reps) {
   for (const Report& r : reps) {
-    std::printf("fjpost: %s: recognised a %s %s\n", r.file.c_str(), r.kind.c_str(), r.kind == "bonds" ? "dump (cracks)" : "series");
+    std::printf("fjpost: %s: recognised: %s %s\n", r.file.c_str(), r.kind.c_str(), r.kind == "bonds" ? "dump (cracks)" : r.kind == "atoms" ? "dump (displacements)" : "series");
     for (const auto& [k, v] : r.values) std::printf("  %-34s %s\n", k.c_str(), v.c_str());
     for (const auto& n : r.notes) std::printf("  # %s\n", n.c_str());
   }
@@ -340,13 +408,18 @@ int main(int argc, char** argv) {
     for (const auto& in : o.inputs) {
       const std::string what = sniff(in);
       if (what == "dump") {
-        reps.push_back(bonds(in, o, out));
+        DumpReader probe(in);
+        Snapshot first;
+        const bool local = probe.next(first) && first.local;
+        reps.push_back(local ? bonds(in, o, out) : atoms(in, out));
         continue;
       }
       if (what == "empty") throw ParseError(in + ": empty file");
       if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
       const Series s = read_series(in);
       const std::string kind = o.kind.empty() ? s.kind : o.kind;
+      if (kind.empty())
+        throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
       if (kind == "tension") reps.push_back(tension(s, o, out));
       else if (kind == "cyclic") reps.push_back(cyclic(s, o, out));
       else if (kind == "wst") reps.push_back(wst(s, o, out));

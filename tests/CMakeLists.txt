@@ -121,3 +121,5 @@ add_test(NAME "fjpost cli: foreign output directory refused"
          COMMAND fjpost "${FJ_POST_DATA}/bilinear_series.txt" --out "${FJ_POST_DATA}")
 set_tests_properties("fjpost cli: foreign output directory refused" PROPERTIES
                      PASS_REGULAR_EXPRESSION "exists and was not made by fjpost; give another --out")
+# two atoms moved by (0, 0, 1 mm) and (0, 3 mm, 4 mm): displacements 1 and 5 mm
+fjpost_case("atom displacements" "atoms_matched +2\n +max_displacement_m +0.005\n +mean_displacement_m +0.003" "${FJ_POST_DATA}/atoms.dump")

@@ -114,6 +114,7 @@ std::string sniff(const std::string& path) {
     if (*b == '#') {
       const auto w = words(b + 1, e);
       if (!w.empty() && w[0][0] == '@') continue;  // metadata line
+      if (!w.empty() && w[0] == "Time-averaged") return "ave/time";
       return w.empty() ? "" : w[0];
     }
     return "";
@@ -128,6 +129,7 @@ Series read_series(const std::string& path) {
   const char *b, *e;
   std::vector<double> row;
   long title_line = 0, last_step_line = 0;
+  bool ave_time = false;
   double last_step = -1e300;
   while (r.next(b, e)) {
     if (blank(b, e)) continue;
@@ -141,10 +143,20 @@ Series read_series(const std::string& path) {
         s.meta[w[0].substr(1)] = v[0];
         continue;
       }
+      if (!w.empty() && w[0] == "Time-averaged") {  // fix ave/time: its column line follows; no kind
+        ave_time = true;
+        continue;
+      }
       if (s.names.empty()) {
-        if (w.size() < 2) throw ParseError(where(path, r.line()) + "title needs a kind and column names");
-        s.kind = w[0];
-        s.names.assign(w.begin() + 1, w.end());
+        if (ave_time) {
+          if (w.empty()) throw ParseError(where(path, r.line()) + "fix ave/time: expected the column names");
+          s.names = w;
+          if (s.names[0] == "TimeStep") s.names[0] = "step";
+        } else {
+          if (w.size() < 2) throw ParseError(where(path, r.line()) + "title needs a kind and column names");
+          s.kind = w[0];
+          s.names.assign(w.begin() + 1, w.end());
+        }
         s.columns.assign(s.names.size(), {});
         title_line = r.line();
       }

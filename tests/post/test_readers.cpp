@@ -33,6 +33,15 @@ TEST_CASE("series: title, metadata and columns") {
   CHECK_THROWS_WITH(s.column("gauge_strain"), Catch::Contains("missing column 'gauge_strain'"));
 }
 
+TEST_CASE("series: fix ave/time files give their columns and no kind") {
+  const auto p = write("ave.txt", "# Time-averaged data for fix s\n# TimeStep v_strain v_stress\n100 1e-6 5e4\n200 2e-6 1e5\n");
+  CHECK(sniff(p) == "ave/time");
+  const Series s = read_series(p);
+  CHECK(s.kind.empty());
+  CHECK(s.names[0] == "step");
+  CHECK(s.column("v_stress")[1] == 1e5);
+}
+
 TEST_CASE("series: malformed files name file and line") {
   CHECK_THROWS_WITH(read_series(write("e.txt", "")), Catch::Contains("empty file"));
   CHECK_THROWS_WITH(read_series(write("n.txt", "1 2 3\n")), Catch::Contains("n.txt:1: not a series table"));
