@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::string out, kind, strain = "gauge", crack_axis = "z";
   bool json = false, no_png = false, have_plane = false;
+  std::set<std::string> given;  // options given on the command line
   double lo = 0.1, hi = 0.5, plane = 0;
   WstGeometry wst;
 };
@@ -44,15 +46,27 @@ class Outputs {
     if (fs::exists(dir_) && !fs::exists(dir_ / ".fjpost"))
       throw std::runtime_error(dir + ": exists and was not made by fjpost; give another --out");
     fs::create_directories(dir_);
-    std::ofstream(dir_ / ".fjpost") << "made by fjpost\n";
+    std::ofstream marker(dir_ / ".fjpost");
+    marker << "made by fjpost\n";
+    marker.close();
+    if (marker.fail()) throw std::runtime_error(dir + ": cannot write in it");
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  // The path for a new output; two inputs of one run may not write the same file.
+  std::string path(const std::string& name) {
+    const std::string p = (dir_ / name).string();
+    if (!claimed_.insert(p).second)
+      throw std::runtime_error("two inputs would both write " + p + ": run fjpost once per input (or per --out)");
+    return p;
+  }
+  std::string dir() const { return dir_.string(); }
   void text(const std::string& name, const std::string& body) {
     const std::string p = path(name), part = p + ".part";
-    {
-      std::ofstream f(part);
-      f << body;
-      if (!f.good()) throw std::runtime_error(p + ": cannot write");
+    std::ofstream f(part);
+    f << body;
+    f.close();
+    if (f.fail()) {
+      std::remove(part.c_str());
+      throw std::runtime_error(p + ": cannot write");
     }
     fs::rename(part, p);
     written.push_back(p);
@@ -61,9 +75,13 @@ class Outputs {
 
  private:
   fs::path dir_;
+  std::set<std::string> claimed_;
 };
 
+// Numbers for the table, CSV and JSON to 6 digits; non-finite as null (valid JSON). Counts and
+// steps go through Report::count, exactly.
 std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
   char b[64];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
@@ -86,13 +104,18 @@ struct Report {
   std::vector<std::pair<std::string, std::string>> values;
   std::vector<std::string> notes;
   void add(const std::string& k, double v) { values.emplace_back(k, num(v)); }
+  void count(const std::string& k, long v) { values.emplace_back(k, std::to_string(v)); }
 };
 
 std::string json_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char u[8];
+      std::snprintf(u, sizeof u, "\\u%04x", c);
+      o += u;
+    } else o += c;
   }
   return o;
 }
@@ -108,7 +131,7 @@ Report tension(const Series& s, const Options& o, Outputs& out) {
   const TensionResult t = analyse_tension(e, sg, {o.lo, o.hi});
   r.add("E_ap_Pa", t.fit.slope);
   r.add("E_ap_fit_R2", t.fit.r2);
-  r.add("E_ap_fit_points", t.fit.points);
+  r.count("E_ap_fit_points", static_cast<long>(t.fit.points));
   r.add("strength_Pa", t.peak_stress);
   r.add("peak_strain", t.peak_strain);
   r.add("E_s_Pa", t.secant);
@@ -133,7 +156,7 @@ Report tension(const Series& s, const Options& o, Outputs& out) {
     Curve fit{{0, t.peak_strain}, {t.fit.intercept * 1e-6, (t.fit.intercept + t.fit.slope * t.peak_strain) * 1e-6},
               "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false};
     plot_png(out.path("stress_strain.png"), {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
-    out.written.push_back(out.path("stress_strain.png"));
+    out.written.push_back(out.dir() + "/stress_strain.png");
   }
   return r;
 }
@@ -163,8 +186,8 @@ Report cyclic(const Series& s, const Options& o, Outputs& out) {
     for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
     plot_png(out.path("stress_strain.png"), {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
     plot_png(out.path("damage.png"), {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
-    out.written.push_back(out.path("stress_strain.png"));
-    out.written.push_back(out.path("damage.png"));
+    out.written.push_back(out.dir() + "/stress_strain.png");
+    out.written.push_back(out.dir() + "/damage.png");
   }
   return r;
 }
@@ -172,14 +195,15 @@ Report cyclic(const Series& s, const Options& o, Outputs& out) {
 Report wst(const Series& s, const Options& o, Outputs& out) {
   Report r{s.path, "wst", {}, {}};
   WstGeometry g = o.wst;
-  auto meta = [&](const char* key, double& v) {  // an option given on the command line wins
-    if (v == 0 && s.meta.count(key)) v = s.meta.at(key);
+  auto meta = [&](const char* key, const char* option, double& v) {  // an option given on the command line wins
+    if (!o.given.count(option) && s.meta.count(key)) v = s.meta.at(key);
   };
-  meta("ligament_width", g.ligament_width);
-  meta("ligament_height", g.ligament_height);
-  meta("lever", g.lever);
-  meta("youngs_modulus", g.youngs_modulus);
-  if (s.meta.count("wedge_angle_deg") && o.wst.wedge_angle_deg == 10) g.wedge_angle_deg = s.meta.at("wedge_angle_deg");
+  meta("ligament_width", "--ligament-width", g.ligament_width);
+  meta("ligament_height", "--ligament-height", g.ligament_height);
+  meta("lever", "--lever", g.lever);
+  meta("youngs_modulus", "--E", g.youngs_modulus);
+  meta("wedge_angle_deg", "--wedge-angle", g.wedge_angle_deg);
+  meta("wedge_friction", "--wedge-friction", g.wedge_friction);
   const auto& d = s.column("opening");
   std::vector<double> fh;
   if (s.has("fh")) fh = s.column("fh");
@@ -202,7 +226,7 @@ Report wst(const Series& s, const Options& o, Outputs& out) {
     if (area.x.size() > 1) cs.push_back(area);
     cs.push_back({d, fh, "F_H", false, false});
     plot_png(out.path("fh_opening.png"), cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
-    out.written.push_back(out.path("fh_opening.png"));
+    out.written.push_back(out.dir() + "/fh_opening.png");
   }
   return r;
 }
@@ -218,7 +242,10 @@ void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initi
   vtkNew<vtkXMLPolyDataWriter> wr;
   wr->SetFileName(part.c_str());
   wr->SetInputData(pd);
-  if (wr->Write() != 1) throw std::runtime_error(vtp + ": cannot write");
+  if (wr->Write() != 1) {
+    std::remove(part.c_str());
+    throw std::runtime_error(vtp + ": cannot write");
+  }
   fs::rename(part, vtp);
   out.written.push_back(vtp);
 }
@@ -244,12 +271,12 @@ Report bonds(const std::string& path, const Options& o, Outputs& out) {
                static_cast<int>(last.at(i, ct)), static_cast<int>(last.at(i, cs)), crad >= 0 ? last.at(i, crad) : 0};
   const int axis = o.crack_axis[0] - 'x';
   const CrackResult c = analyse_cracks(rows, axis, o.have_plane ? &o.plane : nullptr);
-  r.add("snapshot_step", last.step);
-  r.add("bonds", c.bonds);
-  r.add("partly_damaged", c.damaged);
-  r.add("broken", c.broken);
-  r.add("element_failures_tension", c.tension_elements);
-  r.add("element_failures_shear", c.shear_elements);
+  r.count("snapshot_step", static_cast<long>(last.step));
+  r.count("bonds", static_cast<long>(c.bonds));
+  r.count("partly_damaged", static_cast<long>(c.damaged));
+  r.count("broken", static_cast<long>(c.broken));
+  r.count("element_failures_tension", static_cast<long>(c.tension_elements));
+  r.count("element_failures_shear", static_cast<long>(c.shear_elements));
   r.add("crack_plane_m", c.plane);
   r.add("crack_spread_m", c.spread);
   r.add("crack_spread_broken_m", c.spread_broken);
@@ -338,10 +365,10 @@ Report atoms(const std::string& path, Outputs& out) {
     mag->InsertNextValue(m);
     umax = std::max(umax, m), usum += m, ++matched;
   }
-  r.add("snapshots", reader.snapshots());
-  r.add("first_step", first.step);
-  r.add("last_step", last.step);
-  r.add("atoms_matched", matched);
+  r.count("snapshots", static_cast<long>(reader.snapshots()));
+  r.count("first_step", static_cast<long>(first.step));
+  r.count("last_step", static_cast<long>(last.step));
+  r.count("atoms_matched", static_cast<long>(matched));
   r.add("max_displacement_m", umax);
   r.add("mean_displacement_m", matched ? usum / matched : 0);
   write_vtp(out, "displacements.vtp", pts, {ids}, {disp, mag});
@@ -395,6 +422,8 @@ int main(int argc, char** argv) {
   auto* plane = app.add_option("--crack-plane", o.plane, "crack plane position along the axis [m] (default: median of the failed bonds)");
   CLI11_PARSE(app, argc, argv);
   o.have_plane = plane->count() > 0;
+  for (const CLI::Option* opt : app.get_options())
+    if (opt->count() > 0) o.given.insert(opt->get_name());
   if (o.lo >= o.hi) {
     std::fprintf(stderr, "fjpost: --window-lo %g must be below --window-hi %g\n", o.lo, o.hi);
     return 2;
@@ -402,28 +431,27 @@ int main(int argc, char** argv) {
   try {
     Outputs out(o.out.empty() ? o.inputs.front() + ".fjpost" : o.out);
     for (const auto& in : o.inputs)
-      if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.path("")) )
+      if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
         throw std::runtime_error(in + ": lies in the output directory; give another --out");
     std::vector<Report> reps;
     for (const auto& in : o.inputs) {
       const std::string what = sniff(in);
       if (what == "dump") {
-        DumpReader probe(in);
-        Snapshot first;
-        const bool local = probe.next(first) && first.local;
-        reps.push_back(local ? bonds(in, o, out) : atoms(in, out));
+        reps.push_back(dump_is_local(in) ? bonds(in, o, out) : atoms(in, out));
         continue;
       }
       if (what == "empty") throw ParseError(in + ": empty file");
       if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
-      const Series s = read_series(in);
-      const std::string kind = o.kind.empty() ? s.kind : o.kind;
+      Series s = read_series(in);
+      if (!o.kind.empty()) s.kind = o.kind;
+      const std::string kind = s.kind;
       if (kind.empty())
         throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
       if (kind == "tension") reps.push_back(tension(s, o, out));
       else if (kind == "cyclic") reps.push_back(cyclic(s, o, out));
       else if (kind == "wst") reps.push_back(wst(s, o, out));
       else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst (or give --kind)");
+      for (const auto& w : s.warnings) reps.back().notes.push_back("warning: " + w);
     }
     if (o.json) print_json(reps, out.written);
     else {

@@ -123,3 +123,6 @@ set_tests_properties("fjpost cli: foreign output directory refused" PROPERTIES
                      PASS_REGULAR_EXPRESSION "exists and was not made by fjpost; give another --out")
 # two atoms moved by (0, 0, 1 mm) and (0, 3 mm, 4 mm): displacements 1 and 5 mm
 fjpost_case("atom displacements" "atoms_matched +2\n +max_displacement_m +0.005\n +mean_displacement_m +0.003" "${FJ_POST_DATA}/atoms.dump")
+fjpost_case("option beats file metadata" "sigma_NT_Pa +250000" "${FJ_POST_DATA}/triangle_wst.txt" --lever 0)
+fjpost_case("two inputs, one output name" "two inputs would both write .*stress_strain.csv"
+            "${FJ_POST_DATA}/bilinear_series.txt" "${FJ_POST_DATA}/bilinear_series.txt")

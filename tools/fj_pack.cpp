@@ -29,6 +29,7 @@ bool write_data(const std::string& path, const fj::pack::Packing& p, const std::
   if (!ok) return std::remove(tmp.c_str()), false;
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
+  if (ec) std::remove(tmp.c_str());
   return !ec;
 }
 
@@ -79,12 +80,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fj_pack: --faces %s: allowed cut, wall\n", faces.c_str());
     return 2;
   }
-  if (!(density > 0) || gap < 0) {
-    std::fprintf(stderr, "fj_pack: --density must be > 0 and --gap >= 0\n");
+  if (!(density > 0)) {
+    std::fprintf(stderr, "fj_pack: --density %g: must be > 0\n", density);
+    return 2;
+  }
+  if (gap < 0) {
+    std::fprintf(stderr, "fj_pack: --gap %g: must be >= 0\n", gap);
     return 2;
   }
   if (const std::string e = fj::pack::validate(spec); !e.empty()) {
-    std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
+    std::fprintf(stderr, "fj_pack: %s\n", e.c_str());
     return 2;
   }
   if (!force && std::filesystem::exists(out)) {
@@ -93,7 +98,13 @@ int main(int argc, char** argv) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const fj::pack::Packing p = fj::pack::make_packing(spec);
+  fj::pack::Packing p;
+  try {
+    p = fj::pack::make_packing(spec);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fj_pack: %s; nothing written\n", e.what());
+    return 1;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!p.converged) {
     std::fprintf(stderr,

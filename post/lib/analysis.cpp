@@ -78,6 +78,8 @@ CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector
     out.cycles.push_back(cr);
   }
   if (out.cycles.empty()) throw std::invalid_argument("cyclic: no complete load-unload cycle");
+  if (out.cycles.front().cycle != 1 || !(out.first_loading.slope > 0))
+    throw std::invalid_argument("cyclic: cycle 1 is incomplete or has no loading line: no E_ap, so no damage");
   return out;
 }
 

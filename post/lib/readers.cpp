@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -49,6 +50,10 @@ size_t parse_numbers(const char* b, const char* e, std::vector<double>& out, boo
         return n;
       }
     }
+    if (!std::isfinite(v)) {  // nan, inf, or out of range: a run that blew up, not data
+      ok = false;
+      return n;
+    }
     out.push_back(v);
     ++n;
     b = r.ptr;
@@ -72,6 +77,7 @@ bool LineReader::next(const char*& begin, const char*& end) {
     const char* nl = static_cast<const char*>(std::memchr(start, '\n', len_ - pos_));
     if (nl) {
       begin = start, end = nl;
+      terminated_ = true;
       pos_ = static_cast<size_t>(nl - buf_.data()) + 1;
       ++line_;
       return true;
@@ -80,6 +86,7 @@ bool LineReader::next(const char*& begin, const char*& end) {
       if (pos_ == len_) return false;
       begin = start, end = buf_.data() + len_;  // last line without a newline
       pos_ = len_;
+      terminated_ = false;
       ++line_;
       return true;
     }
@@ -100,9 +107,22 @@ bool Series::has(const std::string& name) const {
 }
 
 const std::vector<double>& Series::column(const std::string& name) const {
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw ParseError(path + ": missing column '" + name + "' (a " + kind + " series needs it)");
-  return columns[static_cast<size_t>(it - names.begin())];
+  for (const char* prefix : {"", "v_", "c_", "f_"}) {
+    const auto it = std::find(names.begin(), names.end(), prefix + name);
+    if (it != names.end()) return columns[static_cast<size_t>(it - names.begin())];
+  }
+  throw ParseError(path + ": missing column '" + name + "' (the " + (kind.empty() ? "analysis" : kind + " analysis") +
+                   " needs it)");
+}
+
+bool dump_is_local(const std::string& path) {
+  LineReader r(path);
+  const char *b, *e;
+  while (r.next(b, e)) {
+    if (starts_with(b, e, "ITEM: ENTRIES")) return true;
+    if (starts_with(b, e, "ITEM: ATOMS")) return false;
+  }
+  return false;
 }
 
 std::string sniff(const std::string& path) {
@@ -166,7 +186,11 @@ Series read_series(const std::string& path) {
     row.clear();
     bool ok;
     parse_numbers(b, e, row, ok);
-    if (!ok) throw ParseError(where(path, r.line()) + "not a number");
+    if ((!ok || row.size() != s.names.size()) && !r.terminated()) {  // a live fix print file: last line half written
+      s.warnings.push_back(where(path, r.line()) + "last line incomplete; dropped");
+      break;
+    }
+    if (!ok) throw ParseError(where(path, r.line()) + "not a (finite) number");
     if (row.size() != s.names.size())
       throw ParseError(where(path, r.line()) + std::to_string(row.size()) + " values, the title (line " +
                        std::to_string(title_line) + ") names " + std::to_string(s.names.size()));
@@ -195,6 +219,23 @@ DumpReader::DumpReader(const std::string& path) : lines_(path) {}
 void DumpReader::fail(const std::string& what) const { throw ParseError(where(lines_.path(), lines_.line()) + what); }
 
 bool DumpReader::next(Snapshot& s) {
+  const long start = lines_.line();
+  s.first_line = 0;
+  try {
+    return read_snapshot(s);
+  } catch (const ParseError& err) {
+    // a defect in the last, unterminated line of the file, or a header cut by the end of the
+    // file, is a truncated last snapshot (its writer was stopped): skipped with a warning
+    const char *b, *e;
+    if (lines_.terminated() && lines_.next(b, e)) throw;
+    if (count_ == 0 && start == 0 && lines_.line() <= 1) throw;
+    warnings_.push_back(where(lines_.path(), s.first_line ? s.first_line : start + 1) +
+                        "last snapshot truncated (" + err.what() + "); skipped");
+    return false;
+  }
+}
+
+bool DumpReader::read_snapshot(Snapshot& s) {
   const char *b, *e;
   if (!pending_) {
     do {
@@ -221,7 +262,8 @@ bool DumpReader::next(Snapshot& s) {
   bool ok;
   if (!need("step")) return truncated("no step");
   tmp.clear();
-  if (parse_numbers(b, e, tmp, ok) != 1 || !ok) fail("time step: expected one integer");
+  if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] != std::floor(tmp[0]) || std::abs(tmp[0]) > 9e15)
+    fail("time step: expected one integer");
   s.step = static_cast<long>(tmp[0]);
   if (s.step <= last_step_ && count_ > 0)
     fail("time step " + std::to_string(s.step) + " does not follow " + std::to_string(last_step_));
@@ -229,7 +271,8 @@ bool DumpReader::next(Snapshot& s) {
   if (!starts_with(b, e, "ITEM: NUMBER OF ")) fail("expected 'ITEM: NUMBER OF ATOMS' or 'ENTRIES'");
   if (!need("count")) return truncated("no count");
   tmp.clear();
-  if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] < 0) fail("expected the number of rows");
+  if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] < 0 || tmp[0] != std::floor(tmp[0]) || tmp[0] > 2e9)
+    fail("expected the number of rows (an integer 0..2e9)");
   s.rows = static_cast<size_t>(tmp[0]);
   if (!need("box")) return truncated("no box");
   if (starts_with(b, e, "ITEM: BOX BOUNDS")) {
@@ -248,7 +291,7 @@ bool DumpReader::next(Snapshot& s) {
   if (cols.empty()) fail("no column names");
   s.columns = std::move(cols);
   s.values.clear();
-  s.values.reserve(s.rows * s.columns.size());
+  s.values.reserve(std::min<size_t>(s.rows, 1u << 20) * s.columns.size());
   for (size_t r = 0; r < s.rows; ++r) {
     if (!lines_.next(b, e)) return truncated(std::to_string(r) + " of " + std::to_string(s.rows) + " rows");
     if (starts_with(b, e, "ITEM:")) {
@@ -268,6 +311,7 @@ bool DumpReader::next(Snapshot& s) {
       if (!lines_.next(b, e)) return truncated("row " + std::to_string(r + 1) + " cut short");  // the file ends here
       throw ParseError(where(lines_.path(), bad) + what);
     }
+    if (!lines_.terminated()) return truncated("row " + std::to_string(r + 1) + " has no newline: cut short");
   }
   last_step_ = s.step;
   ++count_;

@@ -25,15 +25,20 @@ struct Series {
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
   std::map<std::string, double> meta;  // lines "# @key value" (e.g. the WST geometry)
+  std::vector<std::string> warnings;   // e.g. a partly written last line, dropped
   size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
   bool has(const std::string& name) const;
-  const std::vector<double>& column(const std::string& name) const;  // throws ParseError naming the file
+  // The column `name`, or LIGGGHTS' `v_name`, `c_name`, `f_name`; throws ParseError naming the file.
+  const std::vector<double>& column(const std::string& name) const;
 };
 
 Series read_series(const std::string& path);
 
-// What kind of file this is from its first non-empty line: "dump", a series kind, or "" (unknown).
+// What kind of file this is from its first non-empty line: "dump", a series kind, "ave/time",
+// "empty", or "" (unknown).
 std::string sniff(const std::string& path);
+// Whether a dump holds local entries (ITEM: ENTRIES) rather than atoms, from its first header only.
+bool dump_is_local(const std::string& path);
 
 // Line source over a large buffer: fread blocks, lines split with memchr.
 class LineReader {
@@ -45,6 +50,7 @@ class LineReader {
   // Next line without its newline; false at the end. The view stays valid until the next call.
   bool next(const char*& begin, const char*& end);
   long line() const { return line_; }
+  bool terminated() const { return terminated_; }  // the last line read ended with a newline
   const std::string& path() const { return path_; }
 
  private:
@@ -52,7 +58,7 @@ class LineReader {
   std::FILE* file_ = nullptr;
   std::vector<char> buf_;
   size_t pos_ = 0, len_ = 0;
-  bool eof_ = false;
+  bool eof_ = false, terminated_ = true;
   long line_ = 0;
 };
 
@@ -79,13 +85,15 @@ class DumpReader {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  bool read_snapshot(Snapshot& s);
   LineReader lines_;
   std::vector<std::string> warnings_;
   long count_ = 0, last_step_ = -1;
   bool pending_ = false;  // a line "ITEM: TIMESTEP" already read
 };
 
-// Parses whitespace-separated doubles of [b, e) into out (appended); returns how many.
+// Parses whitespace-separated finite doubles of [b, e) into out (appended); returns how many;
+// ok = false at the first token that is not a finite number.
 size_t parse_numbers(const char* b, const char* e, std::vector<double>& out, bool& ok);
 
 }  // namespace fj::post

@@ -143,25 +143,30 @@ struct Energy {
 }  // namespace
 
 std::string validate(const Spec& s) {
-  if (s.count < 2 || s.count > 5000000) return "count " + std::to_string(s.count) + ": allowed 2..5000000";
-  if (!(s.rmin > 0)) return "rmin " + fmt(s.rmin) + ": must be > 0";
-  if (!(s.rmax >= s.rmin)) return "rmax " + fmt(s.rmax) + ": must be >= rmin " + fmt(s.rmin);
-  if (!(s.phi > 0 && s.phi <= 0.66)) return "phi " + fmt(s.phi) + ": allowed (0, 0.66] (random close packing is near 0.64)";
+  // messages name the fj_pack option, the value and the allowed range
+  if (s.count < 2 || s.count > 5000000) return "--count " + std::to_string(s.count) + ": allowed 2..5000000";
+  if (!(s.rmin > 0)) return "--rmin " + fmt(s.rmin) + ": must be > 0";
+  if (!(s.rmax >= s.rmin)) return "--rmax " + fmt(s.rmax) + ": must be >= rmin " + fmt(s.rmin);
+  if (!(s.phi > 0 && s.phi <= 0.66)) return "--phi " + fmt(s.phi) + ": allowed (0, 0.66] (random close packing is near 0.64)";
   for (int d = 0; d < 3; ++d)
-    if (!(s.aspect[d] > 0)) return "aspect " + fmt(s.aspect[d]) + ": must be > 0";
+    if (!(s.aspect[d] > 0)) return "--aspect " + std::string(1, "xyz"[d]) + " " + fmt(s.aspect[d]) + ": must be > 0";
   if (s.container == Container::cylinder) {
-    if (s.periodic[0] || s.periodic[1]) return "cylinder: only the axis z may be periodic";
-    if (s.aspect[0] != s.aspect[1]) return "cylinder: aspect x and y (the diameter) must be equal";
+    if (s.periodic[0] || s.periodic[1]) return "--container cylinder: only the axis z may be --periodic";
+    if (s.aspect[0] != s.aspect[1]) return "--container cylinder: --aspect x and y (the diameter) must be equal";
+    if (s.faces == Faces::cut && s.count * 4.0 / kPi > 5000000)
+      return "--count " + std::to_string(s.count) + ": a cut cylinder packs count x 4 / pi spheres, allowed count up to 3926990";
   }
-  if (!(s.tolerance > 0 && s.tolerance < 0.1)) return "tolerance " + fmt(s.tolerance) + ": allowed (0, 0.1)";
-  if (s.max_steps < 1) return "max_steps " + std::to_string(s.max_steps) + ": must be >= 1";
-  // the minimum image needs each periodic edge longer than two cut-offs
+  if (!(s.tolerance > 0 && s.tolerance < 0.1)) return "--tolerance " + fmt(s.tolerance) + ": allowed (0, 0.1)";
+  if (s.max_steps < 1) return "--max-steps " + std::to_string(s.max_steps) + ": must be >= 1";
+  // the minimum image needs each periodic edge (all edges of the cell a cut specimen comes from)
+  // longer than two cut-offs
   const double rmean = 0.5 * (s.rmin + s.rmax);
   const double vs = s.count * 4.0 / 3.0 * kPi * rmean * rmean * rmean;
   const Vec box = container_size(s, vs);
   for (int d = 0; d < 3; ++d)
     if ((s.periodic[d] || s.faces == Faces::cut) && box[d] < 2 * (2 * s.rmax + 0.3 * rmean))
-      return "periodic edge " + fmt(box[d]) + " m is shorter than 2 x (2 rmax + skin): use more spheres";
+      return "--count " + std::to_string(s.count) + ": the " + std::string(1, "xyz"[d]) + " edge of the periodic cell, " +
+             fmt(box[d]) + " m, is shorter than 2 x (2 rmax + skin); use more spheres";
   return {};
 }
 

@@ -126,10 +126,10 @@ TEST_CASE("bad specs are refused with the field, value and range") {
   CHECK_THAT(fj::pack::validate(s), Catch::Contains("rmax 0.0001: must be >= rmin 0.0005"));
   s = small(0.63);
   s.count = 20;
-  CHECK_THAT(fj::pack::validate(s), Catch::Contains("shorter than 2 x (2 rmax + skin)"));
+  CHECK_THAT(fj::pack::validate(s), Catch::Contains("--count 20: the x edge of the periodic cell"));
   s = small(0.63);
   s.container = Container::cylinder;
   s.periodic = {true, false, false};
-  CHECK_THAT(fj::pack::validate(s), Catch::Contains("cylinder: only the axis z may be periodic"));
+  CHECK_THAT(fj::pack::validate(s), Catch::Contains("--container cylinder: only the axis z may be --periodic"));
   CHECK_THROWS_AS(fj::pack::make_packing(s), std::invalid_argument);
 }

@@ -40,6 +40,7 @@ TEST_CASE("series: fix ave/time files give their columns and no kind") {
   CHECK(s.kind.empty());
   CHECK(s.names[0] == "step");
   CHECK(s.column("v_stress")[1] == 1e5);
+  CHECK(s.column("stress")[1] == 1e5);  // LIGGGHTS' v_ prefix may be left out
 }
 
 TEST_CASE("series: malformed files name file and line") {
@@ -49,7 +50,15 @@ TEST_CASE("series: malformed files name file and line") {
                     Catch::Contains("w.txt:3: 2 values, the title (line 1) names 3"));
   CHECK_THROWS_WITH(read_series(write("s.txt", "# tension step a\n1 2\n3 4\n2 5\n")),
                     Catch::Contains("s.txt:4: step 2 does not follow step 3 (line 3)"));
-  CHECK_THROWS_WITH(read_series(write("x.txt", "# tension step a\n1 abc\n")), Catch::Contains("x.txt:2: not a number"));
+  CHECK_THROWS_WITH(read_series(write("x.txt", "# tension step a\n1 abc\n")), Catch::Contains("x.txt:2: not a (finite) number"));
+  CHECK_THROWS_WITH(read_series(write("nan.txt", "# tension step a\n1 nan\n2 3\n")), Catch::Contains("nan.txt:2: not a (finite) number"));
+}
+
+TEST_CASE("series: a half-written last line (live fix print file) is dropped with a warning") {
+  const Series s = read_series(write("live.txt", "# tension step a b\n1 2 3\n2 3"));
+  CHECK(s.rows() == 1);
+  REQUIRE(s.warnings.size() == 1);
+  CHECK_THAT(s.warnings[0], Catch::Contains("live.txt:3: last line incomplete; dropped"));
 }
 
 TEST_CASE("dump: snapshots stream one at a time with their columns") {
@@ -80,6 +89,19 @@ TEST_CASE("dump: a truncated last snapshot is skipped with a warning") {
   CHECK(n == 2);
   REQUIRE(r.warnings().size() == 1);
   CHECK_THAT(r.warnings()[0], Catch::Contains("t.dump:22: last snapshot truncated"));
+}
+
+TEST_CASE("dump: a header or a row cut by the end of the file is a truncated snapshot") {
+  for (const char* tail : {"ITEM: TIME", "ITEM: TIMESTEP\n300\nITEM: NUM", "ITEM: TIMESTEP\n300\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS mm mm mm\n0",
+                           "ITEM: TIMESTEP\n300\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 2\n0 3\nITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[12]\n1 2 1"}) {
+    DumpReader r(write("cut.dump", std::string(kDump) + tail));
+    Snapshot s;
+    int n = 0;
+    while (r.next(s)) ++n;
+    CHECK(n == 2);
+    REQUIRE(r.warnings().size() == 1);
+    CHECK_THAT(r.warnings()[0], Catch::Contains("cut.dump:22: last snapshot truncated"));
+  }
 }
 
 TEST_CASE("dump: defects name file and line") {
