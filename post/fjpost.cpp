@@ -35,6 +35,7 @@ struct Options {
   std::string out, kind, strain = "gauge", crack_axis = "z";
   bool json = false, no_png = false, have_plane = false;
   std::set<std::string> given;  // options given on the command line
+  double tension_e = 0;         // E_ap of a tension series analysed in this run (for B)
   double lo = 0.1, hi = 0.5, plane = 0;
   WstGeometry wst;
 };
@@ -124,11 +125,12 @@ const std::vector<double>& strain_column(const Series& s, const Options& o) {
   return s.column(o.strain == "grip" ? "grip_strain" : "gauge_strain");
 }
 
-Report tension(const Series& s, const Options& o, Outputs& out) {
+Report tension(const Series& s, Options& o, Outputs& out) {
   Report r{s.path, "tension", {}, {}};
   const auto& e = strain_column(s, o);
   const auto& sg = s.column("stress_Pa");
   const TensionResult t = analyse_tension(e, sg, {o.lo, o.hi});
+  o.tension_e = t.fit.slope;
   r.add("E_ap_Pa", t.fit.slope);
   r.add("E_ap_fit_R2", t.fit.r2);
   r.count("E_ap_fit_points", static_cast<long>(t.fit.points));
@@ -202,6 +204,10 @@ Report wst(const Series& s, const Options& o, Outputs& out) {
   meta("ligament_height", "--ligament-height", g.ligament_height);
   meta("lever", "--lever", g.lever);
   meta("youngs_modulus", "--E", g.youngs_modulus);
+  if (g.youngs_modulus == 0 && o.tension_e > 0) {  // E_ap of a tension series given in the same run
+    g.youngs_modulus = o.tension_e;
+    r.notes.push_back("E for l_ch and B: E_ap " + num(o.tension_e) + " Pa of the tension series of this run");
+  }
   meta("wedge_angle_deg", "--wedge-angle", g.wedge_angle_deg);
   meta("wedge_friction", "--wedge-friction", g.wedge_friction);
   const auto& d = s.column("opening");
@@ -248,6 +254,41 @@ void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initi
   }
   fs::rename(part, vtp);
   out.written.push_back(vtp);
+}
+
+// Periodic homogenisation probes (kind "probe"): one row per relaxed probe, strains e_xx .. e_xy
+// (engineering shear) and stresses s_xx .. s_xy [Pa] in Voigt order.
+Report probe(const Series& s, Outputs& out) {
+  Report r{s.path, "probe", {}, {}};
+  static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+  std::vector<std::array<double, 6>> e(s.rows()), sg(s.rows());
+  for (int j = 0; j < 6; ++j) {
+    const auto& ec = s.column(std::string("e_") + comp[j]);
+    const auto& sc = s.column(std::string("s_") + comp[j]);
+    for (size_t i = 0; i < s.rows(); ++i) e[i][j] = ec[i], sg[i][j] = sc[i];
+  }
+  const ProbeResult p = analyse_probes(e, sg);
+  r.count("probes", p.probes);
+  for (int i = 0; i < 3; ++i) r.add(std::string("E_") + "xyz"[i] + "_Pa", p.youngs[i]);
+  r.add("E_mean_Pa", p.e_mean);
+  r.add("nu_mean", p.nu_mean);
+  r.add("E_directional_spread", p.e_spread);
+  if (p.full) {
+    r.add("E_hill_Pa", p.e_hill);
+    r.add("nu_hill", p.nu_hill);
+    r.add("anisotropy_AU", p.anisotropy_au);
+  } else {
+    r.notes.push_back("shear probes missing: only the probed columns of C; E_i and nu_ij from the normal block");
+  }
+  std::ostringstream c;
+  c << "row,C_1,C_2,C_3,C_4,C_5,C_6\n";
+  for (int i = 0; i < 6; ++i) {
+    c << comp[i];
+    for (int j = 0; j < 6; ++j) c << "," << (std::isnan(p.stiffness[i][j]) ? "" : num(p.stiffness[i][j]));
+    c << "\n";
+  }
+  out.text("stiffness.csv", c.str());
+  return r;
 }
 
 Report bonds(const std::string& path, const Options& o, Outputs& out) {
@@ -405,7 +446,7 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("inputs", o.inputs, "series tables (fix print) and bond dumps (dump local)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o.out, "output directory (default: <first input>.fjpost); must be new or made by fjpost");
-  app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst"}));
+  app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst", "probe"}));
   app.add_flag("--json", o.json, "print JSON instead of the table");
   app.add_flag("--no-png", o.no_png, "skip the plots");
   app.add_option("--strain", o.strain, "strain measure: gauge (extensometer) or grip")->check(CLI::IsMember({"gauge", "grip"}))->capture_default_str();
@@ -434,7 +475,11 @@ int main(int argc, char** argv) {
       if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
         throw std::runtime_error(in + ": lies in the output directory; give another --out");
     std::vector<Report> reps;
-    for (const auto& in : o.inputs) {
+    // tension series first: their E_ap serves a WST series of the same run
+    std::vector<std::string> order;
+    for (const auto& in : o.inputs) if (sniff(in) == "tension") order.push_back(in);
+    for (const auto& in : o.inputs) if (sniff(in) != "tension") order.push_back(in);
+    for (const auto& in : order) {
       const std::string what = sniff(in);
       if (what == "dump") {
         reps.push_back(dump_is_local(in) ? bonds(in, o, out) : atoms(in, out));
@@ -450,7 +495,8 @@ int main(int argc, char** argv) {
       if (kind == "tension") reps.push_back(tension(s, o, out));
       else if (kind == "cyclic") reps.push_back(cyclic(s, o, out));
       else if (kind == "wst") reps.push_back(wst(s, o, out));
-      else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst (or give --kind)");
+      else if (kind == "probe") reps.push_back(probe(s, out));
+      else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe (or give --kind)");
       for (const auto& w : s.warnings) reps.back().notes.push_back("warning: " + w);
     }
     if (o.json) print_json(reps, out.written);

@@ -126,3 +126,8 @@ fjpost_case("atom displacements" "atoms_matched +2\n +max_displacement_m +0.005\
 fjpost_case("option beats file metadata" "sigma_NT_Pa +250000" "${FJ_POST_DATA}/triangle_wst.txt" --lever 0)
 fjpost_case("two inputs, one output name" "two inputs would both write .*stress_strain.csv"
             "${FJ_POST_DATA}/bilinear_series.txt" "${FJ_POST_DATA}/bilinear_series.txt")
+# six unit probes of the isotropic glass of seed Table 2: E 78 GPa, nu 0.206, A^U 0
+fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy_AU +[0-9.e+-]+e-1[0-9]\n" "${FJ_POST_DATA}/isotropic_probes.txt")
+# B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
+fjpost_case("wst with E from tension" "brittleness_B +0.0101833"
+            "${FJ_POST_DATA}/triangle_wst_no_e.txt" "${FJ_POST_DATA}/bilinear_series.txt" --no-png)

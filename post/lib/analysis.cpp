@@ -1,5 +1,7 @@
 #include "analysis.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -151,6 +153,67 @@ CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const do
   for (double p : broken) sb += (p - r.plane) * (p - r.plane);
   r.spread_broken = broken.empty() ? 0 : std::sqrt(sb / broken.size());
   r.spread_over_size = rsum > 0 ? r.spread / (rsum / bonds.size()) : 0;
+  return r;
+}
+
+ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, const std::vector<std::array<double, 6>>& stress) {
+  if (strain.size() != stress.size() || strain.empty()) throw std::invalid_argument("probe: no probes");
+  ProbeResult r;
+  r.probes = static_cast<int>(strain.size());
+  double emax = 0;
+  for (const auto& e : strain)
+    for (double v : e) emax = std::max(emax, std::abs(v));
+  if (!(emax > 0)) throw std::invalid_argument("probe: all strains are zero");
+  std::vector<int> cols;
+  for (int j = 0; j < 6; ++j) {
+    for (const auto& e : strain) r.probed[j] = r.probed[j] || std::abs(e[j]) > 1e-9 * emax;
+    if (r.probed[j]) cols.push_back(j);
+  }
+  const int n = r.probes, k = static_cast<int>(cols.size());
+  if (n < k) throw std::invalid_argument("probe: " + std::to_string(n) + " probes for " + std::to_string(k) + " strain components");
+  Eigen::MatrixXd E(n, k), S(n, 6);
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; c < k; ++c) E(i, c) = strain[i][cols[c]];
+    for (int j = 0; j < 6; ++j) S(i, j) = stress[i][j];
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(E);
+  if (qr.rank() < k) throw std::invalid_argument("probe: the probes' strains are not independent");
+  const Eigen::MatrixXd Ct = qr.solve(S);  // k x 6: row c = column cols[c] of C
+  for (auto& row : r.stiffness) row.fill(std::nan(""));
+  for (int c = 0; c < k; ++c)
+    for (int i = 0; i < 6; ++i) r.stiffness[i][cols[c]] = Ct(c, i);
+  if (r.probed[0] && r.probed[1] && r.probed[2]) {  // normal block: E_i = 1 / S_ii, nu_ij = -S_ij / S_ii
+    Eigen::Matrix3d C3;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) C3(i, j) = r.stiffness[i][j];
+    const Eigen::Matrix3d S3 = C3.inverse();
+    double lo = 1e300, hi = 0, nsum = 0;
+    for (int i = 0; i < 3; ++i) {
+      r.youngs[i] = 1 / S3(i, i);
+      r.e_mean += r.youngs[i] / 3, lo = std::min(lo, r.youngs[i]), hi = std::max(hi, r.youngs[i]);
+      for (int j = 0; j < 3; ++j)
+        if (i != j) r.poisson[i][j] = -S3(i, j) / S3(i, i), nsum += r.poisson[i][j];
+    }
+    r.nu_mean = nsum / 6;
+    r.e_spread = (hi - lo) / r.e_mean;
+  }
+  r.full = k == 6;
+  if (r.full) {  // Voigt-Reuss-Hill and the universal anisotropy index (Ranganathan & Ostoja-Starzewski 2008)
+    Eigen::Matrix<double, 6, 6> C;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) C(i, j) = r.stiffness[i][j];
+    C = 0.5 * (C + C.transpose()).eval();
+    const Eigen::Matrix<double, 6, 6> Sc = C.inverse();
+    const double kv = (C(0, 0) + C(1, 1) + C(2, 2) + 2 * (C(0, 1) + C(0, 2) + C(1, 2))) / 9;
+    const double gv = (C(0, 0) + C(1, 1) + C(2, 2) - (C(0, 1) + C(0, 2) + C(1, 2)) + 3 * (C(3, 3) + C(4, 4) + C(5, 5))) / 15;
+    const double kr = 1 / (Sc(0, 0) + Sc(1, 1) + Sc(2, 2) + 2 * (Sc(0, 1) + Sc(0, 2) + Sc(1, 2)));
+    const double gr = 15 / (4 * (Sc(0, 0) + Sc(1, 1) + Sc(2, 2)) - 4 * (Sc(0, 1) + Sc(0, 2) + Sc(1, 2)) +
+                            3 * (Sc(3, 3) + Sc(4, 4) + Sc(5, 5)));
+    r.bulk_hill = 0.5 * (kv + kr), r.shear_hill = 0.5 * (gv + gr);
+    r.e_hill = 9 * r.bulk_hill * r.shear_hill / (3 * r.bulk_hill + r.shear_hill);                          // formulas.md
+    r.nu_hill = (3 * r.bulk_hill - 2 * r.shear_hill) / (2 * (3 * r.bulk_hill + r.shear_hill));
+    r.anisotropy_au = 5 * gv / gr + kv / kr - 6;
+  }
   return r;
 }
 

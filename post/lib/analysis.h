@@ -1,6 +1,7 @@
 // Post-processing formulas (no LIGGGHTS types); ../shared/reference/formulas.md lists them.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -84,5 +85,22 @@ struct BondRow {
   double radius;
 };
 CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const double* plane);
+
+// ---- periodic homogenisation probes: rows of relaxed (strain, stress) states in Voigt order
+// xx yy zz yz xz xy (engineering shear strains); the stiffness columns of the probed strain
+// components by least squares, sigma = C epsilon.
+struct ProbeResult {
+  int probes = 0;
+  std::array<bool, 6> probed{};       // strain components excited by some probe
+  std::array<std::array<double, 6>, 6> stiffness{};  // C [Pa]; NaN in columns not probed
+  bool full = false;                  // all six probed: full anisotropic analysis
+  double youngs[3] = {0, 0, 0};       // E_x, E_y, E_z from the normal block's compliance
+  double poisson[3][3] = {};          // nu_ij = -S_ij / S_ii (normal block)
+  double e_mean = 0, nu_mean = 0;     // averages of E_i and of the six nu_ij
+  double e_spread = 0;                // (max - min) / mean of E_i: directional anisotropy
+  double bulk_hill = 0, shear_hill = 0, e_hill = 0, nu_hill = 0;  // Voigt-Reuss-Hill (full only)
+  double anisotropy_au = 0;           // universal anisotropy index A^U (full only; 0 isotropic)
+};
+ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, const std::vector<std::array<double, 6>>& stress);
 
 }  // namespace fj::post

@@ -104,3 +104,63 @@ TEST_CASE("cracks: spread about a plane, counts by state and mode") {
   const CrackResult m = analyse_cracks(b, 2, nullptr);  // median plane of the failed bonds
   CHECK(m.plane == Approx(0.050));
 }
+
+namespace {
+// isotropic stiffness in Voigt notation (engineering shear strains)
+std::array<std::array<double, 6>, 6> isotropic(double e, double nu) {
+  const double l = e * nu / ((1 + nu) * (1 - 2 * nu)), g = e / (2 * (1 + nu));
+  std::array<std::array<double, 6>, 6> c{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) c[i][j] = l;
+    c[i][i] = l + 2 * g;
+    c[i + 3][i + 3] = g;
+  }
+  return c;
+}
+std::array<double, 6> stress_of(const std::array<std::array<double, 6>, 6>& c, const std::array<double, 6>& e) {
+  std::array<double, 6> s{};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) s[i] += c[i][j] * e[j];
+  return s;
+}
+}  // namespace
+
+TEST_CASE("probes: six unit probes of an isotropic solid give E, nu and A^U = 0") {
+  const auto c = isotropic(78e9, 0.206);  // seed Table 2, glass
+  std::vector<std::array<double, 6>> e, s;
+  for (int j = 0; j < 6; ++j) {
+    std::array<double, 6> ej{};
+    ej[j] = 1e-5;
+    e.push_back(ej), s.push_back(stress_of(c, ej));
+  }
+  const ProbeResult r = analyse_probes(e, s);
+  REQUIRE(r.full);
+  CHECK(r.e_hill == Approx(78e9).epsilon(1e-9));
+  CHECK(r.nu_hill == Approx(0.206).epsilon(1e-9));
+  CHECK(r.anisotropy_au == Approx(0).margin(1e-9));
+  for (int i = 0; i < 3; ++i) CHECK(r.youngs[i] == Approx(78e9).epsilon(1e-9));
+  CHECK(r.nu_mean == Approx(0.206).epsilon(1e-9));
+  CHECK(r.e_spread == Approx(0).margin(1e-12));
+}
+
+TEST_CASE("probes: normal probes only give the normal block; anisotropy is measured") {
+  auto c = isotropic(340e9, 0.24);  // alumina
+  c[0][0] *= 1.2;                   // stiffer along x
+  std::vector<std::array<double, 6>> e, s;
+  for (int j = 0; j < 3; ++j) {
+    std::array<double, 6> ej{};
+    ej[j] = -2e-5;
+    ej[(j + 1) % 3] = 0.5e-5;  // mixed probes: still independent
+    e.push_back(ej), s.push_back(stress_of(c, ej));
+  }
+  const ProbeResult r = analyse_probes(e, s);
+  CHECK_FALSE(r.full);
+  CHECK(r.probed[0]);
+  CHECK_FALSE(r.probed[3]);
+  CHECK(std::isnan(r.stiffness[0][3]));
+  CHECK(r.stiffness[0][0] == Approx(c[0][0]).epsilon(1e-9));
+  CHECK(r.stiffness[1][2] == Approx(c[1][2]).epsilon(1e-9));
+  CHECK(r.youngs[0] > r.youngs[1]);
+  CHECK(r.e_spread > 0.05);
+  CHECK_THROWS_WITH(analyse_probes({e[0], e[0]}, {s[0], s[0]}), Catch::Contains("not independent"));
+}
