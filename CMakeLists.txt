@@ -86,7 +86,7 @@ add_executable(fjpost post/fjpost.cpp)
 target_link_libraries(fjpost PRIVATE fjpost_lib CLI11::CLI11 ${VTK_LIBRARIES})
 target_compile_options(fjpost PRIVATE ${FJ_WARNINGS})
 add_executable(fj_plot post/fj_plot.cpp)
-target_link_libraries(fj_plot PRIVATE CLI11::CLI11 PkgConfig::PLPLOT)
+target_link_libraries(fj_plot PRIVATE fjpost_lib CLI11::CLI11)
 target_compile_options(fj_plot PRIVATE ${FJ_WARNINGS})
 
 add_executable(fj_lattice tools/fj_lattice.cpp)
