@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Error against run time of the tension example (examples/tension, uniform t = 6 MPa):
 # E_ap and strength against the grip strain rate (5,000 spheres) and against the sphere count
-# (at FJ_STUDY_RATE), plus the scatter between packing seeds at the default. One MPI rank.
+# (at FJ_STUDY_RATE, default 0.1 /s), plus the scatter between packing seeds at that rate. One MPI rank.
 # usage: bench/tension_study.sh [rates] [counts] [seeds]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

@@ -170,19 +170,22 @@ Report cyclic(const Series& s, const Options& o, Outputs& out) {
   const CyclicResult c = analyse_cyclic(e, sg, s.column("cycle"), s.column("phase"));
   r.add("E_ap_Pa", c.first_loading.slope);
   r.add("E_ap_fit_R2", c.first_loading.r2);
-  std::vector<double> k, pk, eu, d, res;
+  std::vector<double> k, pk, rev, eu, d, res;
   for (const CycleResult& cr : c.cycles) {
     const std::string p = "cycle" + std::to_string(cr.cycle) + "_";
     r.add(p + "peak_stress_Pa", cr.peak_stress);
+    r.add(p + "reversal_strain", cr.reversal_strain);
     r.add(p + "unloading_modulus_Pa", cr.unloading.slope);
     r.add(p + "damage", cr.damage);
     r.add(p + "residual_strain", cr.residual_strain);
-    k.push_back(cr.cycle), pk.push_back(cr.peak_stress), eu.push_back(cr.unloading.slope), d.push_back(cr.damage);
+    k.push_back(cr.cycle), pk.push_back(cr.peak_stress), rev.push_back(cr.reversal_strain), eu.push_back(cr.unloading.slope);
+    d.push_back(cr.damage);
     res.push_back(cr.residual_strain);
   }
-  r.notes.push_back("E_ap: first loading, stress in [0.2, 0.9] x its reversal stress; E per cycle: unloading in [0.2, 0.8] x its reversal stress; D = 1 - E / E_ap");
+  r.notes.push_back("E_ap: first loading, stress in [0.2, 0.9] x its reversal stress; E per cycle: unloading in [0.2, 0.8] x its reversal stress; D = 1 - E / E_ap; residual strain = last unloading point - its stress / E");
   out.text("stress_strain.csv", csv({o.strain + "_strain", "stress_Pa"}, {&e, &sg}));
-  out.text("cycles.csv", csv({"cycle", "peak_stress_Pa", "unloading_modulus_Pa", "damage", "residual_strain"}, {&k, &pk, &eu, &d, &res}));
+  out.text("cycles.csv", csv({"cycle", "peak_stress_Pa", "reversal_strain", "unloading_modulus_Pa", "damage", "residual_strain"},
+                             {&k, &pk, &rev, &eu, &d, &res}));
   if (!o.no_png) {
     std::vector<double> mpa(sg.size());
     for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;

@@ -20,6 +20,7 @@ run() {  # dir np rate
   mkdir -p "$1" && (cd "$1" && mpirun -np "$2" "$build/liggghts-fj" -log log -echo none -var common "$here/../examples/common" \
     -var data ../specimen.data -var erate "$3" -var gap "$gap" -in "$ex/in.tension" > screen 2>&1) || { tail "$1/screen"; exit 1; }
 }
+trap 'kill $(jobs -p) 2> /dev/null || true' EXIT   # no run left behind when a step fails
 run slow 1 0.05 & pid=$!; run default 1 0.1; wait "$pid"
 post() { "$build/fjpost" "$1/tension_series.txt" --out "$1/fjpost" --no-png | awk '{ v[$1] = $2 } END { print v["E_ap_Pa"], v["strength_Pa"] }'; }
 read -r e1 s1 < <(post default)
@@ -29,7 +30,9 @@ awk -v e1="$e1" -v e2="$e2" -v s1="$s1" -v s2="$s2" 'BEGIN {
   printf "rate 0.1 vs 0.05 /s: E_ap %.5g vs %.5g Pa (%+.2f %%), strength %.5g vs %.5g Pa (%+.2f %%)\n", e1, e2, 100 * de, s1, s2, 100 * ds
   if (de * de > 4e-4 || ds * ds > 4e-4) { print "FAIL: halving the rate changed E_ap or the strength by 2 % or more"; exit 1 } }'
 run np1 1 0.4 & pid=$!; run np2 2 0.4; wait "$pid"
-paste np1/tension_series.txt np2/tension_series.txt | awk '!/^#/ {
+# the stop rule works in 500-step chunks: after fracture the two runs may stop a chunk apart, so
+# only the lines both runs wrote are compared
+paste np1/tension_series.txt np2/tension_series.txt | awk '!/^#/ && NF == 28 {
     n++; if ($1 != $15) { print "FAIL: series lines differ in step: " $1 " vs " $15; exit 1 }
     d = $5 - $19; if (d < 0) d = -d; if ($5 > pk) pk = $5; if ($19 > pk2) pk2 = $19
     if ($13 + $14 == 0 && $27 + $28 == 0) { if (d > pre) pre = d } else if (d > post) post = d }

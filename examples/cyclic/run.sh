@@ -13,6 +13,7 @@ build=$(cd "$here/../../build" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
 out=${FJ_OUT:-$here/out}
+out=$(realpath -m "$out")   # absolute: the script changes directory before the final move
 mkdir -p "$(dirname "$out")"
 work=$(mktemp -d "${out%/}.run.XXXXXX")
 trap 'echo "cyclic: stopped; partial results kept in $work" >&2' ERR
@@ -30,9 +31,9 @@ grep -a "^SPECIMEN:\|^CYCLIC:" screen.cyclic
 # fjpost: E_ap, unloading modulus, damage and residual strain per cycle, plots (docs/fjpost.md)
 "$build/fjpost" cyclic_series.txt cyclic_bonds.dump --out fjpost > fjpost.txt
 awk '$1 == "E_ap_Pa" { e = $2 } $1 == "E_ap_fit_R2" { printf "cyclic: E_ap %.2f GPa (first loading, fit R^2 %.4f)\n", e / 1e9, $2 }' fjpost.txt
-printf "| cycle | peak stress [MPa] | unloading modulus [GPa] | damage 1 - E/E_ap | residual gauge strain |\n"
-printf "| --- | --- | --- | --- | --- |\n"
-awk -F, 'NR > 1 { printf "| %d | %.3f | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3 / 1e9, $4, $5 }' fjpost/cycles.csv
+printf "| cycle | peak stress [MPa] | reversal gauge strain | unloading modulus [GPa] | damage 1 - E/E_ap | residual gauge strain |\n"
+printf "| --- | --- | --- | --- | --- | --- |\n"
+awk -F, 'NR > 1 { printf "| %d | %.3f | %.3g | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3, $4 / 1e9, $5, $6 }' fjpost/cycles.csv
 cp fjpost/stress_strain.png fjpost/damage.png .
 awk -v s="$start" -v e="$end" -v np="$np" 'BEGIN{printf "cyclic: LIGGGHTS run %.1f s on %s MPI rank(s)\n", e - s, np}'
 trap - ERR

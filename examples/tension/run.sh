@@ -17,6 +17,7 @@ np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7}
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}
+out=$(realpath -m "$out")   # absolute: the script changes directory before the final move
 mkdir -p "$(dirname "$out")"
 work=$(mktemp -d "${out%/}.run.XXXXXX")
 trap 'echo "tension: stopped; partial results kept in $work" >&2' ERR
@@ -37,11 +38,14 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
 }
 pids=()
+trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed or interrupted run stops the other cases
 for m in $cases; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
   one_case "$m" & pids+=($!)
 done
-for p in "${pids[@]}"; do wait "$p"; done
+failed=0
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+[ "$failed" -eq 0 ] || { echo "tension: a case failed; partial results kept in $work" >&2; exit 1; }
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep SPECIMEN
 printf "| case | E_ap [GPa] | fit R^2 | strength [MPa] | peak gauge strain | E_s [GPa] | E_s / E_ap | grip imbalance | run [s] |\n"
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"

@@ -62,8 +62,8 @@ CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector
     CycleResult cr;
     cr.cycle = c;
     for (size_t i : load) cr.peak_stress = std::max(cr.peak_stress, stress[i]);
-    const double srev = stress[unload.front()];
-    cr.reversal_strain = strain[unload.front()];
+    const double srev = stress[load.back()];  // the last loading point: the reversal
+    cr.reversal_strain = strain[load.back()];
     if (c == 1) {
       std::vector<size_t> w;
       const double s1 = stress[load.back()];
@@ -76,7 +76,10 @@ CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector
       if (stress[i] >= 0.2 * srev && stress[i] <= 0.8 * srev) w.push_back(i);
     cr.unloading = fit_line(strain, stress, w);
     cr.damage = out.first_loading.slope > 0 ? 1 - cr.unloading.slope / out.first_loading.slope : 0;  // formulas.md
-    cr.residual_strain = strain[unload.back()];
+    // residual strain at zero stress: the last unloading point carried down the unloading line
+    // (the deck stops the unloading a little above zero stress)
+    const size_t last = unload.back();
+    cr.residual_strain = strain[last] - (cr.unloading.slope > 0 ? stress[last] / cr.unloading.slope : 0);
     out.cycles.push_back(cr);
   }
   if (out.cycles.empty()) throw std::invalid_argument("cyclic: no complete load-unload cycle");

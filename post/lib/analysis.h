@@ -36,7 +36,7 @@ struct CycleResult {
   double peak_stress = 0, reversal_strain = 0;
   LineFit unloading;           // E = unloading.slope over [lo, hi] x the reversal stress
   double damage = 0;           // D = 1 - E / E_ap (formulas.md)
-  double residual_strain = 0;  // strain at the end of the unloading
+  double residual_strain = 0;  // strain at zero stress: last unloading point - its stress / E
 };
 struct CyclicResult {
   LineFit first_loading;       // E_ap over [0.2, 0.9] x the first reversal stress

@@ -38,7 +38,7 @@ TEST_CASE("cyclic: known unloading moduli give the damage per cycle") {
     const double peak_e = k * 1e-5, ek = 40e9 * (1 - 0.1 * k), srev = 40e9 * peak_e * (1 - 0.05 * (k - 1));
     for (int i = 0; i <= 20; ++i)
       e.push_back(res + (peak_e - res) * i / 20.0), s.push_back(srev * i / 20.0), c.push_back(k), p.push_back(1);
-    for (int i = 1; i <= 20; ++i) {
+    for (int i = 1; i <= 19; ++i) {  // the deck stops the unloading above zero stress: here at 5 %
       const double si = srev * (1 - i / 20.0);
       e.push_back(peak_e - (srev - si) / ek), s.push_back(si), c.push_back(k), p.push_back(-1);
     }
@@ -51,7 +51,8 @@ TEST_CASE("cyclic: known unloading moduli give the damage per cycle") {
     CHECK(r.cycles[k - 1].unloading.slope == Approx(40e9 * (1 - 0.1 * k)).epsilon(1e-9));
     CHECK(r.cycles[k - 1].damage == Approx(0.1 * k).epsilon(1e-9));
   }
-  CHECK(r.cycles[0].residual_strain == Approx(1e-5 - 40e9 * 1e-5 / 36e9).epsilon(1e-9));
+  CHECK(r.cycles[0].residual_strain == Approx(1e-5 - 40e9 * 1e-5 / 36e9).epsilon(1e-9));  // at zero stress
+  CHECK(r.cycles[1].reversal_strain == Approx(2e-5));
 }
 
 TEST_CASE("wst: splitting force of a frictionless and of a rough wedge") {
