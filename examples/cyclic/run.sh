@@ -13,15 +13,8 @@ build=$(cd "$here/../../build" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
 out=${FJ_OUT:-$here/out}
-out=$(realpath -m "$out")   # absolute: the script changes directory before the final move
-mkdir -p "$(dirname "$out")"
-work=$(mktemp -d "${out%/}.run.XXXXXX")
-trap 'echo "cyclic: stopped; partial results kept in $work" >&2' ERR
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
-export OMPI_MCA_hwloc_base_binding_policy=none
-cd "$work"
-read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" "$seed" specimen.data)
+name=cyclic
+source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 start=$(date +%s.%N)
 mpirun -np "$np" "$build/liggghts-fj" -log log.cyclic -echo none -var common "$here/../common" -var data specimen.data \
   -var erate "$erate" -var m "$m" -var gap "$gap" -var eref "$eref" -in "$here/in.cyclic" > screen.cyclic 2>&1 || {
@@ -36,6 +29,5 @@ printf "| --- | --- | --- | --- | --- | --- |\n"
 awk -F, 'NR > 1 { printf "| %d | %.3f | %.3g | %.2f | %.3f | %.3g |\n", $1, $2 / 1e6, $3, $4 / 1e9, $5, $6 }' fjpost/cycles.csv
 cp fjpost/stress_strain.png fjpost/damage.png .
 awk -v s="$start" -v e="$end" -v np="$np" 'BEGIN{printf "cyclic: LIGGGHTS run %.1f s on %s MPI rank(s)\n", e - s, np}'
-trap - ERR
-rm -rf "$out" && mv "$work" "$out"
+finish_run
 echo "cyclic: results in $out (stress_strain.png, damage.png, fjpost/cycles.csv, cyclic_series.txt, cyclic_bonds.dump, fjpost/cracks.vtp)"

@@ -17,15 +17,8 @@ np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7}
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}
-out=$(realpath -m "$out")   # absolute: the script changes directory before the final move
-mkdir -p "$(dirname "$out")"
-work=$(mktemp -d "${out%/}.run.XXXXXX")
-trap 'echo "tension: stopped; partial results kept in $work" >&2' ERR
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
-export OMPI_MCA_hwloc_base_binding_policy=none
-cd "$work"
-read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" "$seed" specimen.data)
+name=tension
+source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   mkdir -p "m_$1" && cd "m_$1"
   local start end
@@ -62,7 +55,6 @@ also=()
 for p in "${plots[@]:1}"; do also+=(--also "$p"); done
 "$build/fj_plot" "${plots[0]}" stress_strain.png --x 4 --y 5 --yscale 1e-6 --xlabel "gauge strain" --ylabel "stress [MPa]" \
   --title "uniaxial tension, $count spheres, strain rate $erate /s" "${also[@]}" "${labels[@]}" > /dev/null
-trap - ERR
-rm -rf "$out" && mv "$work" "$out"
+finish_run
 echo "tension: E_ap from the gauge strain (fit 10-50 % of the peak), E_s = peak / gauge strain at the peak (fjpost)"
 echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/fjpost/: CSV, cracks.vtp)"
