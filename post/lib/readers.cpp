@@ -249,40 +249,36 @@ bool DumpReader::read_snapshot(Snapshot& s) {
   }
   pending_ = false;
   s.first_line = lines_.line();
-  auto need = [&](const char* what) {
-    if (!lines_.next(b, e)) return false;
-    (void)what;
-    return true;
-  };
+  auto more = [&] { return lines_.next(b, e); };  // false: the file ends inside this snapshot
   auto truncated = [&](const std::string& what) {
     warnings_.push_back(where(lines_.path(), s.first_line) + "last snapshot truncated (" + what + "); skipped");
     return false;
   };
   std::vector<double> tmp;
   bool ok;
-  if (!need("step")) return truncated("no step");
+  if (!more()) return truncated("no step");
   tmp.clear();
   if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] != std::floor(tmp[0]) || std::abs(tmp[0]) > 9e15)
     fail("time step: expected one integer");
   s.step = static_cast<long>(tmp[0]);
   if (s.step <= last_step_ && count_ > 0)
     fail("time step " + std::to_string(s.step) + " does not follow " + std::to_string(last_step_));
-  if (!need("item")) return truncated("no count");
+  if (!more()) return truncated("no count");
   if (!starts_with(b, e, "ITEM: NUMBER OF ")) fail("expected 'ITEM: NUMBER OF ATOMS' or 'ENTRIES'");
-  if (!need("count")) return truncated("no count");
+  if (!more()) return truncated("no count");
   tmp.clear();
   if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] < 0 || tmp[0] != std::floor(tmp[0]) || tmp[0] > 2e9)
     fail("expected the number of rows (an integer 0..2e9)");
   s.rows = static_cast<size_t>(tmp[0]);
-  if (!need("box")) return truncated("no box");
+  if (!more()) return truncated("no box");
   if (starts_with(b, e, "ITEM: BOX BOUNDS")) {
     for (int d = 0; d < 3; ++d) {
-      if (!need("box")) return truncated("box bounds");
+      if (!more()) return truncated("box bounds");
       tmp.clear();
       if (parse_numbers(b, e, tmp, ok) < 2 || !ok) fail("box bounds: expected two numbers");
       s.box[d][0] = tmp[0], s.box[d][1] = tmp[1];
     }
-    if (!need("columns")) return truncated("no columns");
+    if (!more()) return truncated("no columns");
   }
   if (starts_with(b, e, "ITEM: ATOMS")) s.local = false;
   else if (starts_with(b, e, "ITEM: ENTRIES")) s.local = true;
