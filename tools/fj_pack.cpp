@@ -10,6 +10,7 @@
 #include <string>
 
 #include "packing.h"
+#include "phases.h"
 
 namespace {
 
@@ -17,13 +18,15 @@ bool write_data(const std::string& path, const fj::pack::Packing& p, const std::
   const std::string tmp = path + ".part";
   FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) return false;
-  std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n1 atom types\n\n", title.c_str(), p.spheres.size());
+  int types = 1;
+  for (const auto& s : p.spheres) types = std::max(types, s.type);
+  std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n%d atom types\n\n", title.c_str(), p.spheres.size(), types);
   const char* axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) std::fprintf(f, "0 %.17g %slo %shi\n", p.box[d], axis[d], axis[d]);
   std::fprintf(f, "\nAtoms\n\n");
   for (size_t n = 0; n < p.spheres.size(); ++n) {
     const auto& s = p.spheres[n];
-    std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", n + 1, 2 * s.r, density, s.x[0], s.x[1], s.x[2]);
+    std::fprintf(f, "%zu %d %.17g %.17g %.17g %.17g %.17g\n", n + 1, s.type, 2 * s.r, density, s.x[0], s.x[1], s.x[2]);
   }
   const bool ok = std::fclose(f) == 0;
   if (!ok) return std::remove(tmp.c_str()), false;
@@ -41,7 +44,9 @@ int main(int argc, char** argv) {
   std::string out, periodic = "none", container = "box", faces = "cut";
   double gap = 0, density = 2500;
   bool force = false;
-  app.add_option("out", out, "data file to write (atom_style granular, one atom type)")->required();
+  double inclusions = 0, pores = 0;
+  int inclusion_cells = 1;
+  app.add_option("out", out, "data file to write (atom_style granular; type 1, and 2 in inclusions)")->required();
   app.add_option("--count", spec.count, "number of spheres")->capture_default_str();
   app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")->capture_default_str();
   app.add_option("--rmax", spec.rmax, "largest radius [m]")->capture_default_str();
@@ -58,6 +63,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", spec.max_steps, "FIRE iterations before giving up")->capture_default_str();
   app.add_option("--gap", gap, "report the coordination for this installation gap [m]")->capture_default_str();
   app.add_option("--density", density, "particle density written to the file [kg/m^3]")->capture_default_str();
+  app.add_option("--inclusions", inclusions, "volume fraction of FCC spherical inclusions (type 2) in a cubic periodic cell")
+      ->capture_default_str();
+  app.add_option("--inclusion-cells", inclusion_cells, "FCC unit cells per edge (4 inclusions each)")->capture_default_str();
+  app.add_option("--pores", pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
+      ->capture_default_str();
   app.add_flag("--force", force, "overwrite an existing output file");
   CLI11_PARSE(app, argc, argv);
 
@@ -92,6 +102,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fj_pack: %s\n", e.c_str());
     return 2;
   }
+  if (const std::string e = fj::pack::validate_inclusions(spec, inclusions, inclusion_cells); !e.empty()) {
+    std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
+    return 2;
+  }
+  if (!(pores >= 0 && pores < 0.5)) {
+    std::fprintf(stderr, "fj_pack: --pores %g: allowed [0, 0.5)\n", pores);
+    return 2;
+  }
   if (!force && std::filesystem::exists(out)) {
     std::fprintf(stderr, "fj_pack: %s exists; give --force to overwrite it\n", out.c_str());
     return 2;
@@ -113,11 +131,13 @@ int main(int argc, char** argv) {
                  spec.phi, p.steps, p.max_overlap / (0.5 * (spec.rmin + spec.rmax)));
     return 1;
   }
+  const fj::pack::InclusionReport inc = fj::pack::assign_fcc_inclusions(p, inclusions, inclusion_cells);
+  const fj::pack::PoreReport pore = fj::pack::remove_pores(p, pores, spec.seed);
   char title[512];
   std::snprintf(title, sizeof title,
-                "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu",
+                "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu, inclusions %.4g (%d cells), pores %.4g",
                 static_cast<int>(p.spheres.size()), spec.rmin, spec.rmax, p.phi, container.c_str(), periodic.c_str(), faces.c_str(),
-                static_cast<unsigned long long>(spec.seed));
+                static_cast<unsigned long long>(spec.seed), inclusions, inclusion_cells, pores);
   if (!write_data(out, p, title, density)) {
     std::fprintf(stderr, "fj_pack: could not write %s: %s\n", out.c_str(), std::strerror(errno));
     return 1;
@@ -126,6 +146,11 @@ int main(int argc, char** argv) {
               p.box[2], container.c_str(), periodic.c_str());
   std::printf("fj_pack: solid fraction %.4f, porosity %.4f; largest overlap %.2g m; %ld FIRE steps, %.2f s\n", p.phi,
               1 - p.phi, p.max_overlap, p.steps, seconds);
+  if (inclusions > 0)
+    std::printf("fj_pack: %d FCC inclusions of radius %.6g m: %d spheres of type 2, inclusion volume fraction %.4f (asked %.4f)\n",
+                inc.inclusions, inc.radius, inc.spheres, inc.fraction, inclusions);
+  if (pores > 0)
+    std::printf("fj_pack: pores: %d spheres removed, porosity %.4f of the solid (asked %.4f)\n", pore.removed, pore.porosity, pores);
   if (gap > 0)
     std::printf("fj_pack: installation gap %.3g m: mean coordination %.3f, spheres with < 3 neighbours %.2f %%\n", gap,
                 fj::pack::coordination(p, gap), 100 * fj::pack::rattler_fraction(p, gap, 3));

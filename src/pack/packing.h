@@ -37,6 +37,7 @@ struct Spec {
 struct Sphere {
   std::array<double, 3> x;
   double r;
+  int type = 1;  // LIGGGHTS atom type (phases.h: 2 inside an inclusion)
 };
 
 struct Packing {
