@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "analysis.h"
+#include "bounds.h"
 #include "plot.h"
 #include "readers.h"
 
@@ -259,6 +260,31 @@ void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initi
   out.written.push_back(vtp);
 }
 
+// Voigt, Reuss and HS bounds beside a probe result when the series names the two phases
+// (`# @phase1_E`, `@phase1_nu`, `@phase2_E`, `@phase2_nu`, `@fraction` of phase 2; phase 2 with
+// E = 0 is a pore), and where E and nu lie between the HS bounds (0 on HS-, 1 on HS+).
+void add_bounds(const Series& s, double E, double nu, Report& r) {
+  const auto meta = [&](const char* k) { const auto it = s.meta.find(k); return it == s.meta.end() ? 0.0 : it->second; };
+  const double e1 = meta("phase1_E"), e2 = meta("phase2_E"), f = meta("fraction");
+  if (!(e1 > 0)) return;
+  const Moduli m1 = from_youngs_poisson(e1, meta("phase1_nu"));
+  const Moduli m2 = e2 > 0 ? from_youngs_poisson(e2, meta("phase2_nu")) : Moduli{0, 0};
+  const Bounds b = composite_bounds(m1, m2, f);
+  const double el = youngs(b.hs_lower), eu = youngs(b.hs_upper);
+  const double nl = poisson(b.hs_lower), nu_u = poisson(b.hs_upper);
+  r.add("fraction", f);
+  r.add("E_HS_lower_Pa", el);
+  r.add("E_HS_upper_Pa", eu);
+  r.add("E_voigt_Pa", youngs(b.voigt));
+  r.add("E_reuss_Pa", youngs(b.reuss));
+  r.add("E_HS_position", eu > el ? (E - el) / (eu - el) : std::nan(""));
+  r.add("nu_HS_lower", nl);
+  r.add("nu_HS_upper", nu_u);
+  r.add("nu_HS_position", nu_u != nl ? (nu - nl) / (nu_u - nl) : std::nan(""));
+  const double tol = 1e-9 * std::max(std::abs(eu), 1.0);
+  if (E < el - tol || E > eu + tol) r.notes.push_back("E lies outside the HS bounds");
+}
+
 // Periodic homogenisation probes (kind "probe"): one row per relaxed probe, strains e_xx .. e_xy
 // (engineering shear) and stresses s_xx .. s_xy [Pa] in Voigt order.
 Report probe(const Series& s, Outputs& out) {
@@ -276,6 +302,8 @@ Report probe(const Series& s, Outputs& out) {
   r.add("E_mean_Pa", p.e_mean);
   r.add("nu_mean", p.nu_mean);
   r.add("E_directional_spread", p.e_spread);
+  r.add("nu_spread", p.nu_spread);
+  r.add("normal_shear_coupling", p.shear_coupling);
   if (p.full) {
     r.add("E_hill_Pa", p.e_hill);
     r.add("nu_hill", p.nu_hill);
@@ -283,6 +311,7 @@ Report probe(const Series& s, Outputs& out) {
   } else {
     r.notes.push_back("shear probes missing: only the probed columns of C; E_i and nu_ij from the normal block");
   }
+  add_bounds(s, p.full ? p.e_hill : p.e_mean, p.full ? p.nu_hill : p.nu_mean, r);
   std::ostringstream c;
   c << "row,C_1,C_2,C_3,C_4,C_5,C_6\n";
   for (int i = 0; i < 6; ++i) {

@@ -199,6 +199,14 @@ ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, con
     }
     r.nu_mean = nsum / 6;
     r.e_spread = (hi - lo) / r.e_mean;
+    double nlo = 1e300, nhi = -1e300, cmax = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (i != j) nlo = std::min(nlo, r.poisson[i][j]), nhi = std::max(nhi, r.poisson[i][j]);
+        cmax = std::max(cmax, std::abs(r.stiffness[3 + i][j]));
+      }
+    r.nu_spread = nhi - nlo;
+    r.shear_coupling = cmax / ((C3(0, 0) + C3(1, 1) + C3(2, 2)) / 3);
   }
   r.full = k == 6;
   if (r.full) {  // Voigt-Reuss-Hill and the universal anisotropy index (Ranganathan & Ostoja-Starzewski 2008)

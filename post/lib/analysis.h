@@ -98,6 +98,8 @@ struct ProbeResult {
   double poisson[3][3] = {};          // nu_ij = -S_ij / S_ii (normal block)
   double e_mean = 0, nu_mean = 0;     // averages of E_i and of the six nu_ij
   double e_spread = 0;                // (max - min) / mean of E_i: directional anisotropy
+  double nu_spread = 0;               // max - min of the six nu_ij
+  double shear_coupling = 0;          // max |C_shear,normal| / mean C_ii: 0 for orthotropic symmetry
   double bulk_hill = 0, shear_hill = 0, e_hill = 0, nu_hill = 0;  // Voigt-Reuss-Hill (full only)
   double anisotropy_au = 0;           // universal anisotropy index A^U (full only; 0 isotropic)
 };

@@ -1,0 +1,25 @@
+// Bounds on the elastic moduli of an isotropic two-phase composite (formulas.md, elastic
+// homogenisation): Voigt, Reuss and Hashin-Shtrikman (Hashin & Shtrikman, J. Mech. Phys. Solids
+// 11, 127, 1963). A phase of zero moduli is a pore.
+#pragma once
+
+namespace fj::post {
+
+struct Moduli {
+  double K = 0, G = 0;  // bulk and shear modulus [Pa]
+};
+
+Moduli from_youngs_poisson(double E, double nu);
+double youngs(const Moduli& m);   // 9 K G / (3 K + G); 0 for a void
+double poisson(const Moduli& m);  // (3 K - 2 G) / (2 (3 K + G))
+
+struct Bounds {
+  Moduli hs_lower, hs_upper, voigt, reuss;
+};
+
+// Bounds for phase 1 with volume fraction 1 - f2 and phase 2 with f2 (0 <= f2 <= 1). The HS
+// bounds take the softer and the stiffer phase as reference for K and for G separately
+// (Walpole's form, equal to HS for well-ordered phases).
+Bounds composite_bounds(const Moduli& phase1, const Moduli& phase2, double f2);
+
+}  // namespace fj::post
