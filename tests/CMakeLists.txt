@@ -1,5 +1,5 @@
 find_package(Catch2 2 REQUIRED)
-add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp kernel/test_packing.cpp)
+add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp kernel/test_packing.cpp kernel/test_phases.cpp)
 target_link_libraries(fj_kernel_tests PRIVATE fj_kernel fj_pack_lib Catch2::Catch2)
 target_compile_options(fj_kernel_tests PRIVATE ${FJ_WARNINGS})
 include(Catch)
@@ -93,7 +93,7 @@ fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0
              "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)
 
 # ---- fjpost: formulas against known curves, readers against malformed files, the command line
-add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp)
+add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp)
 target_link_libraries(fjpost_tests PRIVATE fjpost_lib Catch2::Catch2)
 target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")
@@ -131,3 +131,21 @@ fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy
 # B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
 fjpost_case("wst with E from tension" "brittleness_B +0.0101833"
             "${FJ_POST_DATA}/triangle_wst_no_e.txt" "${FJ_POST_DATA}/bilinear_series.txt" --no-png)
+# ---- periodic homogenisation (examples/homogenisation deck): lattice closed forms, 1 vs 2 ranks, HS bounds
+add_test(NAME "homogenisation: lattices, 1 vs 2 ranks, HS bounds"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/homogenisation.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/homogenisation")
+set_tests_properties("homogenisation: lattices, 1 vs 2 ranks, HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ---- fjcalibrate: round trip, resume after interruption, unreachable target
+add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate")
+set_tests_properties("fjcalibrate: round trip, resume, unreachable target" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
+fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
+fj_pack_case("pores out of range" "--pores 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)
+add_test(NAME "fjcalibrate: nu without a periodic cell refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --nu 0.2)
+set_tests_properties("fjcalibrate: nu without a periodic cell refused" PROPERTIES PASS_REGULAR_EXPRESSION "need --cell \\(a periodic cell\\)")
+add_test(NAME "fjcalibrate: E_s / E_ap out of range refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --es-ratio 1.5)
+set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES PASS_REGULAR_EXPRESSION "--es-ratio 1.5: allowed \\(0, 1\\]")
+add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
+set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
+include(wst.cmake OPTIONAL)   # the wedge splitting test (examples/wst)

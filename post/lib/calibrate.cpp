@@ -1,0 +1,234 @@
+#include "calibrate.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace fj::post {
+namespace {
+
+// A probe does not depend on the strength parameters: fixed values so that equal elastic
+// parameters make equal jobs (and hit the simulation log).
+Job job(Test test, LocalParams p) {
+  if (test != Test::tension) p.sigma0 = 0, p.m = kInf;
+  return {test, p};
+}
+
+struct Point {
+  double u, f;  // search variable and measured quantity
+};
+
+// Measurement of a stage: the quantity from a simulation result.
+using Quantity = std::function<double(const Measured&)>;
+
+class Runner {
+ public:
+  Runner(const Evaluator& run, int& count) : run_(run), count_(count) {}
+  std::vector<Measured> operator()(const std::vector<Job>& jobs) {
+    count_ += static_cast<int>(jobs.size());
+    auto r = run_(jobs);
+    for (size_t i = 0; i < r.size(); ++i)
+      if (!r[i].ok) throw std::runtime_error("simulation failed: " + r[i].error);
+    return r;
+  }
+
+ private:
+  const Evaluator& run_;
+  int& count_;
+};
+
+// Solves quantity(params(u)) = target on [ulo, uhi] for a monotonic relation, from two first
+// points run side by side (u0, u1), then secant steps (regula falsi with the Illinois
+// correction once bracketed). Reports the range seen when the target lies beyond a bound.
+Stage solve(const std::string& name, const std::string& qname, const Target& target, LocalParams& p, Test test,
+            const std::function<void(LocalParams&, double)>& set, const std::function<double(double)>& shown,
+            double u0, double u1, double ulo, double uhi, const Quantity& q, Runner& run, int max_steps,
+            Measured& last, bool proportional = false) {
+  Stage s;
+  s.name = name, s.quantity = qname, s.target = target.value;
+  auto params = [&](double u) { LocalParams x = p; set(x, u); return x; };
+  auto err = [&](double f) { return target_error(target, f); };
+  std::vector<Point> pts;
+  std::vector<Measured> res;
+  std::vector<double> us = {u0};
+  if (u1 != u0 && !proportional) us.push_back(u1);
+  {
+    std::vector<Job> jobs;
+    for (double u : us) jobs.push_back(job(test, params(u)));
+    res = run(jobs);
+    s.simulations += static_cast<int>(jobs.size());
+    for (size_t i = 0; i < us.size(); ++i) pts.push_back({us[i], q(res[i])});
+  }
+  if (proportional && std::abs(err(pts[0].f)) > target.tol && pts[0].f > 0) {
+    // quantity proportional to exp(u): the second point lands on the target if the law holds
+    const double u = std::clamp(u0 + std::log(target.value / pts[0].f), ulo, uhi);
+    auto r = run({job(test, params(u))});
+    ++s.simulations;
+    pts.push_back({u, q(r[0])}), res.push_back(r[0]);
+  }
+  auto best = [&]() {
+    size_t b = 0;
+    for (size_t i = 1; i < pts.size(); ++i)
+      if (std::abs(err(pts[i].f)) < std::abs(err(pts[b].f))) b = i;
+    return b;
+  };
+  auto finish = [&](size_t b, const Measured& m) {
+    set(p, pts[b].u);
+    s.value = shown(pts[b].u), s.achieved = pts[b].f, s.error = err(pts[b].f);
+    s.reached = std::abs(s.error) <= target.tol;
+    last = m;
+  };
+  std::vector<Measured> measured = res;
+  for (int step = 0;; ++step) {
+    const size_t b = best();
+    if (std::abs(err(pts[b].f)) <= target.tol || step >= max_steps || pts.size() < 2) {
+      if (pts.size() < 2 && std::abs(err(pts[b].f)) > target.tol && step < max_steps) {
+        // single start point: step towards the target by 10 % of the range
+        const double u = std::clamp(pts[b].u + 0.1 * (uhi - ulo) * ((pts[b].f < target.value) ? 1 : -1), ulo, uhi);
+        auto r = run({job(test, params(u))});
+        ++s.simulations;
+        pts.push_back({u, q(r[0])}), measured.push_back(r[0]);
+        continue;
+      }
+      finish(b, measured[b]);
+      if (!s.reached) s.note = "not reached in " + std::to_string(s.simulations) + " simulations";
+      return s;
+    }
+    // the two points closest in u that bracket the target, else the two latest
+    const Point* a = nullptr;
+    const Point* c = nullptr;
+    for (size_t i = 0; i < pts.size(); ++i)
+      for (size_t j = 0; j < pts.size(); ++j)
+        if (i != j && pts[i].f < target.value && pts[j].f > target.value &&
+            (!a || std::abs(pts[i].u - pts[j].u) < std::abs(a->u - c->u)))
+          a = &pts[i], c = &pts[j];
+    double u;
+    const bool bracketed = a != nullptr;
+    if (!bracketed) a = &pts[pts.size() - 2], c = &pts[pts.size() - 1];
+    const double slope = (c->f - a->f) / (c->u - a->u);
+    if (!std::isfinite(slope) || slope == 0) {
+      u = bracketed ? 0.5 * (a->u + c->u) : std::clamp(c->u + (c->u - a->u), ulo, uhi);
+    } else {
+      u = c->u + (target.value - c->f) / slope;
+      if (bracketed) {
+        const double lo = std::min(a->u, c->u), hi = std::max(a->u, c->u);
+        if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
+      }
+    }
+    u = std::clamp(u, ulo, uhi);
+    bool repeat = false;
+    for (const auto& pt : pts) repeat = repeat || std::abs(pt.u - u) <= 1e-12 * (std::abs(u) + 1e-300);
+    if (repeat && !bracketed) {  // at a bound and still short of the target: out of reach
+      double lo = pts[0].f, hi = pts[0].f;
+      for (const auto& pt : pts) lo = std::min(lo, pt.f), hi = std::max(hi, pt.f);
+      finish(best(), measured[best()]);
+      s.reachable = false, s.range_lo = lo, s.range_hi = hi;
+      std::ostringstream n;
+      n << "unreachable: " << qname << " spans [" << lo << ", " << hi << "] over the " << name << " range searched";
+      s.note = n.str();
+      return s;
+    }
+    if (repeat) u = 0.5 * (a->u + c->u);
+    auto r = run({job(test, params(u))});
+    ++s.simulations;
+    pts.push_back({u, q(r[0])}), measured.push_back(r[0]);
+  }
+}
+
+}  // namespace
+
+double target_error(const Target& t, double achieved) {
+  return t.relative ? (achieved - t.value) / t.value : achieved - t.value;
+}
+
+Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluator& evaluator, const Limits& lim) {
+  Calibration cal;
+  cal.params = start;
+  LocalParams& p = cal.params;
+  Runner run(evaluator, cal.simulations);
+  const Quantity qE = [](const Measured& m) { return m.E; };
+  const Quantity qnu = [](const Measured& m) { return m.nu; };
+  const Quantity qS = [](const Measured& m) { return m.strength; };
+  const Quantity qR = [](const Measured& m) { return m.es_ratio; };
+  const auto set_log = [](double LocalParams::*field) {
+    return std::function<void(LocalParams&, double)>([field](LocalParams& x, double u) { x.*field = std::exp(u); });
+  };
+  const std::function<double(double)> exp_shown = [](double u) { return std::exp(u); };
+  const bool brittle_strength = tg.strength.set && !tg.es_ratio.set;
+
+  // 1. installation gap: tension and compression probes side by side, the gap raised by 1.5x until
+  //    their stiffnesses match (seed Fig. 4, step 1)
+  if (tg.match_gap) {
+    Stage s;
+    s.name = "gap", s.quantity = "E_c/E_t", s.target = 1;
+    for (double g = p.gap; g <= start.gap * lim.gap_hi_factor * (1 + 1e-12); g *= 1.5) {
+      LocalParams x = p;
+      x.gap = g;
+      auto r = run({job(Test::probe, x), job(Test::compression, x)});
+      s.simulations += 2;
+      const double ratio = r[1].E / r[0].E;
+      s.value = g, s.achieved = ratio, s.error = ratio - 1;
+      p.gap = g;
+      if (std::abs(ratio - 1) <= tg.gap_tol) { s.reached = true; break; }
+    }
+    if (!s.reached) s.note = "compression and tension stiffness still differ at the largest gap searched";
+    cal.stages.push_back(s);
+  }
+  for (int round = 0; round < lim.max_rounds; ++round) {
+    const size_t first = cal.stages.size();
+    // 2. K* for Poisson's ratio (nu does not depend on E*): secant in ln K*
+    if (tg.nu.set && tg.elastic == Test::probe) {
+      const double u0 = std::log(p.K), u1 = std::log(p.K * 2);
+      cal.stages.push_back(solve("K*", "nu", tg.nu, p, Test::probe, set_log(&LocalParams::K), exp_shown, u0,
+                                 std::min(u1, std::log(lim.K_hi)), std::log(lim.K_lo), std::log(lim.K_hi), qnu, run,
+                                 lim.max_steps, cal.elastic));
+    }
+    // 3. E*: E_ap is proportional to E* (one proportional step, then secant in ln-ln)
+    if (tg.E.set) {
+      const Test t = tg.elastic;
+      const double u0 = std::log(p.E);
+      cal.stages.push_back(solve("E*", "E", tg.E, p, t, set_log(&LocalParams::E), exp_shown, u0, u0, u0 - 10, u0 + 10,
+                                 qE, run, lim.max_steps, t == Test::tension ? cal.tension : cal.elastic, true));
+    }
+    // 4. local tensile strength (uniform) for the apparent strength: nearly proportional
+    if (brittle_strength) {
+      const double u0 = std::log(p.sigma0);
+      cal.stages.push_back(solve(std::isinf(p.m) ? "t" : "sigma0", "strength", tg.strength, p, Test::tension,
+                                 set_log(&LocalParams::sigma0), exp_shown, u0, u0, u0 - 10, u0 + 10, qS, run,
+                                 lim.max_steps, cal.tension, true));
+    }
+    // 5. Weibull modulus for E_s / E_ap (falls with 1/m), then 6. sigma0 for the strength
+    if (tg.es_ratio.set) {
+      const double u0 = std::isinf(p.m) ? 0 : 1 / p.m, u1 = std::isinf(p.m) ? 0.2 : 1 / std::max(p.m / 2, lim.m_lo);
+      const std::function<void(LocalParams&, double)> set_m = [](LocalParams& x, double u) { x.m = u > 0 ? 1 / u : kInf; };
+      const std::function<double(double)> shown_m = [](double u) { return u > 0 ? 1 / u : kInf; };
+      cal.stages.push_back(solve("m", "E_s/E_ap", tg.es_ratio, p, Test::tension, set_m, shown_m, u0, u1, 0,
+                                 1 / lim.m_lo, qR, run, lim.max_steps, cal.tension));
+      if (tg.strength.set) {
+        const double u0s = std::log(p.sigma0);
+        cal.stages.push_back(solve("sigma0", "strength", tg.strength, p, Test::tension, set_log(&LocalParams::sigma0),
+                                   exp_shown, u0s, u0s, u0s - 10, u0s + 10, qS, run, lim.max_steps, cal.tension, true));
+      }
+    }
+    // check every target at the final parameters (cached simulations cost nothing)
+    std::vector<Job> jobs;
+    const bool elastic_probe = (tg.E.set || tg.nu.set) && tg.elastic == Test::probe;
+    const bool tension = tg.strength.set || tg.es_ratio.set || (tg.E.set && tg.elastic == Test::tension);
+    if (elastic_probe) jobs.push_back(job(Test::probe, p));
+    if (tension) jobs.push_back(job(Test::tension, p));
+    auto r = run(jobs);
+    if (elastic_probe) cal.elastic = r[0];
+    if (tension) cal.tension = r.back();
+    const Measured& el = tg.elastic == Test::probe ? cal.elastic : cal.tension;
+    bool all = true;
+    auto ok = [&](const Target& t, double v) { return !t.set || std::abs(target_error(t, v)) <= t.tol; };
+    all = ok(tg.E, el.E) && ok(tg.nu, el.nu) && ok(tg.strength, cal.tension.strength) && ok(tg.es_ratio, cal.tension.es_ratio);
+    bool any_unreachable = false;
+    for (size_t i = first; i < cal.stages.size(); ++i) any_unreachable = any_unreachable || !cal.stages[i].reachable;
+    cal.all_reached = all;
+    if (all || any_unreachable) break;
+  }
+  return cal;
+}
+
+}  // namespace fj::post

@@ -1,0 +1,113 @@
+// Calibration searches (post/lib/calibrate.h) on a closed-form stand-in for the simulations:
+// targets made by known parameters are recovered; out-of-range targets are reported with the
+// range found; simulations run in batches (side by side) where the search allows.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "calibrate.h"
+
+using namespace fj::post;
+
+namespace {
+// Monotonic laws with the shapes the decks show: nu rises with K* towards 0.3, E falls with K*
+// and is proportional to E*, the strength nearly proportional to sigma0, E_s / E_ap falls with 1/m.
+Measured model(const Job& j) {
+  const LocalParams& p = j.p;
+  Measured m;
+  m.ok = true;
+  const double inv_m = std::isinf(p.m) ? 0 : 1 / p.m;
+  m.nu = 0.3 * (p.K - 1) / (p.K + 2);
+  m.E = 0.8 * p.E / (1 + 0.15 * (p.K - 1)) * (1 - 0.3 * inv_m) * (1 + 0.2 * (p.gap / 1e-4 - 1));
+  if (j.test == Test::compression) m.E *= 1 + 0.05 * std::exp(-p.gap / 5e-5);
+  m.strength = 1.08 * std::pow(p.sigma0, 0.97) * std::pow(6e6, 0.03) * (1 - 0.5 * inv_m);
+  m.es_ratio = 1 - 0.9 * inv_m / (1 + inv_m);
+  m.seconds = 1;
+  return m;
+}
+
+struct Counting {
+  int calls = 0, jobs = 0, largest_batch = 0;
+  Evaluator evaluator() {
+    return [this](const std::vector<Job>& js) {
+      ++calls, jobs += static_cast<int>(js.size());
+      largest_batch = std::max(largest_batch, static_cast<int>(js.size()));
+      std::vector<Measured> r;
+      for (const auto& j : js) r.push_back(model(j));
+      return r;
+    };
+  }
+};
+
+Target rel(double v, double tol) { return {true, v, tol, true}; }
+Target abs_(double v, double tol) { return {true, v, tol, false}; }
+}  // namespace
+
+TEST_CASE("round trip: E and nu of known E*, K* are recovered", "[calibrate]") {
+  LocalParams truth;
+  truth.E = 123e9, truth.K = 5.5;
+  const Measured m = model({Test::probe, truth});
+  Targets t;
+  t.E = rel(m.E, 0.01), t.nu = abs_(m.nu, 0.005);
+  Counting c;
+  const Calibration cal = calibrate(t, LocalParams{}, c.evaluator());
+  REQUIRE(cal.all_reached);
+  CHECK(std::abs(cal.elastic.nu - m.nu) <= 0.005);
+  CHECK(std::abs(cal.elastic.E / m.E - 1) <= 0.01);
+  CHECK(cal.params.K == Approx(truth.K).epsilon(0.1));
+  CHECK(cal.params.E == Approx(truth.E).epsilon(0.05));
+  CHECK(c.largest_batch == 2);  // the first two K* points side by side
+  CHECK(c.jobs < 14);           // secant steps, not a grid
+}
+
+TEST_CASE("round trip: uniform strength, then Weibull m and sigma0 for E_s / E_ap and strength", "[calibrate]") {
+  LocalParams truth;
+  truth.sigma0 = 9e6;
+  Targets t;
+  t.elastic = Test::tension;
+  t.strength = rel(model({Test::tension, truth}).strength, 0.02);
+  Counting c;
+  Calibration cal = calibrate(t, LocalParams{}, c.evaluator());
+  REQUIRE(cal.all_reached);
+  CHECK(cal.params.sigma0 == Approx(9e6).epsilon(0.03));
+  CHECK(c.jobs <= 5);
+
+  truth.m = 4, truth.E = 30e9, truth.sigma0 = 4e6;
+  const Measured w = model({Test::tension, truth});
+  Targets q;
+  q.elastic = Test::tension;
+  q.E = rel(w.E, 0.01), q.es_ratio = abs_(w.es_ratio, 0.02), q.strength = rel(w.strength, 0.02);
+  cal = calibrate(q, LocalParams{}, c.evaluator());
+  REQUIRE(cal.all_reached);
+  CHECK(std::abs(cal.tension.es_ratio - w.es_ratio) <= 0.02);
+  CHECK(std::abs(cal.tension.strength / w.strength - 1) <= 0.02);
+  CHECK(std::abs(cal.tension.E / w.E - 1) <= 0.01);
+  CHECK(cal.params.m == Approx(4).epsilon(0.3));
+}
+
+TEST_CASE("the gap grows until compression and tension stiffness match", "[calibrate]") {
+  Targets t;
+  t.match_gap = true, t.gap_tol = 0.01;
+  LocalParams start;
+  start.gap = 2e-5;
+  Counting c;
+  const Calibration cal = calibrate(t, start, c.evaluator());
+  REQUIRE(cal.stages.size() == 1);
+  CHECK(cal.stages[0].reached);
+  CHECK(0.05 * std::exp(-cal.params.gap / 5e-5) <= 0.01);
+  CHECK(0.05 * std::exp(-cal.params.gap / 1.5 / 5e-5) > 0.01);  // the smallest gap of the 1.5x ladder
+}
+
+TEST_CASE("an unreachable Poisson's ratio is reported with the range found", "[calibrate]") {
+  Targets t;
+  t.nu = abs_(0.4, 0.005);
+  Counting c;
+  const Calibration cal = calibrate(t, LocalParams{}, c.evaluator());
+  REQUIRE(!cal.stages.empty());
+  const Stage& s = cal.stages[0];
+  CHECK_FALSE(s.reachable);
+  CHECK_FALSE(cal.all_reached);
+  CHECK(s.range_hi == Approx(0.3 * 99.0 / 102.0).epsilon(1e-9));  // nu at the K* bound 100
+  CHECK(s.note.find("unreachable") == 0);
+  CHECK(c.jobs < 12);  // stops at the bound instead of looping
+}

@@ -1,0 +1,435 @@
+// fjcalibrate: finds local flat-joint parameters for target apparent properties by running the
+// project's decks (periodic-cell probes: examples/homogenisation/in.probe; uniaxial tension:
+// examples/tension/in.tension). Thin command line over post/lib/calibrate.h; docs/fjcalibrate.md.
+//
+// Every finished simulation is appended to WORK/calibration.log (parameters, results, run time);
+// a rerun of the same command replays the searches from the log and runs only what is missing.
+#include <CLI/CLI.hpp>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis.h"
+#include "calibrate.h"
+#include "readers.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using namespace fj::post;
+
+namespace {
+
+struct Setup {
+  std::string cell, specimen, work, decks = FJ_SOURCE_DIR, liggghts;
+  int np = 1, jobs = 1, max_new = -1;
+  double erate = 0.1, cohesion = 30e6, probe_strain = 1e-5;
+  long seed = 15485863;
+};
+
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* test_name(Test t) { return t == Test::probe ? "probe" : t == Test::compression ? "compression" : "tension"; }
+
+std::string num(double v) {
+  if (std::isinf(v)) return "inf";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+// The simulation log: one line per finished simulation, `key | results`.
+class Log {
+ public:
+  explicit Log(const std::string& path) : path_(path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto bar = line.find(" | ");
+      if (bar == std::string::npos || line.find(" end") == std::string::npos) continue;  // torn line: ignored
+      std::istringstream r(line.substr(bar + 3));
+      Measured m;
+      std::string k, end;
+      double v;
+      while (r >> k && k != "end" && r >> v) {
+        if (k == "E") m.E = v;
+        else if (k == "nu") m.nu = v;
+        else if (k == "strength") m.strength = v;
+        else if (k == "es_ratio") m.es_ratio = v;
+        else if (k == "seconds") m.seconds = v;
+      }
+      m.ok = true;
+      done_[line.substr(0, bar)] = m;
+    }
+  }
+  static std::string key(const Job& j) {
+    std::string k = std::string(test_name(j.test)) + " gap " + num(j.p.gap) + " E " + num(j.p.E) + " K " + num(j.p.K);
+    if (j.test == Test::tension) k += " sigma0 " + num(j.p.sigma0) + " m " + num(j.p.m);
+    return k;
+  }
+  const Measured* find(const std::string& k) const {
+    const auto it = done_.find(k);
+    return it == done_.end() ? nullptr : &it->second;
+  }
+  void add(const std::string& k, const Measured& m) {
+    std::ostringstream l;
+    l << k << " | E " << num(m.E) << " nu " << num(m.nu) << " strength " << num(m.strength) << " es_ratio "
+      << num(m.es_ratio) << " seconds " << num(m.seconds) << " end\n";
+    std::ofstream out(path_, std::ios::app);
+    out << l.str();
+    out.flush();
+    if (!out) throw std::runtime_error(path_ + ": cannot append to the simulation log");
+    done_[k] = m;
+  }
+  size_t size() const { return done_.size(); }
+
+ private:
+  std::string path_;
+  std::map<std::string, Measured> done_;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The command that runs one simulation in `dir`.
+std::string command(const Setup& s, const Job& j, const std::string& dir) {
+  std::ostringstream c;
+  c << "cd " << quote(dir) << " && mpirun -np " << s.np << " " << quote(s.liggghts) << " -log log -echo none";
+  if (j.test == Test::tension) {
+    c << " -var common " << quote(s.decks + "/examples/common") << " -var data " << quote(s.specimen) << " -var erate "
+      << num(s.erate) << " -var gap " << num(j.p.gap) << " -var fjE " << num(j.p.E) << " -var fjK " << num(j.p.K)
+      << " -var fjc " << num(s.cohesion) << " -var sigma0 " << num(j.p.sigma0) << " -var m " << num(j.p.m)
+      << " -var seed " << s.seed << " -in " << quote(s.decks + "/examples/tension/in.tension");
+  } else {
+    const double eps = j.test == Test::compression ? -s.probe_strain : s.probe_strain;
+    c << " -var data " << quote(s.cell) << " -var gap " << num(j.p.gap) << " -var E1 " << num(j.p.E) << " -var K1 "
+      << num(j.p.K) << " -var eps " << num(eps) << " -in " << quote(s.decks + "/examples/homogenisation/in.probe");
+  }
+  c << " > screen 2>&1";
+  return c.str();
+}
+
+Measured read_result(const Job& j, const std::string& dir) {
+  Measured m;
+  if (j.test == Test::tension) {
+    const Series s = read_series(dir + "/tension_series.txt");
+    const TensionResult t = analyse_tension(s.column("gauge_strain"), s.column("stress_Pa"));
+    m.E = t.fit.slope, m.strength = t.peak_stress, m.es_ratio = t.ratio;
+  } else {
+    const Series s = read_series(dir + "/probe_series.txt");
+    static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+    std::vector<std::array<double, 6>> e(s.rows()), sg(s.rows());
+    for (int c = 0; c < 6; ++c) {
+      const auto& ec = s.column(std::string("e_") + comp[c]);
+      const auto& sc = s.column(std::string("s_") + comp[c]);
+      for (size_t i = 0; i < s.rows(); ++i) e[i][c] = ec[i], sg[i][c] = sc[i];
+    }
+    const ProbeResult p = analyse_probes(e, sg);
+    m.E = p.e_mean, m.nu = p.nu_mean;
+  }
+  m.ok = std::isfinite(m.E);
+  if (!m.ok) m.error = dir + ": no finite result";
+  return m;
+}
+
+class Simulations {
+ public:
+  Simulations(const Setup& s) : s_(s), log_(s.work + "/calibration.log") {
+    fs::create_directories(s.work + "/sims");
+    while (fs::exists(dir(next_))) ++next_;
+  }
+  int ran = 0, cached = 0;
+  size_t logged() const { return log_.size(); }
+  double seconds_run = 0, seconds_logged = 0;
+
+  std::vector<Measured> operator()(const std::vector<Job>& jobs) {
+    std::vector<Measured> out(jobs.size());
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      if (const Measured* m = log_.find(Log::key(jobs[i]))) {
+        out[i] = *m, ++cached, seconds_logged += m->seconds;
+      } else {
+        bool dup = false;  // the same job twice in one batch runs once
+        for (size_t t : todo) dup = dup || Log::key(jobs[t]) == Log::key(jobs[i]);
+        if (!dup) todo.push_back(i);
+      }
+    }
+    for (size_t first = 0; first < todo.size(); first += s_.jobs) {
+      if (s_.max_new >= 0 && ran >= s_.max_new)
+        throw Interrupted("stopped after " + std::to_string(ran) + " new simulations (--max-simulations)");
+      const size_t last = std::min(todo.size(), first + s_.jobs);
+      run_batch(jobs, todo, first, last, out);
+    }
+    for (size_t i = 0; i < jobs.size(); ++i)
+      if (!out[i].ok && out[i].error.empty()) out[i] = *log_.find(Log::key(jobs[i]));
+    return out;
+  }
+
+ private:
+  std::string dir(int n) const {
+    char b[32];
+    std::snprintf(b, sizeof b, "%04d", n);
+    return s_.work + "/sims/" + b;
+  }
+
+  void run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
+                 std::vector<Measured>& out) {
+    struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; };
+    std::vector<Running> running;
+    for (size_t k = first; k < last; ++k) {
+      const size_t i = todo[k];
+      const std::string d = dir(next_++);
+      fs::create_directories(d);
+      { std::ofstream(d + "/job.txt") << Log::key(jobs[i]) << "\n" << command(s_, jobs[i], d) << "\n"; }
+      const std::string cmd = command(s_, jobs[i], d);
+      std::printf("fjcalibrate: run %s  (%s)\n", Log::key(jobs[i]).c_str(), d.c_str());
+      std::fflush(stdout);
+      const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+      pid_t pid;
+      if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0)
+        throw std::runtime_error("cannot start /bin/sh for " + d);
+      running.push_back({i, pid, d, std::chrono::steady_clock::now()});
+    }
+    std::string failed;
+    for (auto& r : running) {
+      int status = 0;
+      waitpid(r.pid, &status, 0);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count();
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";
+        continue;
+      }
+      Measured m;
+      try {
+        m = read_result(jobs[r.i], r.dir);
+      } catch (const std::exception& e) {
+        failed += (failed.empty() ? "" : "; ") + std::string(e.what());
+        continue;
+      }
+      m.seconds = sec;
+      log_.add(Log::key(jobs[r.i]), m);
+      out[r.i] = m, ++ran, seconds_run += sec;
+      std::printf("fjcalibrate: done %s in %.1f s: E %.5g nu %.4g strength %.5g E_s/E_ap %.4g\n",
+                  Log::key(jobs[r.i]).c_str(), sec, m.E, m.nu, m.strength, m.es_ratio);
+      std::fflush(stdout);
+    }
+    if (!failed.empty()) throw std::runtime_error(failed);
+  }
+
+  const Setup& s_;
+  Log log_;
+  int next_ = 0;
+};
+
+std::string table(const Targets& tg, const Calibration& cal, const Simulations& sims, double wall, const Setup& s) {
+  std::ostringstream o;
+  const Measured& el = tg.elastic == Test::probe ? cal.elastic : cal.tension;
+  auto row = [&](const char* name, const Target& t, double got) {
+    if (!t.set) return;
+    const double e = target_error(t, got);
+    char b[256];
+    if (t.relative)
+      std::snprintf(b, sizeof b, "| %s | %.6g | %.6g | %+.2f %% | %.3g %% | %s |\n", name, t.value, got, 100 * e, 100 * t.tol,
+                    std::abs(e) <= t.tol ? "yes" : "no");
+    else
+      std::snprintf(b, sizeof b, "| %s | %.6g | %.6g | %+.4f | %.3g | %s |\n", name, t.value, got, e, t.tol,
+                    std::abs(e) <= t.tol ? "yes" : "no");
+    o << b;
+  };
+  o << "| target | asked | achieved | error | tolerance | reached |\n| --- | --- | --- | --- | --- | --- |\n";
+  row(tg.elastic == Test::probe ? "E (periodic cell) [Pa]" : "E_ap (tension) [Pa]", tg.E, el.E);
+  row("nu (periodic cell)", tg.nu, el.nu);
+  row("apparent tensile strength [Pa]", tg.strength, cal.tension.strength);
+  row("E_s / E_ap", tg.es_ratio, cal.tension.es_ratio);
+  o << "\n| stage | quantity | target | achieved | parameter found | simulations | note |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& st : cal.stages) {
+    char b[512];
+    std::snprintf(b, sizeof b, "| %s | %s | %.6g | %.6g | %s | %d | %s |\n", st.name.c_str(), st.quantity.c_str(), st.target,
+                  st.achieved, num(st.value).c_str(), st.simulations, st.note.c_str());
+    o << b;
+  }
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "\nsimulations: %d asked, %d run now (%.1f s of simulation), %d answered by the log (%.1f s when they ran); "
+                "wall time of this run %.1f s\n",
+                cal.simulations, sims.ran, sims.seconds_run, sims.cached, sims.seconds_logged, wall);
+  o << b;
+  o << (cal.all_reached ? "all targets reached\n" : "NOT all targets reached (see the stages)\n");
+  const LocalParams& p = cal.params;
+  o << "\ndeck lines (property values for one atom type):\n```\n";
+  o << "fix fj1 all property/global flatjointYoungsModulus peratomtypepair 1 " << num(p.E) << "\n";
+  o << "fix fj2 all property/global flatjointStiffnessRatio peratomtypepair 1 " << num(p.K) << "\n";
+  if (tg.strength.set || tg.es_ratio.set) {
+    o << "fix fj3 all property/global flatjointTensileStrength peratomtypepair 1 " << num(p.sigma0) << "\n";
+    o << "fix fj4 all property/global flatjointCohesion peratomtypepair 1 " << num(s.cohesion) << "\n";
+  }
+  o << "fix fj7 all property/global flatjointInstallGap peratomtypepair 1 " << num(p.gap) << "\n";
+  if (tg.strength.set || tg.es_ratio.set)
+    o << "fix weibull all flatjoint/weibull seed " << s.seed << " m " << num(p.m) << " sigma0 " << num(p.sigma0)
+      << " scatter tensile\n";
+  o << "```\n";
+  return o.str();
+}
+
+bool positive(const char* opt, double v, const char* range = "must be > 0") {
+  if (v > 0) return true;
+  std::fprintf(stderr, "fjcalibrate: %s %g: %s\n", opt, v, range);
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fjcalibrate: local flat-joint parameters for target apparent properties (seed Fig. 4, section 4.2)"};
+  Setup s;
+  Targets tg;
+  LocalParams start;
+  Limits lim;
+  std::string elastic, start_m = "inf";
+  app.add_option("--work", s.work, "directory for the simulation log, the simulations and the result (reused to resume)")->required();
+  app.add_option("--cell", s.cell, "periodic cell (fj_pack --periodic xyz) for E and nu by probes");
+  app.add_option("--specimen", s.specimen, "tension specimen (examples/common/make_specimen.sh) for strength, E_s / E_ap");
+  app.add_option("--E", tg.E.value, "target Young's modulus [Pa]");
+  app.add_option("--nu", tg.nu.value, "target Poisson's ratio (periodic cell)");
+  app.add_option("--strength", tg.strength.value, "target apparent tensile strength [Pa]");
+  app.add_option("--es-ratio", tg.es_ratio.value, "target E_s / E_ap (non-linearity; Weibull m)");
+  app.add_option("--tol-E", tg.E.tol, "relative tolerance on E")->default_val(0.01);
+  app.add_option("--tol-nu", tg.nu.tol, "absolute tolerance on nu")->default_val(0.005);
+  app.add_option("--tol-strength", tg.strength.tol, "relative tolerance on the strength")->default_val(0.02);
+  app.add_option("--tol-es", tg.es_ratio.tol, "absolute tolerance on E_s / E_ap")->default_val(0.02);
+  app.add_option("--elastic", elastic, "where E is measured: probe (periodic cell) or tension [probe with --cell]");
+  app.add_flag("--match-gap", tg.match_gap, "first raise the gap until compression and tension probes agree");
+  app.add_option("--gap-tol", tg.gap_tol, "accepted |E_c / E_t - 1|")->capture_default_str();
+  app.add_option("--gap", start.gap, "installation gap to start from [m]")->capture_default_str();
+  app.add_option("--start-E", start.E, "E* to start from [Pa]")->capture_default_str();
+  app.add_option("--start-K", start.K, "K* to start from")->capture_default_str();
+  app.add_option("--start-sigma0", start.sigma0, "local tensile strength / Weibull scale to start from [Pa]")->capture_default_str();
+  app.add_option("--start-m", start_m, "Weibull modulus to start from (inf = uniform)")->capture_default_str();
+  app.add_option("--cohesion", s.cohesion, "local cohesion c, kept [Pa]")->capture_default_str();
+  app.add_option("--erate", s.erate, "tension strain rate [1/s]")->capture_default_str();
+  app.add_option("--seed", s.seed, "Weibull seed")->capture_default_str();
+  app.add_option("--K-max", lim.K_hi, "largest K* searched")->capture_default_str();
+  app.add_option("--m-min", lim.m_lo, "smallest Weibull modulus searched")->capture_default_str();
+  app.add_option("--np", s.np, "MPI ranks per simulation")->capture_default_str();
+  app.add_option("--jobs", s.jobs, "simulations side by side [cores / np]");
+  app.add_option("--max-simulations", s.max_new, "stop after this many new simulations (resume by rerunning)");
+  app.add_option("--decks", s.decks, "source tree with examples/ (the decks)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  tg.E.set = app.count("--E") > 0, tg.nu.set = app.count("--nu") > 0;
+  tg.strength.set = app.count("--strength") > 0, tg.es_ratio.set = app.count("--es-ratio") > 0;
+  tg.nu.relative = tg.es_ratio.relative = false;
+  if (!app.count("--jobs")) s.jobs = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)) / std::max(1, s.np));
+  try {
+    start.m = start_m == "inf" ? kInf : std::stod(start_m);
+  } catch (...) {
+    start.m = -1;
+  }
+  if (elastic.empty()) elastic = s.cell.empty() ? "tension" : "probe";
+  bool ok = true;
+  if (elastic != "probe" && elastic != "tension") {
+    std::fprintf(stderr, "fjcalibrate: --elastic %s: allowed probe, tension\n", elastic.c_str());
+    ok = false;
+  }
+  tg.elastic = elastic == "probe" ? Test::probe : Test::tension;
+  if (!tg.E.set && !tg.nu.set && !tg.strength.set && !tg.es_ratio.set && !tg.match_gap) {
+    std::fprintf(stderr, "fjcalibrate: no target: give --E, --nu, --strength, --es-ratio or --match-gap\n");
+    ok = false;
+  }
+  if ((tg.nu.set || tg.match_gap || (tg.E.set && tg.elastic == Test::probe)) && s.cell.empty()) {
+    std::fprintf(stderr, "fjcalibrate: --nu, --match-gap and --E with --elastic probe need --cell (a periodic cell)\n");
+    ok = false;
+  }
+  if ((tg.strength.set || tg.es_ratio.set || tg.elastic == Test::tension) && s.specimen.empty()) {
+    std::fprintf(stderr, "fjcalibrate: --strength, --es-ratio and --elastic tension need --specimen (a tension specimen)\n");
+    ok = false;
+  }
+  if (tg.nu.set && !(tg.nu.value > -1 && tg.nu.value < 0.5)) {
+    std::fprintf(stderr, "fjcalibrate: --nu %g: allowed (-1, 0.5)\n", tg.nu.value);
+    ok = false;
+  }
+  if (tg.es_ratio.set && !(tg.es_ratio.value > 0 && tg.es_ratio.value <= 1)) {
+    std::fprintf(stderr, "fjcalibrate: --es-ratio %g: allowed (0, 1]\n", tg.es_ratio.value);
+    ok = false;
+  }
+  if (!(start.m > 0)) {
+    std::fprintf(stderr, "fjcalibrate: --start-m %s: must be > 0 or inf\n", start_m.c_str());
+    ok = false;
+  }
+  if (tg.E.set) ok = positive("--E", tg.E.value) && ok;
+  if (tg.strength.set) ok = positive("--strength", tg.strength.value) && ok;
+  ok = positive("--start-E", start.E) && positive("--start-K", start.K) && positive("--start-sigma0", start.sigma0) &&
+       positive("--gap", start.gap) && positive("--erate", s.erate) && ok;
+  ok = positive("--tol-E", tg.E.tol) && positive("--tol-nu", tg.nu.tol) && positive("--tol-strength", tg.strength.tol) &&
+       positive("--tol-es", tg.es_ratio.tol) && ok;
+  if (!(lim.K_hi > lim.K_lo)) ok = positive("--K-max", lim.K_hi - lim.K_lo, "must be > 1") && ok;
+  if (!(lim.m_lo >= 1)) {
+    std::fprintf(stderr, "fjcalibrate: --m-min %g: must be >= 1\n", lim.m_lo);
+    ok = false;
+  }
+  if (s.np < 1 || s.jobs < 1) {
+    std::fprintf(stderr, "fjcalibrate: --np %d / --jobs %d: must be >= 1\n", s.np, s.jobs);
+    ok = false;
+  }
+  for (const std::string* f : {&s.cell, &s.specimen})
+    if (!f->empty() && !fs::is_regular_file(*f)) {
+      std::fprintf(stderr, "fjcalibrate: %s: no such file\n", f->c_str());
+      ok = false;
+    }
+  for (const char* d : {"/examples/homogenisation/in.probe", "/examples/tension/in.tension", "/examples/common/specimen.in"})
+    if (!fs::is_regular_file(s.decks + d)) {
+      std::fprintf(stderr, "fjcalibrate: --decks %s: no %s\n", s.decks.c_str(), d);
+      ok = false;
+    }
+  if (!ok) return 2;
+  if (!s.cell.empty()) s.cell = fs::absolute(s.cell).string();
+  if (!s.specimen.empty()) s.specimen = fs::absolute(s.specimen).string();
+  s.work = fs::absolute(s.work).string();
+  s.liggghts = (fs::path(fs::canonical("/proc/self/exe")).parent_path() / "liggghts-fj").string();
+  if (!fs::is_regular_file(s.liggghts)) {
+    std::fprintf(stderr, "fjcalibrate: %s not found next to fjcalibrate\n", s.liggghts.c_str());
+    return 2;
+  }
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0), setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
+  setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 0);
+  setenv("OMPI_MCA_hwloc_base_binding_policy", "none", 0);  // side-by-side runs must not share core 0
+
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    Simulations sims(s);
+    std::printf("fjcalibrate: %zu simulations in the log %s/calibration.log\n", sims.logged(), s.work.c_str());
+    const Calibration cal = calibrate(tg, start, [&](const std::vector<Job>& j) { return sims(j); }, lim);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string t = table(tg, cal, sims, wall, s);
+    const std::string out = s.work + "/calibration.md", part = out + ".part";
+    {
+      std::ofstream f(part);
+      f << t;
+      if (!f.flush()) throw std::runtime_error(part + ": cannot write");
+    }
+    fs::rename(part, out);
+    std::printf("\n%s\nfjcalibrate: wrote %s\n", t.c_str(), out.c_str());
+    return cal.all_reached ? 0 : 1;
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "fjcalibrate: %s; rerun the same command to resume from %s/calibration.log\n", e.what(), s.work.c_str());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fjcalibrate: %s; finished simulations are kept in %s/calibration.log\n", e.what(), s.work.c_str());
+    return 1;
+  }
+}
