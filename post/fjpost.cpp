@@ -290,13 +290,8 @@ void add_bounds(const Series& s, double E, double nu, Report& r) {
 Report probe(const Series& s, Outputs& out) {
   Report r{s.path, "probe", {}, {}};
   static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
-  std::vector<std::array<double, 6>> e(s.rows()), sg(s.rows());
-  for (int j = 0; j < 6; ++j) {
-    const auto& ec = s.column(std::string("e_") + comp[j]);
-    const auto& sc = s.column(std::string("s_") + comp[j]);
-    for (size_t i = 0; i < s.rows(); ++i) e[i][j] = ec[i], sg[i][j] = sc[i];
-  }
-  const ProbeResult p = analyse_probes(e, sg);
+  const ProbeRows rows = probe_rows(s);
+  const ProbeResult p = analyse_probes(rows.strain, rows.stress);
   r.count("probes", p.probes);
   for (int i = 0; i < 3; ++i) r.add(std::string("E_") + "xyz"[i] + "_Pa", p.youngs[i]);
   r.add("E_mean_Pa", p.e_mean);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,10 +44,10 @@ struct Interrupted : std::runtime_error {
 
 const char* test_name(Test t) { return t == Test::probe ? "probe" : t == Test::compression ? "compression" : "tension"; }
 
-std::string num(double v) {
+std::string num(double v, int digits = 10) {
   if (std::isinf(v)) return "inf";
   char b[64];
-  std::snprintf(b, sizeof b, "%.10g", v);
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
 }
 
@@ -55,24 +56,10 @@ class Log {
  public:
   explicit Log(const std::string& path) : path_(path) {
     std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto bar = line.find(" | ");
-      if (bar == std::string::npos || line.find(" end") == std::string::npos) continue;  // torn line: ignored
-      std::istringstream r(line.substr(bar + 3));
-      Measured m;
-      std::string k, end;
-      double v;
-      while (r >> k && k != "end" && r >> v) {
-        if (k == "E") m.E = v;
-        else if (k == "nu") m.nu = v;
-        else if (k == "strength") m.strength = v;
-        else if (k == "es_ratio") m.es_ratio = v;
-        else if (k == "seconds") m.seconds = v;
-      }
-      m.ok = true;
-      done_[line.substr(0, bar)] = m;
-    }
+    std::string line, k;
+    Measured m;
+    while (std::getline(in, line))
+      if (parse_log_line(line, k, m)) done_[k] = m;  // a torn last line is ignored: that simulation reruns
   }
   static std::string key(const Job& j) {
     std::string k = std::string(test_name(j.test)) + " gap " + num(j.p.gap) + " E " + num(j.p.E) + " K " + num(j.p.K);
@@ -84,11 +71,8 @@ class Log {
     return it == done_.end() ? nullptr : &it->second;
   }
   void add(const std::string& k, const Measured& m) {
-    std::ostringstream l;
-    l << k << " | E " << num(m.E) << " nu " << num(m.nu) << " strength " << num(m.strength) << " es_ratio "
-      << num(m.es_ratio) << " seconds " << num(m.seconds) << " end\n";
     std::ofstream out(path_, std::ios::app);
-    out << l.str();
+    out << log_line(k, m) << "\n";
     out.flush();
     if (!out) throw std::runtime_error(path_ + ": cannot append to the simulation log");
     done_[k] = m;
@@ -132,14 +116,8 @@ Measured read_result(const Job& j, const std::string& dir) {
     m.E = t.fit.slope, m.strength = t.peak_stress, m.es_ratio = t.ratio;
   } else {
     const Series s = read_series(dir + "/probe_series.txt");
-    static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
-    std::vector<std::array<double, 6>> e(s.rows()), sg(s.rows());
-    for (int c = 0; c < 6; ++c) {
-      const auto& ec = s.column(std::string("e_") + comp[c]);
-      const auto& sc = s.column(std::string("s_") + comp[c]);
-      for (size_t i = 0; i < s.rows(); ++i) e[i][c] = ec[i], sg[i][c] = sc[i];
-    }
-    const ProbeResult p = analyse_probes(e, sg);
+    const ProbeRows rows = probe_rows(s);
+    const ProbeResult p = analyse_probes(rows.strain, rows.stress);
     m.E = p.e_mean, m.nu = p.nu_mean;
   }
   m.ok = std::isfinite(m.E);

@@ -1,18 +1,5 @@
 # Sourced by the tension and cyclic drivers after they set name, out, build, count and seed:
-# makes a fresh work directory next to $out (the results replace $out only when a run
-# finishes: `finish_run`), sets Open MPI up for root and for side-by-side runs, makes the
-# specimen in it and leaves gap = its installation gap [m].
-out=$(realpath -m "$out")   # absolute: the drivers change directory before the final move
-mkdir -p "$(dirname "$out")"
-work=$(mktemp -d "${out%/}.run.XXXXXX")
-trap 'echo "$name: stopped; partial results kept in $work" >&2' ERR
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# separate mpirun calls side by side: without this each would pin its rank 0 to the same core
-export OMPI_MCA_hwloc_base_binding_policy=none
-cd "$work"
+# the work directory and Open MPI settings of workdir.sh, then the specimen made in it, leaving
+# gap = its installation gap [m].
+source "$(dirname "${BASH_SOURCE[0]}")/workdir.sh"
 read -r _ _ gap < <(bash "$(dirname "${BASH_SOURCE[0]}")/make_specimen.sh" "$build" "$count" "$seed" specimen.data)
-
-finish_run() {  # replaces $out with the finished work directory
-  trap - ERR
-  rm -rf "$out" && mv "$work" "$out"
-}

@@ -1,6 +1,8 @@
 #include "calibrate.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -136,6 +138,43 @@ Stage solve(const std::string& name, const std::string& qname, const Target& tar
 }
 
 }  // namespace
+
+namespace {
+std::string digits(double v, int n) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", n, v);
+  return b;
+}
+}  // namespace
+
+std::string log_line(const std::string& key, const Measured& m) {
+  return key + " | E " + digits(m.E, 17) + " nu " + digits(m.nu, 17) + " strength " + digits(m.strength, 17) +
+         " es_ratio " + digits(m.es_ratio, 17) + " seconds " + digits(m.seconds, 4) + " end";
+}
+
+bool parse_log_line(const std::string& line, std::string& key, Measured& m) {
+  const auto bar = line.find(" | ");
+  if (bar == std::string::npos) return false;
+  std::istringstream r(line.substr(bar + 3));
+  Measured x;
+  std::string k, text;
+  bool closed = false;
+  while (r >> k) {
+    if (k == "end") { closed = true; break; }
+    if (!(r >> text)) break;
+    const double v = std::strtod(text.c_str(), nullptr);  // accepts nan and inf, unlike >> double
+    if (k == "E") x.E = v;
+    else if (k == "nu") x.nu = v;
+    else if (k == "strength") x.strength = v;
+    else if (k == "es_ratio") x.es_ratio = v;
+    else if (k == "seconds") x.seconds = v;
+  }
+  if (!closed) return false;
+  x.ok = true;
+  key = line.substr(0, bar), m = x;
+  return true;
+}
 
 double target_error(const Target& t, double achieved) {
   return t.relative ? (achieved - t.value) / t.value : achieved - t.value;

@@ -96,6 +96,12 @@ struct Calibration {
 // Runs the stages the targets call for, starting from `start`.
 Calibration calibrate(const Targets& targets, const LocalParams& start, const Evaluator& run, const Limits& limits = {});
 
+// The simulation log's line: "<key> | E .. nu .. strength .. es_ratio .. seconds .. end" with the
+// results in all 17 digits (a replay recomputes the same next parameters bit for bit).
+std::string log_line(const std::string& key, const Measured& m);
+// Parses a log line; false for a line without the closing "end" (a run killed while writing).
+bool parse_log_line(const std::string& line, std::string& key, Measured& m);
+
 // Error of `achieved` against a target (relative or absolute as the target says).
 double target_error(const Target& t, double achieved);
 

@@ -314,4 +314,16 @@ bool DumpReader::read_snapshot(Snapshot& s) {
   return true;
 }
 
+ProbeRows probe_rows(const Series& s) {
+  static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+  ProbeRows r;
+  r.strain.resize(s.rows()), r.stress.resize(s.rows());
+  for (int j = 0; j < 6; ++j) {
+    const auto& ec = s.column(std::string("e_") + comp[j]);
+    const auto& sc = s.column(std::string("s_") + comp[j]);
+    for (size_t i = 0; i < s.rows(); ++i) r.strain[i][j] = ec[i], r.stress[i][j] = sc[i];
+  }
+  return r;
+}
+
 }  // namespace fj::post

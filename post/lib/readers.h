@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdio>
+#include <array>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -33,6 +34,13 @@ struct Series {
 };
 
 Series read_series(const std::string& path);
+
+// Rows of a probe series (periodic homogenisation): strains e_xx e_yy e_zz e_yz e_xz e_xy
+// (engineering shear) and stresses s_xx .. s_xy [Pa], Voigt order; throws naming a missing column.
+struct ProbeRows {
+  std::vector<std::array<double, 6>> strain, stress;
+};
+ProbeRows probe_rows(const Series& s);
 
 // What kind of file this is from its first non-empty line: "dump", a series kind, "ave/time",
 // "empty", or "" (unknown).

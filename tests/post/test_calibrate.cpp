@@ -111,3 +111,21 @@ TEST_CASE("an unreachable Poisson's ratio is reported with the range found", "[c
   CHECK(s.note.find("unreachable") == 0);
   CHECK(c.jobs < 12);  // stops at the bound instead of looping
 }
+
+TEST_CASE("simulation log lines round-trip exactly, nan included; torn lines are refused", "[calibrate]") {
+  Measured m;
+  m.E = 1.0 / 3.0 * 1e11, m.strength = 6.123456789012345e6, m.es_ratio = 0.6240000000000001, m.seconds = 12.5;
+  const std::string line = log_line("tension gap 0.0001 E 7.8e+10 K 2 sigma0 6e+06 m inf", m);
+  std::string key;
+  Measured back;
+  REQUIRE(parse_log_line(line, key, back));
+  CHECK(key == "tension gap 0.0001 E 7.8e+10 K 2 sigma0 6e+06 m inf");
+  CHECK(back.E == m.E);  // bit for bit: a replay takes the same secant steps
+  CHECK(std::isnan(back.nu));
+  CHECK(back.strength == m.strength);
+  CHECK(back.es_ratio == m.es_ratio);
+  CHECK(back.seconds == 12.5);
+  CHECK(back.ok);
+  CHECK_FALSE(parse_log_line(line.substr(0, line.size() - 6), key, back));  // killed while writing
+  CHECK_FALSE(parse_log_line("no separator", key, back));
+}

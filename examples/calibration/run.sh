@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Calibration of local flat-joint parameters with fjcalibrate (seed section 2.2, Fig. 4, and 4.2):
+#   mgo      MgO-like: uniform local tensile strength t for an apparent tensile strength of
+#            6.5 MPa (seed: t^loc near 6 MPa) on the 5,000-sphere tension specimen;
+#   spinel   Alumina-Spinel-like: E_ap 10.37 GPa, E_s / E_ap 0.624 (seed Fig. 13) and an apparent
+#            strength of FJ_AS_STRENGTH (default 1.5 MPa) on the same specimen: E*, then the
+#            Weibull modulus m, then the scale sigma_0 (seed 4.2.3);
+#   glass, alumina  E and nu of seed Table 2 in a periodic cell: see examples/homogenisation
+#            (its run.sh calibrates both phases with the same tool).
+# The cases run one after the other, each with its simulations side by side on the cores.
+# usage: examples/calibration/run.sh [case...]      (after scripts/setup.sh; default: mgo spinel)
+#   FJ_COUNT        spheres in the tension specimen                  [5000]
+#   FJ_AS_STRENGTH  Alumina-Spinel target strength [Pa]              [1.5e6]
+#   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "$here/../../build" && pwd)
+count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6}
+out=$(realpath -m "${FJ_OUT:-$here/out}")
+cases=${*:-mgo spinel}
+mkdir -p "$out" && cd "$out"
+[ -f specimen.data ] || read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" 7 specimen.data)
+gap=${gap:-$(awk -v n="$count" 'BEGIN { printf "%.6g", 1e-4 * (5000 / n) ^ (1 / 3) }')}
+for c in $cases; do
+  case $c in
+    mgo) args=(--specimen specimen.data --strength 6.5e6 --start-sigma0 6e6) ;;
+    spinel) args=(--specimen specimen.data --E 10.37e9 --es-ratio 0.624 --strength "$as_strength" --start-E 14e9 --start-sigma0 2e6) ;;
+    *) echo "calibration: unknown case $c (allowed mgo, spinel)" >&2; exit 2 ;;
+  esac
+  echo "calibration: $c"
+  "$build/fjcalibrate" --work "$c" --gap "$gap" "${args[@]}" > "$c.txt" 2>&1 || {
+    st=$?; tail -n 30 "$c.txt"; [ "$st" -eq 1 ] && grep -q "NOT all targets" "$c.txt" || exit "$st"; }
+  sed -n '/^| target/,$p' "$c.txt"
+done
+echo "calibration: results in $out (<case>.txt, <case>/calibration.md, <case>/calibration.log, <case>/sims/)"
