@@ -220,6 +220,23 @@ Report wst(const Series& s, const Options& o, Outputs& out) {
   else for (double fv : s.column("fv")) fh.push_back(splitting_force(fv, g.wedge_angle_deg, g.wedge_friction));
   const WstResult w = analyse_wst(d, fh, g);
   r.add("F_H_max_N", w.fh_max);
+  // quasi-static indicators up to the peak, over the points above 10 % of it (the start-up excluded)
+  size_t ipk = 0;
+  for (size_t i = 0; i < fh.size(); ++i) if (fh[i] > fh[ipk]) ipk = i;
+  for (const char* col : {"imbalance", "ke_over_strain_energy"}) {
+    if (!s.has(col)) continue;
+    const auto& q = s.column(col);
+    double sum = 0, top = 0;
+    int n = 0;
+    for (size_t i = 0; i <= ipk; ++i)
+      if (fh[i] > 0.1 * w.fh_max) sum += q[i], top = std::max(top, q[i]), ++n;
+    if (std::string(col) == "imbalance") {
+      r.add("left_right_imbalance", n ? sum / n : 0);
+      if (n && sum / n > 0.05) r.notes.push_back("warning: mean left/right imbalance above 0.05: not quasi-static or not symmetric");
+    } else {
+      r.add("ke_over_strain_max_to_peak", top);
+    }
+  }
   r.add("opening_at_F_H_max_m", w.opening_at_max);
   r.add("G_f_J_per_m2", w.gf);
   r.add("cutoff_opening_m", w.cutoff_opening);
@@ -468,6 +485,23 @@ void print_json(const std::vector<Report>& reps, const std::vector<std::string>&
 
 }  // namespace
 
+// A bond dump X.dump with its series X_series.txt beside it (the WST deck writes wst.dump and
+// wst_series.txt): `fjpost wst.dump` analyses both, the series first.
+void add_companion_series(std::vector<std::string>& inputs) {
+  const std::vector<std::string> given = inputs;
+  for (const auto& in : given) {
+    const fs::path p(in);
+    if (p.extension() != ".dump") continue;
+    const fs::path series = p.parent_path() / (p.stem().string() + "_series.txt");
+    bool listed = false;
+    for (const auto& g : inputs) listed = listed || (fs::exists(g) && fs::exists(series) && fs::equivalent(g, series));
+    if (!listed && fs::is_regular_file(series)) {
+      inputs.insert(inputs.begin(), series.string());
+      std::printf("fjpost: %s: with its series %s\n", in.c_str(), series.string().c_str());
+    }
+  }
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"fjpost: LIGGGHTS series and bond dumps of the liggghts-fj decks -> moduli, strength, damage, G_f, B, cracks"};
   Options o;
@@ -501,6 +535,7 @@ int main(int argc, char** argv) {
     for (const auto& in : o.inputs)
       if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
         throw std::runtime_error(in + ": lies in the output directory; give another --out");
+    add_companion_series(o.inputs);
     std::vector<Report> reps;
     // tension series first: their E_ap serves a WST series of the same run
     std::vector<std::string> order;
@@ -516,6 +551,10 @@ int main(int argc, char** argv) {
       if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
       Series s = read_series(in);
       if (!o.kind.empty()) s.kind = o.kind;
+      if (!o.given.count("--crack-axis") && s.meta.count("crack_axis")) {  // the deck says which axis the crack is normal to
+        const int a = static_cast<int>(s.meta.at("crack_axis"));
+        if (a >= 0 && a <= 2) o.crack_axis = std::string(1, "xyz"[a]);
+      }
       const std::string kind = s.kind;
       if (kind.empty())
         throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Wedge splitting test of an MgO-like bonded random packing (seed section 5, Fig. 15-16): uniform
+# local tensile strength 6 MPa (MgO-like, m = inf) and Weibull m = 3, sigma_0 = 6 MPa (MH15-like),
+# side by side on the free cores. Runs fjpost on each case and prints the table F_H,max, G_f,
+# sigma_NT, l_ch, B, crack spread, quasi-static indicators and run time; writes the F_H-opening
+# plot of both cases (fh_opening.png) and, per case, fjpost's fh_opening.png and cracks.vtp.
+# usage: examples/wst/run.sh [ranks per case]      (after scripts/setup.sh)
+#   FJ_COUNT   spheres in the 24 x 24 x 12 mm prism before the groove and notch are cut  [3330]
+#   FJ_RATE    load-line opening rate [m/s]                                           [0.005]
+#   FJ_CASES   Weibull moduli to run                                                  ["inf 3"]
+#   FJ_SEED    packing seed                                                           [7]
+#   FJ_WSEED   Weibull seed                                                           [15485863]
+#   FJ_E       Young's modulus for l_ch and B [Pa] (E_ap of examples/tension, m = inf)  [56.9e9]
+#   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
+#   FJ_BUILD   build directory                                                        [build]
+#   FJ_OUT     output directory (replaced whole at the end of the run)                [examples/wst/out]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+np=${1:-1}
+count=${FJ_COUNT:-3330} rate=${FJ_RATE:-0.005} cases=${FJ_CASES:-inf 3} seed=${FJ_SEED:-7}
+wseed=${FJ_WSEED:-15485863} emod=${FJ_E:-56.9e9}
+jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
+out=${FJ_OUT:-$here/out} name=wst
+bad() { echo "wst: $1" >&2; exit 2; }
+[[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per case '$np': allowed an integer >= 1"
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || bad "FJ_JOBS '$jobs': allowed an integer >= 1"
+for m in $cases; do [ "$m" = inf ] || awk -v x="$m" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_CASES: Weibull modulus '$m': allowed a number > 0 or inf"; done
+awk -v x="$rate" 'BEGIN { exit !(x + 0 == x && x > 0 && x <= 1) }' || bad "FJ_RATE $rate: allowed (0, 1] m/s"
+awk -v x="$emod" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_E $emod: allowed > 0 Pa"
+[[ $wseed =~ ^[1-9][0-9]*$ ]] || bad "FJ_WSEED '$wseed': allowed an integer > 0"
+source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
+read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data 2> pack.txt)
+one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
+  mkdir -p "m_$1" && cd "m_$1"
+  local start end
+  start=$(date +%s.%N)
+  mpirun -np "$np" "$build/liggghts-fj" -log log.wst -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
+    -var gap "$gap" -var rate "$rate" -var E "$emod" -in "$here/in.wst" > screen.wst 2>&1 || {
+    tail -n 15 screen.wst >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/log.wst" >&2; return 1; }
+  end=$(date +%s.%N)
+  grep -a "^WST:\|^SPECIMEN:" screen.wst > summary.txt
+  awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
+}
+pids=()
+trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed or interrupted run stops the other cases
+for m in $cases; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
+  one_case "$m" & pids+=($!)
+done
+failed=0
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+[ "$failed" -eq 0 ] || { echo "wst: a case failed; partial results kept in $work" >&2; exit 1; }
+sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time"
+printf "| case | F_H,max [N] | opening at peak [um] | G_f [J/m^2] | sigma_NT [MPa] | l_ch [mm] | B | crack spread [mm] | spread / R_b | imbalance to peak | KE / U max | steps | run [s] |\n"
+printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+plots=() labels=()
+for m in $cases; do
+  # fjpost: F_H-opening, G_f, sigma_NT, l_ch, B from the series; crack plane and spread from the bonds (docs/fjpost.md)
+  # (wst.dump brings its wst_series.txt; the series names the crack axis; quasi-static indicators up to the peak)
+  "$build/fjpost" "m_$m/wst.dump" --out "m_$m/fjpost" > "m_$m/fjpost.txt"
+  steps=$(awk '/^WST: stopped at step/ { print $5 }' "m_$m/summary.txt" | tr -d ,)
+  awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" -v n="$steps" '{ v[$1] = $2 } END {
+      printf "| m = %s | %.2f | %.2f | %.3g | %.3f | %.1f | %.3f | %.2f | %.2f | %s | %s | %s | %s |\n", m, v["F_H_max_N"], v["opening_at_F_H_max_m"] * 1e6,
+             v["G_f_J_per_m2"], v["sigma_NT_Pa"] / 1e6, v["l_ch_m"] * 1e3, v["brittleness_B"], v["crack_spread_m"] * 1e3,
+             v["crack_spread_over_bond_radius"], sprintf("%.3f", v["left_right_imbalance"]),
+             sprintf("%.3g", v["ke_over_strain_max_to_peak"]), n, t }' "m_$m/fjpost.txt"
+  plots+=("m_$m/wst_series.txt") labels+=(--label "m = $m")
+done
+also=()
+for p in "${plots[@]:1}"; do also+=(--also "$p"); done
+"$build/fj_plot" "${plots[0]}" fh_opening.png --x 3 --y 4 --xscale 1e6 --xlabel "load-line opening [um]" --ylabel "F_H [N]" \
+  --title "wedge splitting test, $count spheres, opening rate $rate m/s" "${also[@]}" "${labels[@]}" > /dev/null
+finish_run
+echo "wst: G_f up to F_H = 0.15 F_H,max after the peak; B = sigma_NT^2 h / (G_f E), E = $emod Pa; imbalance = |F_left - F_right| / mean, mean over F_H > 0.1 peak before the peak (fjpost, docs/wst.md)"
+echo "wst: results in $out (fh_opening.png, m_*/wst_series.txt, m_*/wst.dump, m_*/fjpost/: fh_opening.png, CSV, cracks.vtp, bonds.vtp)"
