@@ -310,6 +310,11 @@ Report probe(const Series& s, Outputs& out) {
   const ProbeRows rows = probe_rows(s);
   const ProbeResult p = analyse_probes(rows.strain, rows.stress);
   r.count("probes", p.probes);
+  if (s.has("relaxed")) {
+    int unrelaxed = 0;
+    for (double v : s.column("relaxed")) unrelaxed += v != 1;
+    if (unrelaxed) r.notes.push_back("warning: " + std::to_string(unrelaxed) + " probe(s) did not relax (column relaxed 0): raise maxchunks");
+  }
   for (int i = 0; i < 3; ++i) r.add(std::string("E_") + "xyz"[i] + "_Pa", p.youngs[i]);
   r.add("E_mean_Pa", p.e_mean);
   r.add("nu_mean", p.nu_mean);

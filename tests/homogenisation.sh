@@ -9,7 +9,7 @@
 #  (4) a glass / alumina cell (25 % inclusions, E*2 / E*1 = 340 / 78, interface bonds the series
 #      combination of the two halves) follows the HS lower bound: fjpost's E_HS_position (0 on
 #      HS-, 1 on HS+) in [-0.1, 1] (-0.056 measured on this 2,500-sphere cell, E 0.8 % below HS-;
-#      -0.02 and 0.3 % at 20,000 spheres: the discrete bond network's resolution error).
+#      -0.031 and 0.45 % at 20,000 spheres: the discrete bond network's resolution error).
 # usage: homogenisation.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 build=$1 work=$2

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,15 +52,57 @@ std::string num(double v, int digits = 10) {
   return b;
 }
 
-// The simulation log: one line per finished simulation, `key | results`.
+bool ends_without_newline(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f || f.tellg() == 0) return false;
+  f.seekg(-1, std::ios::end);
+  char c = 0;
+  f.get(c);
+  return c != '\n';
+}
+
+// FNV-1a of a file's bytes: the log's setup names the cell and specimen by content.
+std::string file_hash(const std::string& path) {
+  if (path.empty()) return "-";
+  std::ifstream f(path, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  char b[65536];
+  while (f.read(b, sizeof b) || f.gcount() > 0) {
+    for (std::streamsize i = 0; i < f.gcount(); ++i) h = (h ^ static_cast<unsigned char>(b[i])) * 1099511628211ull;
+    if (!f) break;
+  }
+  char out[32];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+// The simulation log: a `# setup` line, then one line per finished simulation, `key | results`.
 class Log {
  public:
-  explicit Log(const std::string& path) : path_(path) {
+  // `setup` names what the results depend on besides a job's parameters (files, rates, decks);
+  // a log written for another setup is refused rather than answered from.
+  Log(const std::string& path, const std::string& setup) : path_(path) {
     std::ifstream in(path);
     std::string line, k;
     Measured m;
-    while (std::getline(in, line))
-      if (parse_log_line(line, k, m)) done_[k] = m;  // a torn last line is ignored: that simulation reruns
+    bool first = true;
+    while (std::getline(in, line)) {
+      if (first && line.rfind("# setup ", 0) == 0) {
+        if (line != "# setup " + setup)
+          throw std::runtime_error(path + " was written for another setup (" + line.substr(8) + "; now " + setup +
+                                   "): give a new --work");
+        first = false;
+        continue;
+      }
+      if (first) throw std::runtime_error(path + " has no '# setup' line: not a log of this fjcalibrate; give a new --work");
+      if (parse_log_line(line, k, m)) done_[k] = m;  // a torn line is ignored: that simulation reruns
+    }
+    in.close();
+    const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
+    std::ofstream out(path, std::ios::app);
+    if (fresh) out << "# setup " << setup << "\n";
+    else if (ends_without_newline(path)) out << "\n";  // a torn last line stays alone on its line
+    if (!out.flush()) throw std::runtime_error(path + ": cannot write the simulation log");
   }
   static std::string key(const Job& j) {
     std::string k = std::string(test_name(j.test)) + " gap " + num(j.p.gap) + " E " + num(j.p.E) + " K " + num(j.p.K);
@@ -117,6 +160,9 @@ Measured read_result(const Job& j, const std::string& dir) {
   } else {
     const Series s = read_series(dir + "/probe_series.txt");
     const ProbeRows rows = probe_rows(s);
+    if (s.has("relaxed"))
+      for (double v : s.column("relaxed"))
+        if (v != 1) { m.error = dir + "/probe_series.txt: a probe did not relax (raise -var maxchunks)"; return m; }
     const ProbeResult p = analyse_probes(rows.strain, rows.stress);
     m.E = p.e_mean, m.nu = p.nu_mean;
   }
@@ -127,7 +173,7 @@ Measured read_result(const Job& j, const std::string& dir) {
 
 class Simulations {
  public:
-  Simulations(const Setup& s) : s_(s), log_(s.work + "/calibration.log") {
+  Simulations(const Setup& s, const std::string& setup) : s_(s), log_(s.work + "/calibration.log", setup) {
     fs::create_directories(s.work + "/sims");
     while (fs::exists(dir(next_))) ++next_;
   }
@@ -147,11 +193,12 @@ class Simulations {
         if (!dup) todo.push_back(i);
       }
     }
-    for (size_t first = 0; first < todo.size(); first += s_.jobs) {
-      if (s_.max_new >= 0 && ran >= s_.max_new)
-        throw Interrupted("stopped after " + std::to_string(ran) + " new simulations (--max-simulations)");
-      const size_t last = std::min(todo.size(), first + s_.jobs);
-      run_batch(jobs, todo, first, last, out);
+    for (size_t first = 0; first < todo.size();) {
+      size_t n = std::min(todo.size() - first, static_cast<size_t>(s_.jobs));
+      if (s_.max_new >= 0) n = std::min(n, static_cast<size_t>(std::max(0, s_.max_new - ran)));
+      if (n == 0) throw Interrupted("stopped after " + std::to_string(ran) + " new simulations (--max-simulations)");
+      run_batch(jobs, todo, first, first + n, out);
+      first += n;
     }
     for (size_t i = 0; i < jobs.size(); ++i)
       if (!out[i].ok && out[i].error.empty()) out[i] = *log_.find(Log::key(jobs[i]));
@@ -179,8 +226,10 @@ class Simulations {
       std::fflush(stdout);
       const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
       pid_t pid;
-      if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0)
+      if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) {
+        for (auto& r : running) waitpid(r.pid, nullptr, 0);  // no child left behind
         throw std::runtime_error("cannot start /bin/sh for " + d);
+      }
       running.push_back({i, pid, d, std::chrono::steady_clock::now()});
     }
     std::string failed;
@@ -314,7 +363,9 @@ int main(int argc, char** argv) {
   tg.nu.relative = tg.es_ratio.relative = false;
   if (!app.count("--jobs")) s.jobs = std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)) / std::max(1, s.np));
   try {
-    start.m = start_m == "inf" ? kInf : std::stod(start_m);
+    size_t used = 0;
+    start.m = start_m == "inf" ? kInf : std::stod(start_m, &used);
+    if (start_m != "inf" && used != start_m.size()) start.m = -1;
   } catch (...) {
     start.m = -1;
   }
@@ -355,7 +406,18 @@ int main(int argc, char** argv) {
        positive("--gap", start.gap) && positive("--erate", s.erate) && ok;
   ok = positive("--tol-E", tg.E.tol) && positive("--tol-nu", tg.nu.tol) && positive("--tol-strength", tg.strength.tol) &&
        positive("--tol-es", tg.es_ratio.tol) && ok;
-  if (!(lim.K_hi > lim.K_lo)) ok = positive("--K-max", lim.K_hi - lim.K_lo, "must be > 1") && ok;
+  if (!(lim.K_hi > lim.K_lo)) {
+    std::fprintf(stderr, "fjcalibrate: --K-max %g: must be > %g\n", lim.K_hi, lim.K_lo);
+    ok = false;
+  } else if (!(start.K >= lim.K_lo && start.K <= lim.K_hi)) {
+    std::fprintf(stderr, "fjcalibrate: --start-K %g: allowed [%g, %g] (--K-max)\n", start.K, lim.K_lo, lim.K_hi);
+    ok = false;
+  }
+  if (tg.match_gap) ok = positive("--gap-tol", tg.gap_tol) && ok;
+  if (tg.nu.set && tg.elastic == Test::tension) {
+    std::fprintf(stderr, "fjcalibrate: --nu with --elastic tension: the tension deck measures no lateral strain; use --elastic probe with --cell\n");
+    ok = false;
+  }
   if (!(lim.m_lo >= 1)) {
     std::fprintf(stderr, "fjcalibrate: --m-min %g: must be >= 1\n", lim.m_lo);
     ok = false;
@@ -389,7 +451,14 @@ int main(int argc, char** argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    Simulations sims(s);
+    fs::create_directories(s.work);
+    fs::remove(s.work + "/calibration.md");  // a result of an earlier run must not look current
+    const std::string setup = "cell " + file_hash(s.cell) + " specimen " + file_hash(s.specimen) + " erate " + num(s.erate) +
+                              " cohesion " + num(s.cohesion) + " seed " + std::to_string(s.seed) + " probe_strain " +
+                              num(s.probe_strain) + " probe_deck " + file_hash(s.decks + "/examples/homogenisation/in.probe") +
+                              " tension_deck " + file_hash(s.decks + "/examples/tension/in.tension") + " specimen_deck " +
+                              file_hash(s.decks + "/examples/common/specimen.in");
+    Simulations sims(s, setup);
     std::printf("fjcalibrate: %zu simulations in the log %s/calibration.log\n", sims.logged(), s.work.c_str());
     const Calibration cal = calibrate(tg, start, [&](const std::vector<Job>& j) { return sims(j); }, lim);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

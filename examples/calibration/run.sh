@@ -19,7 +19,11 @@ count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6}
 out=$(realpath -m "${FJ_OUT:-$here/out}")
 cases=${*:-mgo spinel}
 mkdir -p "$out" && cd "$out"
-[ -f specimen.data ] || read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" 7 specimen.data)
+# the specimen is kept between runs (the simulation logs refer to it) unless its count changed
+if [ "$(cat specimen.count 2> /dev/null)" != "$count" ]; then
+  read -r _ _ gap < <(bash "$here/../common/make_specimen.sh" "$build" "$count" 7 specimen.data)
+  echo "$count" > specimen.count
+fi
 gap=${gap:-$(awk -v n="$count" 'BEGIN { printf "%.6g", 1e-4 * (5000 / n) ^ (1 / 3) }')}
 for c in $cases; do
   case $c in

@@ -32,15 +32,25 @@ sed 's/^/  /' pack.txt
 
 # each phase calibrated in the pure cell, the two calibrations side by side; the simulation logs
 # of a previous run in $out are reused (fjcalibrate answers from them)
-for c in glass alumina; do [ -f "$out/cal_$c/calibration.log" ] && mkdir -p "cal_$c" && cp "$out/cal_$c/calibration.log" "cal_$c/"; done
+settings="count $count seed $seed gap $gap"   # the cell the logs belong to
+if [ "$(cat "$out/settings.txt" 2> /dev/null)" = "$settings" ]; then
+  for c in glass alumina; do
+    if [ -f "$out/cal_$c/calibration.log" ]; then mkdir -p "cal_$c" && cp "$out/cal_$c/calibration.log" "cal_$c/"; fi
+  done
+fi
+echo "$settings" > settings.txt
 calib() {  # name E nu [start options]
   "$build/fjcalibrate" --work "cal_$1" --cell cell.data --E "$2" --nu "$3" --gap "$gap" --np "$np" --jobs 1 "${@:4}" > "cal_$1.txt" 2>&1 ||
     { tail -n 20 "cal_$1.txt" >&2; echo "homogenisation: calibration of $1 failed" >&2; return 1; }
 }
-calib glass 78e9 0.206 & p1=$!
-calib alumina 340e9 0.240 --start-E 340e9 --start-K 8 & p2=$!
-wait "$p1"; wait "$p2"
-found() { awk -v s="$2" '$2 == s { print $10 }' "cal_$1.txt"; }                     # parameter of a stage ('E*', 'K*')
+pids=()
+trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed calibration or probe stops the others
+calib glass 78e9 0.206 & pids+=($!)
+calib alumina 340e9 0.240 --start-E 340e9 --start-K 8 & pids+=($!)
+failed=0
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+[ "$failed" -eq 0 ] || exit 1
+found() { awk -v s="$2" '$2 == s { v = $10 } END { print v }' "cal_$1.txt"; }       # parameter of a stage ('E*', 'K*'), last round
 achieved() { awk -v q="$2" -F'|' '$2 ~ q { gsub(/ /, "", $4); print $4 }' "cal_$1.txt"; } # achieved value of a target
 E1=$(found glass 'E*') K1=$(found glass 'K*') E2=$(found alumina 'E*') K2=$(found alumina 'K*')
 [ -n "$E1" ] && [ -n "$K1" ] && [ -n "$E2" ] && [ -n "$K2" ] || { echo "homogenisation: no calibrated E*, K* in cal_*.txt" >&2; exit 1; }
@@ -64,7 +74,6 @@ probe() {  # dir data fraction E2 [vars]
 sphere_fraction() { awk '/inclusion volume fraction/ { for (i = 1; i <= NF; i++) if ($i == "fraction") print $(i + 1) }' "$1"; }
 porosity() { awk '/porosity .* of the solid/ { for (i = 1; i <= NF; i++) if ($i == "porosity") print $(i + 1) }' "$1"; }
 pids=()
-trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT
 queue() { while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.5; done; "$@" & pids+=($!); }
 for f in $fractions; do
   fs=$(sphere_fraction "pack_inc_$f.txt")

@@ -18,8 +18,10 @@ struct Bounds {
 };
 
 // Bounds for phase 1 with volume fraction 1 - f2 and phase 2 with f2 (0 <= f2 <= 1). The HS
-// bounds take the softer and the stiffer phase as reference for K and for G separately
-// (Walpole's form, equal to HS for well-ordered phases).
+// bounds of formulas.md, the softer phase as reference for the lower bound and the stiffer for
+// the upper, chosen per modulus. They are rigorous bounds for well-ordered phases (one phase has
+// both the larger K and the larger G, as glass / alumina and pores); for other phases Walpole's
+// form would be needed and these values are estimates.
 Bounds composite_bounds(const Moduli& phase1, const Moduli& phase2, double f2);
 
 }  // namespace fj::post

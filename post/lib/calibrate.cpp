@@ -40,26 +40,33 @@ class Runner {
 };
 
 // Solves quantity(params(u)) = target on [ulo, uhi] for a monotonic relation, from two first
-// points run side by side (u0, u1), then secant steps (regula falsi with the Illinois
-// correction once bracketed). Reports the range seen when the target lies beyond a bound.
+// points run side by side (u0, u1), then secant steps (regula falsi once bracketed, bisection
+// when a step would leave the bracket). Reports the range seen when the target lies beyond a bound.
 Stage solve(const std::string& name, const std::string& qname, const Target& target, LocalParams& p, Test test,
             const std::function<void(LocalParams&, double)>& set, const std::function<double(double)>& shown,
             double u0, double u1, double ulo, double uhi, const Quantity& q, Runner& run, int max_steps,
-            Measured& last, bool proportional = false) {
+            Measured& last, bool proportional = false, bool start_alone = false, bool increasing = true) {
   Stage s;
   s.name = name, s.quantity = qname, s.target = target.value;
   auto params = [&](double u) { LocalParams x = p; set(x, u); return x; };
   auto err = [&](double f) { return target_error(target, f); };
   std::vector<Point> pts;
   std::vector<Measured> res;
+  // the first two points side by side; in a later round the start is likely on target already,
+  // so it runs alone first and the partner only if it is not
   std::vector<double> us = {u0};
-  if (u1 != u0 && !proportional) us.push_back(u1);
+  if (u1 != u0 && !proportional && !start_alone) us.push_back(u1);
   {
     std::vector<Job> jobs;
     for (double u : us) jobs.push_back(job(test, params(u)));
     res = run(jobs);
     s.simulations += static_cast<int>(jobs.size());
     for (size_t i = 0; i < us.size(); ++i) pts.push_back({us[i], q(res[i])});
+  }
+  if (start_alone && !proportional && u1 != u0 && std::abs(err(pts[0].f)) > target.tol) {
+    auto r = run({job(test, params(u1))});
+    ++s.simulations;
+    pts.push_back({u1, q(r[0])}), res.push_back(r[0]);
   }
   if (proportional && std::abs(err(pts[0].f)) > target.tol && pts[0].f > 0) {
     // quantity proportional to exp(u): the second point lands on the target if the law holds
@@ -86,7 +93,14 @@ Stage solve(const std::string& name, const std::string& qname, const Target& tar
     if (std::abs(err(pts[b].f)) <= target.tol || step >= max_steps || pts.size() < 2) {
       if (pts.size() < 2 && std::abs(err(pts[b].f)) > target.tol && step < max_steps) {
         // single start point: step towards the target by 10 % of the range
-        const double u = std::clamp(pts[b].u + 0.1 * (uhi - ulo) * ((pts[b].f < target.value) ? 1 : -1), ulo, uhi);
+        const bool up = (pts[b].f < target.value) == increasing;  // towards the target along the monotonic relation
+        const double u = std::clamp(pts[b].u + 0.1 * (uhi - ulo) * (up ? 1 : -1), ulo, uhi);
+        if (u == pts[b].u) {  // at the bound, the target beyond it
+          finish(b, measured[b]);
+          s.reachable = false, s.range_lo = s.range_hi = pts[b].f;
+          s.note = "unreachable: " + qname + " is " + std::to_string(pts[b].f) + " at the bound of the " + name + " range";
+          return s;
+        }
         auto r = run({job(test, params(u))});
         ++s.simulations;
         pts.push_back({u, q(r[0])}), measured.push_back(r[0]);
@@ -155,7 +169,7 @@ std::string log_line(const std::string& key, const Measured& m) {
 
 bool parse_log_line(const std::string& line, std::string& key, Measured& m) {
   const auto bar = line.find(" | ");
-  if (bar == std::string::npos) return false;
+  if (bar == std::string::npos || line.find(" | ", bar + 3) != std::string::npos) return false;
   std::istringstream r(line.substr(bar + 3));
   Measured x;
   std::string k, text;
@@ -163,14 +177,17 @@ bool parse_log_line(const std::string& line, std::string& key, Measured& m) {
   while (r >> k) {
     if (k == "end") { closed = true; break; }
     if (!(r >> text)) break;
-    const double v = std::strtod(text.c_str(), nullptr);  // accepts nan and inf, unlike >> double
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);  // accepts nan and inf, unlike >> double
+    if (end == text.c_str() || *end != '\0') return false;  // a torn or joined line
     if (k == "E") x.E = v;
     else if (k == "nu") x.nu = v;
     else if (k == "strength") x.strength = v;
     else if (k == "es_ratio") x.es_ratio = v;
     else if (k == "seconds") x.seconds = v;
   }
-  if (!closed) return false;
+  std::string rest;
+  if (!closed || (r >> rest)) return false;  // nothing may follow "end"
   x.ok = true;
   key = line.substr(0, bar), m = x;
   return true;
@@ -200,17 +217,19 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
   if (tg.match_gap) {
     Stage s;
     s.name = "gap", s.quantity = "E_c/E_t", s.target = 1;
-    for (double g = p.gap; g <= start.gap * lim.gap_hi_factor * (1 + 1e-12); g *= 1.5) {
+    const double g0 = p.gap;
+    for (double g = g0; g <= g0 * lim.gap_hi_factor * (1 + 1e-12); g *= 1.5) {
       LocalParams x = p;
       x.gap = g;
       auto r = run({job(Test::probe, x), job(Test::compression, x)});
       s.simulations += 2;
       const double ratio = r[1].E / r[0].E;
-      s.value = g, s.achieved = ratio, s.error = ratio - 1;
-      p.gap = g;
+      if (std::isnan(s.error) || std::abs(ratio - 1) < std::abs(s.error))  // keep the best gap tried
+        s.value = g, s.achieved = ratio, s.error = ratio - 1;
       if (std::abs(ratio - 1) <= tg.gap_tol) { s.reached = true; break; }
     }
-    if (!s.reached) s.note = "compression and tension stiffness still differ at the largest gap searched";
+    p.gap = s.value;
+    if (!s.reached) s.note = "compression and tension stiffness still differ at the largest gap searched (best gap kept)";
     cal.stages.push_back(s);
   }
   for (int round = 0; round < lim.max_rounds; ++round) {
@@ -220,7 +239,7 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
       const double u0 = std::log(p.K), u1 = std::log(p.K * 2);
       cal.stages.push_back(solve("K*", "nu", tg.nu, p, Test::probe, set_log(&LocalParams::K), exp_shown, u0,
                                  std::min(u1, std::log(lim.K_hi)), std::log(lim.K_lo), std::log(lim.K_hi), qnu, run,
-                                 lim.max_steps, cal.elastic));
+                                 lim.max_steps, cal.elastic, false, round > 0));
     }
     // 3. E*: E_ap is proportional to E* (one proportional step, then secant in ln-ln)
     if (tg.E.set) {
@@ -242,7 +261,7 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
       const std::function<void(LocalParams&, double)> set_m = [](LocalParams& x, double u) { x.m = u > 0 ? 1 / u : kInf; };
       const std::function<double(double)> shown_m = [](double u) { return u > 0 ? 1 / u : kInf; };
       cal.stages.push_back(solve("m", "E_s/E_ap", tg.es_ratio, p, Test::tension, set_m, shown_m, u0, u1, 0,
-                                 1 / lim.m_lo, qR, run, lim.max_steps, cal.tension));
+                                 1 / lim.m_lo, qR, run, lim.max_steps, cal.tension, false, round > 0, false));
       if (tg.strength.set) {
         const double u0s = std::log(p.sigma0);
         cal.stages.push_back(solve("sigma0", "strength", tg.strength, p, Test::tension, set_log(&LocalParams::sigma0),
@@ -262,6 +281,7 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
     bool all = true;
     auto ok = [&](const Target& t, double v) { return !t.set || std::abs(target_error(t, v)) <= t.tol; };
     all = ok(tg.E, el.E) && ok(tg.nu, el.nu) && ok(tg.strength, cal.tension.strength) && ok(tg.es_ratio, cal.tension.es_ratio);
+    if (tg.match_gap) all = all && cal.stages.front().reached;
     bool any_unreachable = false;
     for (size_t i = first; i < cal.stages.size(); ++i) any_unreachable = any_unreachable || !cal.stages[i].reachable;
     cal.all_reached = all;

@@ -129,3 +129,37 @@ TEST_CASE("simulation log lines round-trip exactly, nan included; torn lines are
   CHECK_FALSE(parse_log_line(line.substr(0, line.size() - 6), key, back));  // killed while writing
   CHECK_FALSE(parse_log_line("no separator", key, back));
 }
+
+TEST_CASE("a Weibull search that starts at the m bound moves towards larger m", "[calibrate]") {
+  LocalParams truth, start;
+  truth.m = 3, start.m = 1;  // start at --m-min: the partner point equals the start
+  Targets t;
+  t.elastic = Test::tension;
+  t.es_ratio = abs_(model({Test::tension, truth}).es_ratio, 0.02);
+  Counting c;
+  const Calibration cal = calibrate(t, start, c.evaluator());
+  CHECK(cal.stages[0].reachable);
+  CHECK(cal.all_reached);
+  CHECK(cal.params.m > 1.5);
+}
+
+TEST_CASE("an unmatched gap stage is not reported as reached", "[calibrate]") {
+  Targets t;
+  t.match_gap = true, t.gap_tol = 1e-9;  // the stand-in never matches this closely
+  Counting c;
+  const Calibration cal = calibrate(t, LocalParams{}, c.evaluator());
+  REQUIRE(cal.stages.size() == 1);
+  CHECK_FALSE(cal.stages[0].reached);
+  CHECK_FALSE(cal.all_reached);
+  CHECK(cal.params.gap == Approx(1e-4 * 1.5 * 1.5 * 1.5 * 1.5 * 1.5).epsilon(1e-9));  // the best (largest) gap tried
+}
+
+TEST_CASE("a log line joined to a torn one is refused", "[calibrate]") {
+  Measured m;
+  m.E = 1e10, m.seconds = 1;
+  const std::string a = log_line("probe gap 0.0001 E 7.8e+10 K 2", m), b = log_line("probe gap 0.0001 E 7.8e+10 K 4", m);
+  std::string key;
+  Measured back;
+  CHECK_FALSE(parse_log_line(a.substr(0, a.find(" nu ") + 7) + b, key, back));
+  CHECK_FALSE(parse_log_line(a + " extra", key, back));
+}
