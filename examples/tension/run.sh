@@ -30,15 +30,7 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   grep -a "^TENSION:\|^SPECIMEN:" screen.tension > summary.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
 }
-pids=()
-trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed or interrupted run stops the other cases
-for m in $cases; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
-  one_case "$m" & pids+=($!)
-done
-failed=0
-for p in "${pids[@]}"; do wait "$p" || failed=1; done
-[ "$failed" -eq 0 ] || { echo "tension: a case failed; partial results kept in $work" >&2; exit 1; }
+run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep SPECIMEN
 printf "| case | E_ap [GPa] | fit R^2 | strength [MPa] | peak gauge strain | E_s [GPa] | E_s / E_ap | grip imbalance | run [s] |\n"
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"

@@ -42,15 +42,7 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   grep -a "^WST:\|^SPECIMEN:" screen.wst > summary.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
 }
-pids=()
-trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed or interrupted run stops the other cases
-for m in $cases; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
-  one_case "$m" & pids+=($!)
-done
-failed=0
-for p in "${pids[@]}"; do wait "$p" || failed=1; done
-[ "$failed" -eq 0 ] || { echo "wst: a case failed; partial results kept in $work" >&2; exit 1; }
+run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time"
 printf "| case | F_H,max [N] | opening at peak [um] | G_f [J/m^2] | sigma_NT [MPa] | l_ch [mm] | B | crack spread [mm] | spread / R_b | imbalance to peak | KE / U max | steps | run [s] |\n"
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
