@@ -20,6 +20,14 @@ const char* kDump =
     "ITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[12]\n1 2 0\n1 3 2\n"
     "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 2\n0 3\n"
     "ITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[12]\n2 3 1.5e+00\n";
+
+// Snapshots a reader yields before the end of its file.
+int count_snapshots(DumpReader& r) {
+  Snapshot s;
+  int n = 0;
+  while (r.next(s)) ++n;
+  return n;
+}
 }  // namespace
 
 TEST_CASE("series: title, metadata and columns") {
@@ -83,10 +91,7 @@ TEST_CASE("dump: a truncated last snapshot is skipped with a warning") {
   body += "ITEM: TIMESTEP\n300\nITEM: NUMBER OF ENTRIES\n3\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 2\n0 3\n"
           "ITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[12]\n1 2 0\n1 3";
   DumpReader r(write("t.dump", body));
-  Snapshot s;
-  int n = 0;
-  while (r.next(s)) ++n;
-  CHECK(n == 2);
+  CHECK(count_snapshots(r) == 2);
   REQUIRE(r.warnings().size() == 1);
   CHECK_THAT(r.warnings()[0], Catch::Contains("t.dump:22: last snapshot truncated"));
 }
@@ -95,10 +100,7 @@ TEST_CASE("dump: a header or a row cut by the end of the file is a truncated sna
   for (const char* tail : {"ITEM: TIME", "ITEM: TIMESTEP\n300\nITEM: NUM", "ITEM: TIMESTEP\n300\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS mm mm mm\n0",
                            "ITEM: TIMESTEP\n300\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 2\n0 3\nITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[12]\n1 2 1"}) {
     DumpReader r(write("cut.dump", std::string(kDump) + tail));
-    Snapshot s;
-    int n = 0;
-    while (r.next(s)) ++n;
-    CHECK(n == 2);
+    CHECK(count_snapshots(r) == 2);
     REQUIRE(r.warnings().size() == 1);
     CHECK_THAT(r.warnings()[0], Catch::Contains("cut.dump:22: last snapshot truncated"));
   }
