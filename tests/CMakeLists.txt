@@ -149,3 +149,4 @@ set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES P
 add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
 set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
 include(wst.cmake OPTIONAL)   # the wedge splitting test (examples/wst)
+include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)
