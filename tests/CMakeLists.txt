@@ -150,3 +150,7 @@ add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9
 set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
 include(wst.cmake OPTIONAL)   # the wedge splitting test (examples/wst)
 include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)
+# ---- energy of undamped bonded assemblies at 0.9 dt_crit: spinning pair, random pair, 13-sphere cluster
+add_test(NAME "energy: no drift at 0.9 dt_crit, spin about the bond axis included"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/energy.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/energy")
+set_tests_properties("energy: no drift at 0.9 dt_crit, spin about the bond axis included" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

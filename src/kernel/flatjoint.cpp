@@ -67,6 +67,12 @@ Frame reorthonormal(const Vec3& t1_turned, const Vec3& n) {
   return f;
 }
 
+// The interface frame halfway through a step, from the frames at its start (t1_old, n_old)
+// and its end: normalised means of the axes, second-order accurate in the turn per step.
+Frame mid_frame(const Vec3& t1_old, const Vec3& n_old, const Frame& end) {
+  return orthonormal(t1_old + end.t1, (n_old + end.n).normalized());
+}
+
 // Strain energy of one element: 1/2 k_n int u^2 dA (exact for the linear opening field
 // u = dn + B.rho_u on the unit element, B = R_b b) plus 1/2 |F_s|^2 / (k_s A).
 double element_energy(const Element& el, double rb, const BondParams& bp, double dn, double bx,
@@ -242,7 +248,8 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
   k.dist = d.norm();
   const Vec3 n = d / k.dist;
   const Vec3 n_old(h[slot::kNormal], h[slot::kNormal + 1], h[slot::kNormal + 2]);
-  Vec3 t1 = rotate_between(Vec3(h[slot::kT1], h[slot::kT1 + 1], h[slot::kT1 + 2]), n_old, n);
+  const Vec3 t1_old(h[slot::kT1], h[slot::kT1 + 1], h[slot::kT1 + 2]);
+  Vec3 t1 = rotate_between(t1_old, n_old, n);
   if (advance) {
     // spin of the pair about the mid-step normal turns the frame (objectivity); the mean of
     // the two unit normals has unit length to O(turn angle^2), far below round-off per step
@@ -273,9 +280,13 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
     const Vec3 d_step = d - h[slot::kDistPrev] * n_old;  // change of x2 - x1 over the step
     const Vec3 slip = d_step - dt * (k.c2 * f2 * p.w2 + k.c1 * f1 * p.w1).cross(n_avg);
     const Vec3 dw = (p.w2 - p.w1) * dt;
-    k.du = Vec2(slip.dot(k.f.t1), slip.dot(k.f.t2));
-    k.dtwist = dw.dot(n);
-    k.theta += Vec3(dw.dot(k.f.t1), dw.dot(k.f.t2), k.dtwist);
+    // the increments belong to the whole step: take their components in the mid-step frame
+    // (midpoint rule, consistent with the Cayley-midpoint spins above), not in the end frame,
+    // whose first-order error feeds energy into a pair spinning about its axis (issue 14)
+    const Frame m = mid_frame(t1_old, n_old, k.f);
+    k.du = Vec2(slip.dot(m.t1), slip.dot(m.t2));
+    k.dtwist = dw.dot(m.n);
+    k.theta += Vec3(dw.dot(m.t1), dw.dot(m.t2), k.dtwist);
   }
   return k;
 }
