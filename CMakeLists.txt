@@ -39,6 +39,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_models_stiffness.cpp
   src/liggghts/flatjoint_adapter.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
+  src/liggghts/fix_flatjoint_continuation.cpp
   src/liggghts/fix_flatjoint_weibull.cpp
   src/liggghts/fix_damping_local.cpp
   src/liggghts/compute_flatjoint.cpp

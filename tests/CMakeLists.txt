@@ -1,5 +1,5 @@
 find_package(Catch2 2 REQUIRED)
-add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_weibull.cpp kernel/test_packing.cpp kernel/test_phases.cpp)
+add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_exact_sum.cpp kernel/test_weibull.cpp kernel/test_packing.cpp kernel/test_phases.cpp)
 target_link_libraries(fj_kernel_tests PRIVATE fj_kernel fj_pack_lib Catch2::Catch2)
 target_compile_options(fj_kernel_tests PRIVATE ${FJ_WARNINGS})
 include(Catch)
@@ -53,6 +53,14 @@ fj_bad_input("weibull after installation" "fix flatjoint/weibull: the bonds were
 fj_bad_input("damping alpha out of range" "fix damping/local: alpha 1.5: must be a number in \\[0, 1\\)" -var damping 1)
 fj_bad_input("damping missing alpha" "fix damping/local: missing keyword alpha" -var damping 2)
 fj_bad_input("damping bad rotation value" "fix damping/local: rotation maybe: allowed yes, no" -var damping 3)
+fj_bad_input("three element counts" "flatjointElements must be a vector of exactly 2 integers, N_r N_alpha \\(3 given\\)" -var nextra 3)
+fj_bad_input("weibull pair type not an integer" "fix flatjoint/weibull: pair 1.7 1: atom types must be integers in 1..1" -var weibull 8)
+fj_bad_input("weibull pair type beyond the box" "fix flatjoint/weibull: pair 1 2: atom types must be integers in 1..1" -var weibull 10)
+fj_bad_input("weibull seed beyond 2^63-1" "fix flatjoint/weibull: seed 9223372036854775808: must be an integer in 1..9223372036854775807" -var weibull 9)
+fj_bad_input("exact sums not 0 or 1" "property flatjointExactSums must be a scalar 0 or 1 \\(2 given\\)" -var exact 2)
+fj_bad_input("no atom map" "needs an atom map to find bond partners: add 'atom_modify map array'" -var map 0)
+# the message of a stop on one rank reaches the screen before the abort (no mpirun, no log)
+fj_bad_input("non-finite force reported before the abort" "ERROR on proc 0: flatjoint: non-finite force or torque in the contact between atoms 1 and 2 at step 0" -var same 1)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart
@@ -154,3 +162,11 @@ include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad 
 add_test(NAME "energy: no drift at 0.9 dt_crit, spin about the bond axis included"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/energy.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/energy")
 set_tests_properties("energy: no drift at 0.9 dt_crit, spin about the bond axis included" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ---- faults: pair_style again, bonds displaced out of range between runs, blow-up, the suggested step
+add_test(NAME "faults: refused, counted or stopped with a message"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/faults.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/faults")
+set_tests_properties("faults: refused, counted or stopped with a message" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ---- fracture reproduced bit for bit: 1, 2, 4 ranks, a split run, a restart
+add_test(NAME "reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/reproduce.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/reproduce")
+set_tests_properties("reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

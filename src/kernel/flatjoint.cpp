@@ -240,6 +240,8 @@ struct Kinematics {
   Vec3 theta;    // relative rotation in the new frame, after the increment
   Vec2 du;       // tangential relative displacement increment at the centre (t1,t2)
   double dtwist; // twist increment
+  double moved = 0;   // |relative displacement of the interface centre| over the step [m]
+  double turned = 0;  // |relative rotation| over the step [rad]
 };
 
 Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
@@ -283,6 +285,8 @@ Kinematics kinematics(const double* h, const Pair& p, double dt, bool advance) {
     // the increments belong to the whole step: take their components in the mid-step frame
     // (midpoint rule, consistent with the Cayley-midpoint spins above), not in the end frame,
     // whose first-order error feeds energy into a pair spinning about its axis (issue 14)
+    k.moved = slip.norm();
+    k.turned = dw.norm();
     const Frame m = mid_frame(t1_old, n_old, k.f);
     k.du = Vec2(slip.dot(m.t1), slip.dot(m.t2));
     k.dtwist = dw.dot(m.n);
@@ -408,7 +412,11 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
   Intact in{};
   if (intact_on_entry) {
     in = intact_state(h, k, bp, layout);
-    if (in.safe) return intact_result(h, k, bp, layout, in, commit, with_energy);
+    if (in.safe) {
+      Result r = intact_result(h, k, bp, layout, in, commit, with_energy);
+      r.motion = k.moved + bp.rb * k.turned;
+      return r;
+    }
     materialize_shear(h, bp, layout, derived);  // an element may fail: run the element loop
     fs_before = derived;
   }
@@ -489,6 +497,7 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
   }
 
   Result r = assemble(k, fn_sum, Vec2(qx, qy), Vec2(fsx_sum, fsy_sum), twist);
+  r.motion = k.moved + bp.rb * k.turned;
   r.new_tension = new_t;
   r.new_shear = new_s;
   r.released = released;
@@ -531,6 +540,30 @@ Result break_remaining(double* h, const Pair& p, const BondParams& bp, const Lay
   after.new_tension = n;
   after.released = before.stored - after.stored;
   return after;
+}
+
+Result retire(double* h, const BondParams& bp, const Layout& layout, long step) {
+  // the pair as it was at the bond's last update: separation kDistPrev along the stored normal
+  Pair last;
+  last.x1 = Vec3::Zero();
+  last.x2 = h[slot::kDistPrev] * Vec3(h[slot::kNormal], h[slot::kNormal + 1], h[slot::kNormal + 2]);
+  last.w1 = last.w2 = Vec3::Zero();
+  last.r1 = last.r2 = 0.5 * h[slot::kD0];  // radii enter only the levers, not the energy
+  const Result held = update(h, last, bp, layout, 0.0, false, step, true);
+  Result r;
+  uint32_t mt = mask(h, slot::kMaskTension);
+  const uint32_t ms = mask(h, slot::kMaskShear);
+  for (int e = 0; e < layout.size(); ++e) {
+    const uint32_t bit = 1u << e;
+    if ((mt | ms) & bit) continue;
+    mt |= bit;
+    ++r.new_tension;
+  }
+  set_mask(h, slot::kMaskTension, mt);
+  if (r.new_tension > 0) record_failure(h, step);
+  r.released = held.stored;  // out of range, every face is open: all it held is released
+  h[slot::kFlag] = 0;
+  return r;
 }
 
 }  // namespace fj

@@ -158,6 +158,8 @@ struct Result {
   double released = 0;          // strain energy released by those failures [J]
   double friction = 0;          // energy dissipated by friction in this update [J]
   double stored = 0;            // strain energy in the bond after the update [J] (with_energy)
+  double motion = 0;            // relative motion over the step at the interface: centre
+                                // displacement + R_b x rotation [m] (0 when not advanced)
 };
 
 // True if the surface gap is within the installation gap.
@@ -175,6 +177,11 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
 // Fails every still-bonded element in tension (the pair has left the bond range).
 Result break_remaining(double* h, const Pair& p, const BondParams& bp, const Layout& layout,
                        long step);
+
+// The pair left the bond range unseen (between runs, or by a jump past the contact distance):
+// every still-bonded element fails in tension, the strain energy the bond held at its last
+// update is released, and the bond is forgotten (kFlag 0). Needs no positions.
+Result retire(double* h, const BondParams& bp, const Layout& layout, long step);
 
 // Counts from the state slots.
 int failed_tension(const double* h);

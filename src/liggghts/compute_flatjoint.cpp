@@ -40,7 +40,7 @@ void ComputeFlatJoint::compute_vector() {
   double global[5];
   MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
   double totals[FixFlatJointLedger::kTotals] = {0, 0, 0, 0, 0};
-  const int il = modify->find_fix("FJ_LEDGER");
+  const int il = modify->find_fix(kLedgerId);
   if (il >= 0) static_cast<FixFlatJointLedger*>(modify->fix[il])->totals(totals);
   values_[0] = totals[FixFlatJointLedger::kInstalled];
   for (int k = 0; k < 4; ++k) values_[1 + k] = global[k];

@@ -6,6 +6,7 @@
 
 #include "comm.h"
 #include "error.h"
+#include "flatjoint_adapter.h"
 
 namespace fjl {
 
@@ -25,6 +26,14 @@ void FixFlatJointLedger::mark_installed(long step, int n_rings, int n_sectors, d
   install_step_ = step;
   rings_ = n_rings;
   sectors_ = n_sectors;
+}
+
+void FixFlatJointLedger::setup_pre_neighbor() {
+  if (FlatJointBond* bond = FlatJointBond::of(lmp)) bond->retire_departed(false);
+}
+
+void FixFlatJointLedger::pre_neighbor() {
+  if (FlatJointBond* bond = FlatJointBond::of(lmp)) bond->retire_departed(true);
 }
 
 void FixFlatJointLedger::totals(double out[kTotals]) const {

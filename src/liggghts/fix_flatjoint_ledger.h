@@ -8,12 +8,22 @@
 
 namespace fjl {
 
+// Its ID: one ledger per LAMMPS instance, created by the pair style, found by the computes.
+constexpr const char* kLedgerId = "FJ_LEDGER";
+
 class FixFlatJointLedger : public LAMMPS_NS::Fix {
 public:
   enum Total { kInstalled = 0, kFailedTension, kFailedShear, kReleased, kFriction, kTotals };
 
   FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
-  int setmask() override { return 0; }
+  int setmask() override { return LAMMPS_NS::FixConst::PRE_NEIGHBOR; }
+  // bonds that left their range unseen are retired before each neighbour-list build
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
+  // The pair style that owns the bonds (a serial number, not stored in restart files): a
+  // pair_style issued again after installation would drop every bond with the history.
+  long owner() const { return owner_; }
+  void set_owner(long serial) { owner_ = serial; }
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
 
@@ -35,6 +45,7 @@ private:
   long install_step_ = -1;
   int rings_ = 0, sectors_ = 0;
   double weibull_ = 0;
+  long owner_ = 0;
   double base_[kTotals] = {0, 0, 0, 0, 0};   // from a restart file
   double local_[kTotals] = {0, 0, 0, 0, 0};  // this rank, since creation
 };

@@ -1,5 +1,6 @@
 #include "fix_flatjoint_weibull.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -25,6 +26,14 @@ bool parse_double(const char* s, double& v) {
   char* end = nullptr;
   v = strtod(s, &end);
   return end && *end == '\0' && end != s;
+}
+
+// A whole decimal number in [lo, hi], nothing else (no fraction, no clamping at overflow).
+bool parse_integer(const char* s, long long lo, long long hi, long long& v) {
+  char* end = nullptr;
+  errno = 0;
+  v = strtoll(s, &end, 10);
+  return end != s && *end == '\0' && errno != ERANGE && v >= lo && v <= hi;
 }
 }  // namespace
 
@@ -60,9 +69,10 @@ FixFlatJointWeibull::FixFlatJointWeibull(LAMMPS_NS::LAMMPS* lmp, int narg, char*
     if (key == "seed") {
       if (seen.count(key)) fail("keyword seed given twice");
       if (iarg + 1 >= narg) fail("seed needs a value");
-      char* end = nullptr;
-      const long long s = strtoll(arg[iarg + 1], &end, 10);
-      if (!end || *end || s <= 0) fail(std::string("seed ") + arg[iarg + 1] + ": must be a positive integer");
+      long long s = 0;
+      if (!parse_integer(arg[iarg + 1], 1, std::numeric_limits<long long>::max(), s))
+        fail(std::string("seed ") + arg[iarg + 1] + ": must be an integer in 1.." +
+             std::to_string(std::numeric_limits<long long>::max()));
       seed_ = static_cast<uint64_t>(s);
       iarg += 2;
     } else if (key == "m" || key == "sigma0") {
@@ -81,8 +91,11 @@ FixFlatJointWeibull::FixFlatJointWeibull(LAMMPS_NS::LAMMPS* lmp, int narg, char*
       iarg += 2;
     } else if (key == "pair") {
       if (iarg + 2 >= narg) fail("pair needs two atom types");
-      const int i = atoi(arg[iarg + 1]), j = atoi(arg[iarg + 2]);
-      if (i < 1 || j < 1) fail(std::string("pair ") + arg[iarg + 1] + " " + arg[iarg + 2] + ": atom types are >= 1");
+      long long ti = 0, tj = 0;
+      if (!parse_integer(arg[iarg + 1], 1, atom->ntypes, ti) || !parse_integer(arg[iarg + 2], 1, atom->ntypes, tj))
+        fail(std::string("pair ") + arg[iarg + 1] + " " + arg[iarg + 2] + ": atom types must be integers in 1.." +
+             std::to_string(atom->ntypes));
+      const int i = static_cast<int>(ti), j = static_cast<int>(tj);
       iarg += 3;
       const fj::WeibullLaw law = parse_law(narg, arg, iarg, "pair " + std::to_string(i) + " " + std::to_string(j));
       for (const PairLaw& p : pairs_)

@@ -9,6 +9,9 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
+#include "fix_contact_history.h"
+#include "fix_flatjoint_continuation.h"
 #include "contact_model_constants.h"
 #include "error.h"
 #include "fix_flatjoint_ledger.h"
@@ -32,12 +35,14 @@ namespace fjl {
 namespace {
 
 constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
-constexpr const char* kLedgerId = "FJ_LEDGER";
 constexpr double kPi = 3.14159265358979323846;
 // A time step is accepted up to this fraction of the critical one unless the deck sets
 // flatjointTimestepFraction (docs/cohesion_flatjoint.md, "Time step").
 constexpr double kDefaultSafeFraction = 1.0;
 constexpr double kMaxSafeFraction = 4.0;
+
+// Bonds may move at most this fraction of the bond range in one step (a blow-up otherwise).
+constexpr double kBlowUpFraction = 0.5;
 
 std::map<LAMMPS*, FlatJointBond*>& instances() {
   static std::map<LAMMPS*, FlatJointBond*> m;
@@ -55,6 +60,30 @@ void say(LAMMPS* lmp, const std::string& line) {
   if (lmp->comm->me != 0) return;
   if (lmp->screen) fprintf(lmp->screen, "%s\n", line.c_str());
   if (lmp->logfile) fprintf(lmp->logfile, "%s\n", line.c_str());
+}
+
+// A message from the one rank that found the fault, on the screen and in the log and flushed
+// before error->one aborts (MPI_Abort does not flush a buffered stdout), then the abort.
+[[noreturn]] void stop_here(LAMMPS* lmp, const std::string& msg) {
+  for (FILE* f : {lmp->screen, lmp->logfile})
+    if (f) {
+      fprintf(f, "ERROR on proc %d: %s\n", lmp->comm->me, msg.c_str());
+      fflush(f);
+    }
+  if (stdout != lmp->screen) fflush(stdout);
+  lmp->error->one(FLERR, msg.c_str());
+  __builtin_unreachable();
+}
+
+// The largest time step that prints to 6 significant digits and is still <= limit.
+std::string accepted_step(double limit) {
+  const int e = static_cast<int>(std::floor(std::log10(limit))) - 5;
+  for (double m = std::floor(limit / std::pow(10.0, e)); m > 0; m -= 1) {
+    char b[32];
+    snprintf(b, sizeof b, "%.6g", m * std::pow(10.0, e));
+    if (strtod(b, nullptr) <= limit) return b;
+  }
+  return num(limit);
 }
 
 FixPropertyGlobal* find_property(LAMMPS* lmp, const char* name) {
@@ -84,6 +113,8 @@ FlatJointBond::FlatJointBond(LAMMPS* lmp, LIGGGHTS::IContactHistorySetup* hsetup
   }
   cmb->add_history_offset("flatjoint", offset_);
   instances()[lmp] = this;
+  static long serials = 0;
+  serial_ = ++serials;
   // read_restart unpacks contact history (pair init_style) before connectToProperties runs:
   // make its pages fit already, with room for the other models' few history values
   const int dnum_bound = fj::slot::kSize + 32;
@@ -109,9 +140,9 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "pair_style gran ... cohesion flatjoint: atom_style must carry radius, "
                       "rmass, omega and torque (use atom_style granular or sphere)");
-  if (force->newton_pair)
-    error->all(FLERR, "pair_style gran ... cohesion flatjoint: newton on is not supported; "
-                      "use 'newton off' (bonds need contact history)");
+  if (atom->map_style == 0)
+    error->all(FLERR, "pair_style gran ... cohesion flatjoint: needs an atom map to find bond partners: "
+                      "add 'atom_modify map array' (or hash) before the box is created");
   read_properties();
 
   // the ledger (restart-safe installation flag and totals): created once, restored by read_restart
@@ -123,6 +154,10 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   } else {
     ledger_ = static_cast<FixFlatJointLedger*>(modify->fix[iledger]);
   }
+  if (exact_enabled_ && modify->find_fix(kContinuationId) < 0) {  // exact continuation of runs
+    const char* args[3] = {kContinuationId, "all", "flatjoint/continuation"};
+    modify->add_fix(3, const_cast<char**>(args));
+  }
   if (ledger_->installed() &&
       (ledger_->rings() != layout_.rings() || ledger_->sectors() != layout_.sectors()))
     error->all(FLERR, ("pair_style gran ... cohesion flatjoint: flatjointElements " +
@@ -130,9 +165,20 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
                        " differs from the layout " + std::to_string(ledger_->rings()) + " " +
                        std::to_string(ledger_->sectors()) + " the bonds were installed with")
                           .c_str());
+  claim_ledger();
   find_weibull();
   set_contact_range();
   fit_history_pages();
+}
+
+void FlatJointBond::claim_ledger() {
+  if (ledger_->installed() && ledger_->owner() != 0 && ledger_->owner() != serial_)
+    error->all(FLERR, ("pair_style gran ... cohesion flatjoint: pair_style was issued again after the bonds "
+                       "were installed at step " + std::to_string(ledger_->install_step()) +
+                       "; LIGGGHTS drops the contact history, and with it every bond, with the old pair "
+                       "style: issue pair_style once (pair_coeff and the property fixes may change between runs)")
+                          .c_str());
+  ledger_->set_owner(serial_);
 }
 
 void FlatJointBond::find_weibull() {
@@ -238,9 +284,9 @@ void FlatJointBond::read_properties() {
 
   int nr = 2, nal = 8;  // default 2 x 8 = 16 elements (seed D3.1, Fig. 1)
   if (FixPropertyGlobal* p = find_property(lmp, "flatjointElements")) {
-    if (!p->check_fix("flatjointElements", "vector", 2, 0, kCaller, false))
-      error->all(FLERR, (std::string(kCaller) +
-                         ": property flatjointElements must be a vector of 2 integers: N_r N_alpha")
+    if (!p->check_fix("flatjointElements", "vector", 2, 0, kCaller, false) || p->size_vector != 2)
+      error->all(FLERR, (std::string(kCaller) + ": property flatjointElements must be a vector of exactly 2 " +
+                         "integers, N_r N_alpha (" + std::to_string(p->size_vector) + " given)")
                             .c_str());
     const double r = p->compute_vector(0), a = p->compute_vector(1);
     if (r != std::floor(r) || a != std::floor(a))
@@ -264,6 +310,14 @@ void FlatJointBond::read_properties() {
                              " > 1 allows time steps above the critical one; runs may blow up")
                                 .c_str());
   }
+  exact_enabled_ = true;
+  if (FixPropertyGlobal* p = find_property(lmp, "flatjointExactSums")) {
+    const double v = p->check_fix("flatjointExactSums", "scalar", 0, 0, kCaller, false) ? p->compute_scalar() : -1;
+    if (v != 0 && v != 1)
+      error->all(FLERR, (std::string(kCaller) + ": property flatjointExactSums must be a scalar 0 or 1 (" +
+                         num(v) + " given)").c_str());
+    exact_enabled_ = v == 1;
+  }
   const std::string why = fj::Layout::check(nr, nal);
   if (!why.empty())
     error->all(FLERR, (std::string(kCaller) + ": flatjointElements: " + why).c_str());
@@ -271,10 +325,15 @@ void FlatJointBond::read_properties() {
 }
 
 void FlatJointBond::set_contact_range() {
-  double rmin_local = 1e300, rmin = 0;
-  for (int i = 0; i < atom->nlocal; ++i) rmin_local = std::min(rmin_local, atom->radius[i]);
-  MPI_Allreduce(&rmin_local, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  double local[2] = {1e300, 0}, global[2];  // smallest radius, -largest radius
+  for (int i = 0; i < atom->nlocal; ++i) {
+    local[0] = std::min(local[0], atom->radius[i]);
+    local[1] = std::min(local[1], -atom->radius[i]);
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  const double rmin = global[0];
   if (rmin >= 1e300) return;  // no atoms yet: the range is set at the next init
+  set_force_scales(-global[1]);
   double gmax = 0;
   for (const Law& l : laws_) gmax = std::max(gmax, l.m.gap);
   // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range"); the
@@ -283,12 +342,26 @@ void FlatJointBond::set_contact_range() {
   neighbor->register_contact_dist_factor(1.0 + 1.1 * range_gap_ / (2.0 * rmin));
 }
 
+void FlatJointBond::set_force_scales(double rmax) {
+  // the force of a bond at unit strain, E*_max R_max^2, and its moment: the resolution of the
+  // exact sums is ~1e-24 of these, their range 1e9 times them (exact_sum.h)
+  double emax = 0;
+  for (const Law& l : laws_) emax = std::max(emax, l.m.emod);
+  sums_.set_scales(emax * rmax * rmax, emax * rmax * rmax * rmax);
+}
+
 // ------------------------------------------------------------------ per pass
 
 void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   setup_pass_ = sidata.computeflag && update->setupflag;
   installing_ = sidata.computeflag && ledger_ && !ledger_->installed();
   installed_here_ = 0;
+  // the sums replace the pair style's own force update, unless something reads the per-contact
+  // forces on their way (compute pair/gran/local, contact-force storage, CFD coupling, relax)
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  exact_ = exact_enabled_ && sidata.computeflag && !pg->cpl() && !pg->storeContactForces() &&
+           !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
+  if (exact_) sums_.reserve(atom->nlocal);
   if (installing_) drawn_.assign((ntypes_ + 1) * (ntypes_ + 1), Drawn{});
   if (setup_pass_) {
     k_trans_.assign(atom->nlocal, 0.0);
@@ -297,6 +370,8 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
 }
 
 void FlatJointBond::endPass(SurfacesIntersectData&) {
+  if (exact_) flush_sums();
+  exact_ = false;
   if (installing_) {
     ledger_->add(FixFlatJointLedger::kInstalled, static_cast<double>(installed_here_));
     ledger_->mark_installed(update->ntimestep, layout_.rings(), layout_.sectors(),
@@ -363,7 +438,7 @@ void FlatJointBond::check_time_step() {
     error->all(FLERR, ("flatjoint: timestep " + num(dt) + " s is above the stable limit " +
                        num(safe_fraction_ * crit) + " s of the stiffest bond (critical time step " +
                        num(crit) + " s x safe fraction " + num(safe_fraction_) +
-                       "); set timestep <= " + num(safe_fraction_ * crit))
+                       "); set timestep <= " + accepted_step(safe_fraction_ * crit))
                           .c_str());
 }
 
@@ -447,11 +522,114 @@ bool FlatJointBond::claims(SurfacesCloseData& d) {
 void FlatJointBond::non_finite(int a, int b) {
   char msg[512];
   snprintf(msg, sizeof msg,
-           "flatjoint: non-finite force or torque in the bond between atoms %d and %d at step "
+           "flatjoint: non-finite force or torque in the contact between atoms %d and %d at step "
            BIGINT_FORMAT " (check the time step and the positions); the run stopped here",
            atom->tag[a], atom->tag[b], update->ntimestep);
-  error->one(FLERR, msg);
-  __builtin_unreachable();
+  stop_here(lmp, msg);
+}
+
+void FlatJointBond::blow_up(int a, int b, double motion) {
+  char msg[768];
+  snprintf(msg, sizeof msg,
+           "flatjoint: blow-up at step " BIGINT_FORMAT ": the bond between atoms %d and %d moved by %g m "
+           "in one step, more than %g of its range %g m; the time step %g s is %g of the critical one "
+           "%g s: lower it (or flatjointTimestepFraction); the run stopped here",
+           update->ntimestep, atom->tag[a], atom->tag[b], motion, kBlowUpFraction, range_gap_,
+           update->dt, critical_dt_ > 0 ? update->dt / critical_dt_ : 0.0, critical_dt_);
+  stop_here(lmp, msg);
+}
+
+void FlatJointBond::blow_up_unseen(int a, int tag_b, double gap) {
+  char msg[768];
+  snprintf(msg, sizeof msg,
+           "flatjoint: blow-up at step " BIGINT_FORMAT ": the bond between atoms %d and %d left its range "
+           "%g m unseen, to a gap of %g m, within one step; the time step %g s is %g of the critical one "
+           "%g s: lower it (or flatjointTimestepFraction); the run stopped here",
+           update->ntimestep, atom->tag[a], tag_b, range_gap_, gap, update->dt,
+           critical_dt_ > 0 ? update->dt / critical_dt_ : 0.0, critical_dt_);
+  stop_here(lmp, msg);
+}
+
+void FlatJointBond::count_failures(const fj::Result& r) {
+  ledger_->add(FixFlatJointLedger::kFailedTension, r.new_tension);
+  ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
+  ledger_->add(FixFlatJointLedger::kReleased, r.released);
+  ledger_->add(FixFlatJointLedger::kFriction, r.friction);
+}
+
+void FlatJointBond::deliver(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces, bool opposite) {
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  const int i = d.i, j = d.j, nlocal = atom->nlocal;
+  // the virial the pair style would have tallied from these forces (it now sees zeros)
+  if (pg->evflag)
+    pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi.delta_F[0], fi.delta_F[1], fi.delta_F[2], d.delta[0],
+                     d.delta[1], d.delta[2]);
+  const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
+  bool ok;
+  if (opposite && j < nlocal && relax_i == 1.0 && relax_j == 1.0) {  // a bond: f_j = -f_i exactly
+    ok = sums_.add_pair(i, j, fi.delta_F, fi.delta_torque, fj_forces.delta_torque);
+  } else {
+    auto add = [&](int a, const ForceData& fd, double relax) {
+      double f[3], t[3];
+      for (int c = 0; c < 3; ++c) {
+        f[c] = relax * fd.delta_F[c];
+        t[c] = relax * fd.delta_torque[c];
+      }
+      return sums_.add(a, f, t);
+    };
+    ok = add(i, fi, relax_i) && (j >= nlocal || add(j, fj_forces, relax_j));
+  }
+  if (!ok) non_finite(i, j);
+  fi.reset();
+  fj_forces.reset();
+}
+
+void FlatJointBond::deliver_unbonded(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
+  if (exact_ && d.has_force_update) deliver(d, fi, fj_forces, false);
+}
+
+void FlatJointBond::flush_sums() {
+  double** f = atom->f;
+  double** t = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double fs[3], ts[3];
+    sums_.take(i, fs, ts);
+    for (int c = 0; c < 3; ++c) {
+      f[i][c] += fs[c];
+      t[i][c] += ts[c];
+    }
+  }
+}
+
+void FlatJointBond::retire_departed(bool in_run) {
+  LAMMPS_NS::FixContactHistory* hist = static_cast<PairGran*>(force->pair)->get_fix_history();
+  if (!hist || !ledger_ || !ledger_->installed() || offset_ < 0) return;
+  const long step = static_cast<long>(update->ntimestep);
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < hist->n_partner(i); ++k) {
+      double* h = hist->contacthistory(i, k) + offset_;
+      if (h[fj::slot::kFlag] != 1.0) continue;
+      const int tag_j = hist->partner(i, k);
+      int j = atom->map(tag_j);
+      double gap = 1e300;
+      if (j >= 0) {
+        j = domain->closest_image(i, j);
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), radsum = atom->radius[i] + atom->radius[j];
+        if (dist < neighbor->contactDistanceFactor * radsum) continue;  // the pair loop sees it
+        gap = dist - radsum;
+      }
+      // within a run a bond is retired while the pair is still visited (the contact distance
+      // reaches 10 % beyond the range); one that left unseen jumped that margin in one step
+      if (in_run) blow_up_unseen(i, tag_j, gap);
+      // a partner beyond the ghost cut-off is taken with this atom's type and radius for its
+      // stiffness (docs: "Bond range")
+      const int jtype = j >= 0 ? atom->type[j] : atom->type[i];
+      const double rj = j >= 0 ? atom->radius[j] : atom->radius[i];
+      const fj::Result r = fj::retire(h, params(atom->type[i], jtype, atom->radius[i], rj), layout_, step);
+      if (atom->tag[i] < tag_j) count_failures(r);  // each bond once: on its lower tag's owner
+    }
 }
 
 void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
@@ -464,6 +642,10 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   const long step = static_cast<long>(update->ntimestep);
 
   fj::Result r = fj::update(h, p, bp, layout_, update->dt, commit, step);
+  // a bond that jumps a good part of its range in one step is integrating unstably (the first
+  // step of a run may carry a displacement the deck made between runs)
+  if (commit && r.motion > kBlowUpFraction * range_gap_ && update->ntimestep > update->firststep + 1)
+    blow_up(i, j, r.motion);
   bool retire = false;
   if (commit && r.gap > range_gap_) {  // leaving the tracked range: whatever holds breaks
     const fj::Result b = fj::break_remaining(h, p, bp, layout_, step);
@@ -488,13 +670,9 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
   }
   d.has_force_update = true;
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+  if (exact_) deliver(d, fi, fj_forces, true);
 
-  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) {
-    ledger_->add(FixFlatJointLedger::kFailedTension, r.new_tension);
-    ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
-    ledger_->add(FixFlatJointLedger::kReleased, r.released);
-    ledger_->add(FixFlatJointLedger::kFriction, r.friction);
-  }
+  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
   if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
   if (retire) {
     // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact_interface.h"
+#include "exact_sum.h"
 #include "flatjoint.h"
 #include "pointers.h"
 
@@ -41,6 +42,14 @@ public:
   bool claims(LIGGGHTS::ContactModels::SurfacesCloseData& d);
   void apply(LIGGGHTS::ContactModels::SurfacesCloseData& d,
              LIGGGHTS::ContactModels::ForceData& fi, LIGGGHTS::ContactModels::ForceData& fj);
+  // An unbonded contact's forces from the deck's models, on their way to the atoms: into the
+  // order-independent sums (see exact_sum.h) when they are on, else left to the pair style.
+  void deliver_unbonded(LIGGGHTS::ContactModels::SurfacesCloseData& d,
+                        LIGGGHTS::ContactModels::ForceData& fi, LIGGGHTS::ContactModels::ForceData& fj);
+  // Before each neighbour-list build (the ledger's pre_neighbor): bonds whose partner is out of
+  // the bond range, which the new list would silently drop, are retired and counted at a run's
+  // setup (the deck moved atoms between runs); within a run such a jump is a blow-up and stops.
+  void retire_departed(bool in_run);
 
   // For the computes: per-type-pair laws, layout and the history offset.
   int history_offset() const { return offset_; }
@@ -52,6 +61,7 @@ public:
   double range_gap() const { return range_gap_; }
   // critical time step found at the last setup [s] (0 before the first run or with no bond)
   double critical_time_step() const { return critical_dt_; }
+  bool exact_sums() const { return exact_enabled_; }
 
   // The adapter of this LAMMPS instance, or nullptr.
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
@@ -68,6 +78,14 @@ private:
   void report_installation();
   void accumulate_stiffness(int a, int b, const fj::Pair& p, const fj::BondParams& bp);
   [[noreturn]] void non_finite(int a, int b);
+  [[noreturn]] void blow_up(int a, int b, double motion);
+  [[noreturn]] void blow_up_unseen(int a, int tag_b, double gap);
+  void claim_ledger();
+  void set_force_scales(double rmax);
+  void deliver(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
+               LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
+  void flush_sums();
+  void count_failures(const fj::Result& r);
 
   int offset_ = -1;
   int dnum_ = 0;  // history doubles per contact (all models)
@@ -91,6 +109,12 @@ private:
   bool setup_pass_ = false;
   long installed_here_ = 0;   // bonds installed in this pass (owner copies)
   std::vector<double> k_trans_, k_rot_;  // per owned atom, during setup passes
+
+  // order-independent force sums (flatjointExactSums, default on)
+  bool exact_enabled_ = true;
+  bool exact_ = false;  // in this pass
+  fj::ExactSum sums_;
+  long serial_ = 0;     // which pair style this is (a re-issued pair_style gets a new one)
 };
 
 }  // namespace fjl

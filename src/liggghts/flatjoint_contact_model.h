@@ -86,6 +86,8 @@ public:
     normalModel.surfacesIntersect(sidata, fi, fj);
     tangentialModel.surfacesIntersect(sidata, fi, fj);
     rollingModel.surfacesIntersect(sidata, fi, fj);
+    sidata.has_force_update = true;  // the pair style sets it after this call for touching pairs
+    bond.deliver_unbonded(sidata, fi, fj);
   }
   void endSurfacesIntersect(SurfacesIntersectData& sidata, TriMesh* mesh, ForceData& fi, ForceData&) {
     surfaceModel.endSurfacesIntersect(sidata, mesh, fi.delta_F);
@@ -99,6 +101,7 @@ public:
     normalModel.surfacesClose(scdata, fi, fj);
     tangentialModel.surfacesClose(scdata, fi, fj);
     rollingModel.surfacesClose(scdata, fi, fj);
+    bond.deliver_unbonded(scdata, fi, fj);
   }
 
   bool contact_match(const std::string mtype, const std::string model) {

@@ -7,6 +7,7 @@
 #include "compute_flatjoint.h"
 #include "compute_flatjoint_local.h"
 #include "fix_damping_local.h"
+#include "fix_flatjoint_continuation.h"
 #include "fix_flatjoint_ledger.h"
 #include "fix_flatjoint_weibull.h"
 #include "flatjoint_contact_model.h"
@@ -60,6 +61,7 @@ void add_modify_styles(LAMMPS* lmp) {
   if (!lmp->modify) return;
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag()));
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
+  fixes["flatjoint/continuation"] = &make_fix<FixFlatJointContinuation>;
   fixes["flatjoint/weibull"] = &make_fix<FixFlatJointWeibull>;
   fixes["damping/local"] = &make_fix<FixDampingLocal>;
   auto& computes = *(lmp->modify->*member(ComputeMapTag()));
@@ -199,7 +201,8 @@ std::string styles_help() {
              "  fix ID all flatjoint/weibull seed S m M sigma0 X [scatter tensile|cohesion|both] [pair I J m M sigma0 X]\n"
              "                                   Weibull local strengths, drawn at installation\n"
              "  fix ID group damping/local alpha A [rotation yes|no]   Cundall's local damping\n"
-             "  fix flatjoint/ledger             internal (created by cohesion flatjoint)\n";
+             "  fix flatjoint/ledger             internal (created by cohesion flatjoint)\n"
+             "  fix flatjoint/continuation       internal (created by cohesion flatjoint)\n";
 }
 
 }  // namespace fjl

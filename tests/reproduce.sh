@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Fracture reproduced bit for bit (tests/decks/reproduce.in: 640 spheres, Weibull m = 3
+# strengths, Cundall damping, progressive failure between steps 800 and 1200): the state of
+# every atom (position, velocity, force, spin in 17 digits) and of every bond at step 1200 must be
+# byte-identical for 1, 2 and 4 MPI ranks, for a run split in one process (800 + 400), and for
+# a run continued from a restart file (written on 2 ranks, read on 1 and on 4).
+# usage: reproduce.sh BUILD_DIR DECKS_DIR WORK_DIR
+set -uo pipefail
+build=$1 decks=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export OMPI_MCA_hwloc_base_binding_policy=none
+"$build/fj_lattice" lat.data 4 4 10 0.001 > /dev/null
+dtcrit=6.54652e-08  # printed by the deck's setup for lat.data (checked below)
+run() {  # run NAME RANKS ARGS...: in its own directory
+  mkdir -p "$1" && (cd "$1" && mpirun -np "$2" "$build/liggghts-fj" -log none -echo none -var decks "$decks" \
+    -var data ../lat.data -var dtcrit $dtcrit "${@:3}" -in "$decks/reproduce.in" > screen 2>&1)
+}
+at_1200() {  # the rows of the snapshot at step 1200 of dump $1
+  awk '/^ITEM: TIMESTEP/ { getline; s = $1; rows = 0; next } /^ITEM: (ATOMS|ENTRIES)/ { rows = 1; next }
+       /^ITEM:/ { rows = 0; next } rows && s == 1200' "$1"
+}
+snapshot() { at_1200 "$1/atoms_$2.txt"; }
+bonds() { at_1200 "$1/bonds_$2.txt" | sort -n -k1,1 -k2,2; }
+
+run np1 1 & run np2 2; wait
+run np4 4 & run split1 1 -var split 1; wait
+run write2 2 -var split 2
+cp write2/reproduce.restart .
+run read1 1 -var split 3 -var restart_file ../reproduce.restart & run read4 4 -var split 3 -var restart_file ../reproduce.restart; wait
+
+status=0
+grep -q "critical time step $dtcrit s" np1/screen || { echo "FAIL the specimen's critical step is no longer $dtcrit"; status=1; }
+snapshot np1 0 > ref.atoms; bonds np1 0 > ref.bonds
+broken=$(awk '{ s += $4 + $5 } END { print s }' ref.bonds)
+between=$(awk '$8 > 800' ref.bonds | wc -l)  # last failure after step 800
+n=$(wc -l < ref.atoms)
+[ "$n" -eq 640 ] && [ "$broken" -gt 0 ] && [ "$between" -gt 0 ] || { echo "FAIL reference: $n atoms, $broken broken elements, $between bonds failing after step 800"; status=1; }
+echo "reference (1 rank): $n atoms, $(wc -l < ref.bonds) bonds, $broken broken elements, $between bonds with a failure after step 800"
+for c in "np2 0" "np4 0" "split1 1" "read1 3" "read4 3"; do
+  set -- $c
+  if cmp -s ref.atoms <(snapshot "$1" "$2") && cmp -s ref.bonds <(bonds "$1" "$2"); then
+    echo "ok $1: atoms and bonds at step 1200 byte-identical to the 1-rank run"
+  else
+    echo "FAIL $1 differs from the 1-rank run"; tail -3 "$1/screen"; status=1
+  fi
+done
+grep -q "continues the last one exactly" split1/screen || { echo "FAIL split run: the continuation was not used"; status=1; }
+[ $status = 0 ] && echo "PASS fracture reproduced bit for bit" || echo "FAIL reproduction"
+exit $status
