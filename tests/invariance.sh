@@ -3,11 +3,11 @@
 #   1 vs 2 MPI ranks, and a run split by write_restart/read_restart vs a continuous one.
 # Integer columns (ids, bonded elements, failures by mode, state, failure steps) and the
 # Weibull-drawn tensile strength of every bond (17 digits) must be identical; bond forces may differ by round-off amplified through the dynamics (the
-# summation order of forces differs), bounded by TOL x the largest bond force.
+# summation order of forces differs with flatjointExactSums 0), bounded by TOL x the largest bond force.
 # usage: invariance.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -euo pipefail
 build=$1 decks=$2 work=$3
-TOL=1e-3  # measured: 1.6e-5 (1 vs 2 ranks), 1.1e-4 (restart) after 2000-4000 steps of fast fracture
+TOL=0  # exact sums and continuation: identical (1.6e-5 and 1.1e-4 with flatjointExactSums 0)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$build/fj_lattice" assembly.data 6 6 12 0.001

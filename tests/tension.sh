@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The tension example deck on a 2,500-sphere specimen:
 #  (1) halving the grip strain rate from the default 0.1 /s changes the strength and E_ap by < 2 %;
-#  (2) 1 vs 2 MPI ranks give the same stress-strain curve (rate 0.4 /s): before the first element
-#      failure the stress agrees within 1e-4 of the peak (round-off of the force sums, amplified by
-#      the sign(v) of Cundall's local damping: 1.7e-5 measured; 6e-11 with alpha 0), the peak
-#      stresses within 1 %, and every point after the first failure (fracture amplifies the
-#      differences further) within 5 % of the peak.
+#  (2) 1 vs 2 MPI ranks give the same stress-strain curve (rate 0.4 /s), before and after the
+#      first element failure, within 1e-12 of the peak: the motion is identical (order-independent
+#      force sums, flatjointExactSums); only the grip-force sums of the output (MPI reductions)
+#      may round differently (measured 6.6e-16 before the first failure, 0 after; with
+#      flatjointExactSums 0 it was 1.7e-5 before, and up to 5 % after, fracture amplifying it).
 # usage: tension.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 build=$1 work=$2
@@ -39,5 +39,5 @@ paste np1/tension_series.txt np2/tension_series.txt | awk '!/^#/ && NF == 28 {
   END {
     dp = (pk - pk2) / pk; if (dp < 0) dp = -dp
     printf "1 vs 2 ranks, %d lines: largest stress difference before the first failure %.3g of the peak, after it %.3g; peaks %.6g vs %.6g Pa (%.3g)\n", n, pre / pk, post / pk, pk, pk2, dp
-    if (n < 10 || pre > 1e-4 * pk || dp > 0.01 || post > 0.05 * pk) { print "FAIL: 1 and 2 ranks give different curves"; exit 1 }
+    if (n < 10 || pre > 1e-12 * pk || dp > 1e-12 || post > 1e-12 * pk) { print "FAIL: 1 and 2 ranks give different curves"; exit 1 }
     print "PASS" }'
