@@ -6,24 +6,24 @@
 #include <cstdio>
 
 #include "bounds.h"
+#include "cli.h"
+#include "output.h"
 
 int main(int argc, char** argv) {
+  fj::post::ignore_file_size_signal();
   CLI::App app{"fj_bounds: Voigt, Reuss and Hashin-Shtrikman bounds of E and nu against the fraction of phase 2"};
   double e1 = 0, nu1 = 0, e2 = 0, nu2 = 0, from = 0, to = 1;
   int steps = 20;
-  app.add_option("E1", e1, "Young's modulus of phase 1 (matrix) [Pa]")->required();
-  app.add_option("nu1", nu1, "Poisson's ratio of phase 1")->required();
-  app.add_option("E2", e2, "Young's modulus of phase 2 (0: pores) [Pa]")->required();
-  app.add_option("nu2", nu2, "Poisson's ratio of phase 2")->required();
-  app.add_option("--from", from, "first fraction of phase 2")->capture_default_str();
-  app.add_option("--to", to, "last fraction of phase 2")->capture_default_str();
-  app.add_option("--steps", steps, "intervals between them")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  if (!(e1 > 0) || !(e2 >= 0)) return std::fprintf(stderr, "fj_bounds: E1 %g must be > 0 and E2 %g >= 0\n", e1, e2), 2;
-  for (double nu : {nu1, nu2})
-    if (!(nu > -1 && nu < 0.5)) return std::fprintf(stderr, "fj_bounds: nu %g: allowed (-1, 0.5)\n", nu), 2;
-  if (!(from >= 0 && to <= 1 && from <= to) || steps < 1)
-    return std::fprintf(stderr, "fj_bounds: --from %g --to %g --steps %d: need 0 <= from <= to <= 1, steps >= 1\n", from, to, steps), 2;
+  using fj::post::cli::finite;
+  app.add_option("E1", e1, "Young's modulus of phase 1 (matrix) [Pa]")->required()->check(finite(0, 1e15, true, false, "Pa"));
+  app.add_option("nu1", nu1, "Poisson's ratio of phase 1")->required()->check(finite(-1, 0.5, true, true));
+  app.add_option("E2", e2, "Young's modulus of phase 2 (0: pores) [Pa]")->required()->check(finite(0, 1e15, false, false, "Pa"));
+  app.add_option("nu2", nu2, "Poisson's ratio of phase 2")->required()->check(finite(-1, 0.5, true, true));
+  app.add_option("--from", from, "first fraction of phase 2")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--to", to, "last fraction of phase 2")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--steps", steps, "intervals between them")->check(CLI::Range(1, 1000000))->capture_default_str();
+  if (const int status = fj::post::cli::parse(app, argc, argv, "fj_bounds"); status >= 0) return status;
+  if (!(from <= to)) return std::fprintf(stderr, "fj_bounds: --from %g --to %g: need from <= to\n", from, to), 2;
   using namespace fj::post;
   const Moduli m1 = from_youngs_poisson(e1, nu1), m2 = e2 > 0 ? from_youngs_poisson(e2, nu2) : Moduli{0, 0};
   std::printf("# bounds fraction E_HS_lower E_HS_upper nu_HS_lower nu_HS_upper E_voigt E_reuss\n");
@@ -33,5 +33,5 @@ int main(int argc, char** argv) {
     std::printf("%.6g %.8g %.8g %.8g %.8g %.8g %.8g\n", f, youngs(b.hs_lower), youngs(b.hs_upper), poisson(b.hs_lower),
                 poisson(b.hs_upper), youngs(b.voigt), youngs(b.reuss));
   }
-  return 0;
+  return finish("fj_bounds", 0);
 }

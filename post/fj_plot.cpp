@@ -1,5 +1,6 @@
 // fj_plot: x-y curves from a whitespace- or comma-separated table into a PNG (PLplot, pngcairo
-// driver; no display needed). Lines starting with # are skipped.
+// driver; no display needed). Lines starting with # are skipped. Reads with post/lib's readers
+// (file:line and column in every error); the PNG is whole or absent (plot.h, output.h).
 //
 //   fj_plot TABLE OUT.png --x 2 --y 3 [--xlabel ...] [--ylabel ...] [--title ...]
 //           [--xscale 1] [--yscale 1] [--also TABLE2 --also TABLE3 ...] [--label A --label B ...]
@@ -7,33 +8,63 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "cli.h"
+#include "output.h"
 #include "plot.h"
+#include "readers.h"
+
+namespace {
+
+struct Columns {
+  int x = 1, y = 2;         // 1-based
+  double xs = 1, ys = 1;    // scale factors
+};
+
+// One curve from a table: columns x and y, scaled; errors name file:line.
+fj::post::Curve read_curve(const std::string& name, const Columns& c) {
+  fj::post::Curve cv;
+  std::vector<std::string> warnings;
+  const int need = std::max(c.x, c.y);
+  fj::post::read_rows(name, [&](const std::vector<double>& v, long line) {
+    const std::string at = name + ":" + std::to_string(line) + ": ";
+    if (static_cast<int>(v.size()) < need) throw std::runtime_error(at + "fewer than " + std::to_string(need) + " numbers");
+    const double x = v[c.x - 1] * c.xs, y = v[c.y - 1] * c.ys;
+    if (!std::isfinite(x) || !std::isfinite(y))
+      throw std::runtime_error(at + "a value times --xscale / --yscale is not a finite number");
+    cv.x.push_back(x), cv.y.push_back(y);
+  }, warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "fj_plot: warning: %s\n", w.c_str());
+  if (cv.x.size() < 2) throw std::runtime_error(name + ": fewer than 2 data lines");
+  return cv;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  fj::post::ignore_file_size_signal();
   CLI::App app{"fj_plot: a curve from a table -> PNG"};
   std::string table, out, xlabel = "x", ylabel = "y", title = "";
   std::vector<std::string> also, labels;
-  int cx = 1, cy = 2;
-  double xs = 1, ys = 1;
+  Columns c;
+  const auto scale = fj::post::cli::finite(-1e30, 1e30);
   app.add_option("table", table, "table file")->required()->check(CLI::ExistingFile);
   app.add_option("out", out, "PNG file to write")->required();
-  app.add_option("--x", cx, "column of x (1-based)")->check(CLI::PositiveNumber);
-  app.add_option("--y", cy, "column of y (1-based)")->check(CLI::PositiveNumber);
+  app.add_option("--x", c.x, "column of x (1-based)")->check(CLI::Range(1, 10000));
+  app.add_option("--y", c.y, "column of y (1-based)")->check(CLI::Range(1, 10000));
   app.add_option("--xlabel", xlabel);
   app.add_option("--ylabel", ylabel);
   app.add_option("--title", title);
-  app.add_option("--xscale", xs, "multiply x by this");
-  app.add_option("--yscale", ys, "multiply y by this");
+  app.add_option("--xscale", c.xs, "multiply x by this")->check(scale);
+  app.add_option("--yscale", c.ys, "multiply y by this")->check(scale);
   app.add_option("--also", also, "another table to draw with the same columns (repeatable)")->check(CLI::ExistingFile);
   app.add_option("--label", labels, "legend text of each curve in order (repeatable)");
-  CLI11_PARSE(app, argc, argv);
+  if (const int status = fj::post::cli::parse(app, argc, argv, "fj_plot"); status >= 0) return status;
   try {
     std::vector<std::string> tables{table};
     tables.insert(tables.end(), also.begin(), also.end());
@@ -41,42 +72,19 @@ int main(int argc, char** argv) {
       throw std::runtime_error("--label given " + std::to_string(labels.size()) + " times for " +
                                std::to_string(tables.size()) + " curves");
     for (const auto& t : tables)
-      if (out == t) throw std::runtime_error(out + ": would overwrite the input");
-    std::vector<std::vector<double>> xs_all, ys_all;
-    for (const auto& name : tables) {
-    std::ifstream in(name);
-    std::vector<double> x, y;
-    std::string line;
-    long ln = 0;
-    while (std::getline(in, line)) {
-      ++ln;
-      if (line.empty() || line[0] == '#') continue;
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream s(line);
-      std::vector<double> v;
-      double d;
-      while (s >> d) v.push_back(d);
-      if (static_cast<int>(v.size()) < std::max(cx, cy))
-        throw std::runtime_error(name + ":" + std::to_string(ln) + ": fewer than " + std::to_string(std::max(cx, cy)) +
-                                 " numbers");
-      x.push_back(v[cx - 1] * xs);
-      y.push_back(v[cy - 1] * ys);
-    }
-    if (x.size() < 2) throw std::runtime_error(name + ": fewer than 2 data lines");
-    xs_all.push_back(std::move(x));
-    ys_all.push_back(std::move(y));
-    }
+      if (fj::post::same_file(out, t)) throw std::runtime_error(out + ": would overwrite the input");
     std::vector<fj::post::Curve> curves;
     size_t points = 0;
-    for (size_t c = 0; c < xs_all.size(); ++c) {
-      points += xs_all[c].size();
-      curves.push_back({xs_all[c], ys_all[c], labels.empty() ? "" : labels[c], false, false});
+    for (size_t k = 0; k < tables.size(); ++k) {
+      curves.push_back(read_curve(tables[k], c));
+      curves.back().label = labels.empty() ? "" : labels[k];
+      points += curves.back().x.size();
     }
     fj::post::plot_png(out, curves, xlabel, ylabel, title);  // post/lib/plot.h
-    printf("fj_plot: %zu points -> %s\n", points, out.c_str());
+    std::printf("fj_plot: %zu points -> %s\n", points, out.c_str());
   } catch (const std::exception& e) {
-    fprintf(stderr, "fj_plot: %s\n", e.what());
+    std::fprintf(stderr, "fj_plot: %s\n", e.what());
     return 1;
   }
-  return 0;
+  return fj::post::finish("fj_plot", 0);
 }

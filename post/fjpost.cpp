@@ -8,13 +8,11 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -23,8 +21,11 @@
 
 #include "analysis.h"
 #include "bounds.h"
+#include "cli.h"
+#include "output.h"
 #include "plot.h"
 #include "readers.h"
+#include "vtp.h"
 
 namespace fs = std::filesystem;
 using namespace fj::post;
@@ -44,14 +45,11 @@ struct Options {
 // Output directory: created by fjpost (marked by .fjpost) or refused; files written whole.
 class Outputs {
  public:
-  explicit Outputs(const std::string& dir) : dir_(dir) {
+  Outputs(const std::string& dir, std::vector<std::string>& log) : written(log), dir_(dir) {
     if (fs::exists(dir_) && !fs::exists(dir_ / ".fjpost"))
       throw std::runtime_error(dir + ": exists and was not made by fjpost; give another --out");
     fs::create_directories(dir_);
-    std::ofstream marker(dir_ / ".fjpost");
-    marker << "made by fjpost\n";
-    marker.close();
-    if (marker.fail()) throw std::runtime_error(dir + ": cannot write in it");
+    write_file((dir_ / ".fjpost").string(), "made by fjpost\n");
   }
   // The path for a new output; two inputs of one run may not write the same file.
   std::string path(const std::string& name) {
@@ -62,18 +60,17 @@ class Outputs {
   }
   std::string dir() const { return dir_.string(); }
   void text(const std::string& name, const std::string& body) {
-    const std::string p = path(name), part = p + ".part";
-    std::ofstream f(part);
-    f << body;
-    f.close();
-    if (f.fail()) {
-      std::remove(part.c_str());
-      throw std::runtime_error(p + ": cannot write");
-    }
-    fs::rename(part, p);
+    const std::string p = path(name);
+    write_file(p, body);
     written.push_back(p);
   }
-  std::vector<std::string> written;
+  void png(const std::string& name, const std::vector<Curve>& curves, const std::string& xlabel,
+           const std::string& ylabel, const std::string& title) {
+    const std::string p = path(name);
+    plot_png(p, curves, xlabel, ylabel, title);
+    written.push_back(p);
+  }
+  std::vector<std::string>& written;  // whole files, in order
 
  private:
   fs::path dir_;
@@ -158,8 +155,7 @@ Report tension(const Series& s, Options& o, Outputs& out) {
     Curve c{e, mpa, "", false, false};
     Curve fit{{0, t.peak_strain}, {t.fit.intercept * 1e-6, (t.fit.intercept + t.fit.slope * t.peak_strain) * 1e-6},
               "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false};
-    plot_png(out.path("stress_strain.png"), {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
-    out.written.push_back(out.dir() + "/stress_strain.png");
+    out.png("stress_strain.png", {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
   }
   return r;
 }
@@ -190,10 +186,8 @@ Report cyclic(const Series& s, const Options& o, Outputs& out) {
   if (!o.no_png) {
     std::vector<double> mpa(sg.size());
     for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
-    plot_png(out.path("stress_strain.png"), {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
-    plot_png(out.path("damage.png"), {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
-    out.written.push_back(out.dir() + "/stress_strain.png");
-    out.written.push_back(out.dir() + "/damage.png");
+    out.png("stress_strain.png", {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
+    out.png("damage.png", {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
   }
   return r;
 }
@@ -252,8 +246,7 @@ Report wst(const Series& s, const Options& o, Outputs& out) {
     std::vector<Curve> cs;
     if (area.x.size() > 1) cs.push_back(area);
     cs.push_back({d, fh, "F_H", false, false});
-    plot_png(out.path("fh_opening.png"), cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
-    out.written.push_back(out.dir() + "/fh_opening.png");
+    out.png("fh_opening.png", cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
   }
   return r;
 }
@@ -265,15 +258,8 @@ void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initi
   pd->SetPoints(pts);
   for (auto* a : ints) pd->GetPointData()->AddArray(a);
   for (auto* a : doubles) pd->GetPointData()->AddArray(a);
-  const std::string vtp = out.path(name), part = vtp + ".part";
-  vtkNew<vtkXMLPolyDataWriter> wr;
-  wr->SetFileName(part.c_str());
-  wr->SetInputData(pd);
-  if (wr->Write() != 1) {
-    std::remove(part.c_str());
-    throw std::runtime_error(vtp + ": cannot write");
-  }
-  fs::rename(part, vtp);
+  const std::string vtp = out.path(name);
+  write_polydata(vtp, pd);
   out.written.push_back(vtp);
 }
 
@@ -342,10 +328,9 @@ Report probe(const Series& s, Outputs& out) {
 
 Report bonds(const std::string& path, const Options& o, Outputs& out) {
   Report r{path, "bonds", {}, {}};
-  DumpReader reader(path);
-  Snapshot snap, last;
-  while (reader.next(snap)) std::swap(snap, last);
-  for (const auto& w : reader.warnings()) r.notes.push_back("warning: " + w);
+  std::vector<std::string> warnings;
+  const Snapshot last = pick_snapshot(path, -1, warnings);
+  for (const auto& w : warnings) r.notes.push_back("warning: " + w);
   if (!last.local) throw ParseError(path + ": a dump of atoms, not of bonds (dump local of compute flatjoint/local)");
   auto col = [&](const char* name) {
     const int i = last.index(name);
@@ -419,7 +404,7 @@ Report atoms(const std::string& path, Outputs& out) {
   Report r{path, "atoms", {}, {}};
   DumpReader reader(path);
   Snapshot first, snap, last;
-  if (!reader.next(first)) throw ParseError(path + ": no complete snapshot");
+  if (!reader.next(first)) reader.fail_no_snapshot();
   auto cols = [&](const Snapshot& sn) {
     static const char* names[4] = {"id", "x", "y", "z"};
     std::array<int, 4> c{};
@@ -507,77 +492,94 @@ void add_companion_series(std::vector<std::string>& inputs) {
   }
 }
 
-int main(int argc, char** argv) {
-  CLI::App app{"fjpost: LIGGGHTS series and bond dumps of the liggghts-fj decks -> moduli, strength, damage, G_f, B, cracks"};
-  Options o;
+namespace {
+
+void add_options(CLI::App& app, Options& o) {
+  using cli::finite;
   app.add_option("inputs", o.inputs, "series tables (fix print) and bond dumps (dump local)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o.out, "output directory (default: <first input>.fjpost); must be new or made by fjpost");
   app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst", "probe"}));
   app.add_flag("--json", o.json, "print JSON instead of the table");
   app.add_flag("--no-png", o.no_png, "skip the plots");
   app.add_option("--strain", o.strain, "strain measure: gauge (extensometer) or grip")->check(CLI::IsMember({"gauge", "grip"}))->capture_default_str();
-  app.add_option("--window-lo", o.lo, "E_ap window: lowest stress over the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  app.add_option("--window-hi", o.hi, "E_ap window: highest stress over the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  app.add_option("--wedge-angle", o.wst.wedge_angle_deg, "WST wedge angle [deg]")->check(CLI::Range(0.1, 179.0))->capture_default_str();
-  app.add_option("--wedge-friction", o.wst.wedge_friction, "WST friction coefficient at the wedge")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  app.add_option("--ligament-width", o.wst.ligament_width, "WST ligament width b [m]")->check(CLI::PositiveNumber);
-  app.add_option("--ligament-height", o.wst.ligament_height, "WST ligament height h [m]")->check(CLI::PositiveNumber);
-  app.add_option("--lever", o.wst.lever, "WST lever y of F_H to the ligament centroid [m]")->check(CLI::NonNegativeNumber);
-  app.add_option("--E", o.wst.youngs_modulus, "Young's modulus for l_ch and B [Pa]")->check(CLI::PositiveNumber);
-  app.add_option("--cutoff", o.wst.cutoff, "G_f cut-off: fraction of F_max after the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--window-lo", o.lo, "E_ap window: lowest stress over the peak")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--window-hi", o.hi, "E_ap window: highest stress over the peak")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--wedge-angle", o.wst.wedge_angle_deg, "WST wedge angle [deg]")->check(finite(0.1, 179, false, false, "deg"))->capture_default_str();
+  app.add_option("--wedge-friction", o.wst.wedge_friction, "WST friction coefficient at the wedge")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--ligament-width", o.wst.ligament_width, "WST ligament width b [m]")->check(finite(0, 1e3, true, false, "m"));
+  app.add_option("--ligament-height", o.wst.ligament_height, "WST ligament height h [m]")->check(finite(0, 1e3, true, false, "m"));
+  app.add_option("--lever", o.wst.lever, "WST lever y of F_H to the ligament centroid [m]")->check(finite(0, 1e3, false, false, "m"));
+  app.add_option("--E", o.wst.youngs_modulus, "Young's modulus for l_ch and B [Pa]")->check(finite(0, 1e15, true, false, "Pa"));
+  app.add_option("--cutoff", o.wst.cutoff, "G_f cut-off: fraction of F_max after the peak")->check(finite(0, 1))->capture_default_str();
   app.add_option("--crack-axis", o.crack_axis, "axis normal to the crack plane")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
-  auto* plane = app.add_option("--crack-plane", o.plane, "crack plane position along the axis [m] (default: median of the failed bonds)");
-  CLI11_PARSE(app, argc, argv);
-  o.have_plane = plane->count() > 0;
+  app.add_option("--crack-plane", o.plane, "crack plane position along the axis [m] (default: median of the failed bonds)")
+      ->check(finite(-1e30, 1e30, false, false, "m"));
+}
+
+Report analyse(const std::string& in, Options& o, Outputs& out) {
+  const std::string what = sniff(in);
+  if (what == "dump") return dump_is_local(in) ? bonds(in, o, out) : atoms(in, out);
+  if (what == "empty") throw ParseError(in + ": empty file");
+  if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
+  Series s = read_series(in);
+  if (!o.kind.empty()) s.kind = o.kind;
+  if (!o.given.count("--crack-axis") && s.meta.count("crack_axis")) {  // the deck says which axis the crack is normal to
+    const int a = static_cast<int>(s.meta.at("crack_axis"));
+    if (a >= 0 && a <= 2) o.crack_axis = std::string(1, "xyz"[a]);
+  }
+  const std::string kind = s.kind;
+  if (kind.empty()) throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
+  Report r;
+  if (kind == "tension") r = tension(s, o, out);
+  else if (kind == "cyclic") r = cyclic(s, o, out);
+  else if (kind == "wst") r = wst(s, o, out);
+  else if (kind == "probe") r = probe(s, out);
+  else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe (or give --kind)");
+  for (const auto& w : s.warnings) r.notes.push_back("warning: " + w);
+  return r;
+}
+
+void run(Options& o, Outputs& out) {
+  for (const auto& in : o.inputs)
+    if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
+      throw std::runtime_error(in + ": lies in the output directory; give another --out");
+  add_companion_series(o.inputs);
+  std::vector<Report> reps;
+  // tension series first: their E_ap serves a WST series of the same run
+  std::vector<std::string> order;
+  for (const auto& in : o.inputs) if (sniff(in) == "tension") order.push_back(in);
+  for (const auto& in : o.inputs) if (sniff(in) != "tension") order.push_back(in);
+  for (const auto& in : order) reps.push_back(analyse(in, o, out));
+  if (o.json) print_json(reps, out.written);
+  else {
+    print_table(reps);
+    for (const auto& f : out.written) std::printf("fjpost: wrote %s\n", f.c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ignore_file_size_signal();
+  CLI::App app{"fjpost: LIGGGHTS series and bond dumps of the liggghts-fj decks -> moduli, strength, damage, G_f, B, cracks"};
+  Options o;
+  add_options(app, o);
+  if (const int status = cli::parse(app, argc, argv, "fjpost"); status >= 0) return status;
+  o.have_plane = app.count("--crack-plane") > 0;
   for (const CLI::Option* opt : app.get_options())
     if (opt->count() > 0) o.given.insert(opt->get_name());
   if (o.lo >= o.hi) {
     std::fprintf(stderr, "fjpost: --window-lo %g must be below --window-hi %g\n", o.lo, o.hi);
-    return 2;
+    return cli::kBadOption;
   }
+  std::vector<std::string> written;
   try {
-    Outputs out(o.out.empty() ? o.inputs.front() + ".fjpost" : o.out);
-    for (const auto& in : o.inputs)
-      if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
-        throw std::runtime_error(in + ": lies in the output directory; give another --out");
-    add_companion_series(o.inputs);
-    std::vector<Report> reps;
-    // tension series first: their E_ap serves a WST series of the same run
-    std::vector<std::string> order;
-    for (const auto& in : o.inputs) if (sniff(in) == "tension") order.push_back(in);
-    for (const auto& in : o.inputs) if (sniff(in) != "tension") order.push_back(in);
-    for (const auto& in : order) {
-      const std::string what = sniff(in);
-      if (what == "dump") {
-        reps.push_back(dump_is_local(in) ? bonds(in, o, out) : atoms(in, out));
-        continue;
-      }
-      if (what == "empty") throw ParseError(in + ": empty file");
-      if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
-      Series s = read_series(in);
-      if (!o.kind.empty()) s.kind = o.kind;
-      if (!o.given.count("--crack-axis") && s.meta.count("crack_axis")) {  // the deck says which axis the crack is normal to
-        const int a = static_cast<int>(s.meta.at("crack_axis"));
-        if (a >= 0 && a <= 2) o.crack_axis = std::string(1, "xyz"[a]);
-      }
-      const std::string kind = s.kind;
-      if (kind.empty())
-        throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
-      if (kind == "tension") reps.push_back(tension(s, o, out));
-      else if (kind == "cyclic") reps.push_back(cyclic(s, o, out));
-      else if (kind == "wst") reps.push_back(wst(s, o, out));
-      else if (kind == "probe") reps.push_back(probe(s, out));
-      else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe (or give --kind)");
-      for (const auto& w : s.warnings) reps.back().notes.push_back("warning: " + w);
-    }
-    if (o.json) print_json(reps, out.written);
-    else {
-      print_table(reps);
-      for (const auto& f : out.written) std::printf("fjpost: wrote %s\n", f.c_str());
-    }
+    Outputs out(o.out.empty() ? o.inputs.front() + ".fjpost" : o.out, written);
+    run(o, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fjpost: %s\n", e.what());
+    for (const auto& f : written) std::fprintf(stderr, "fjpost: written whole before the error: %s\n", f.c_str());
     return 1;
   }
-  return 0;
+  return finish("fjpost", 0);
 }

@@ -2,43 +2,39 @@
 // Thin command line over src/pack/packing.h; see docs/fj_pack.md.
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "cli.h"
+#include "output.h"
 #include "packing.h"
 #include "phases.h"
 
 namespace {
 
-bool write_data(const std::string& path, const fj::pack::Packing& p, const std::string& title, double density) {
-  const std::string tmp = path + ".part";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) return false;
+// The data file through post/lib/output.h: whole or absent.
+void write_data(const std::string& path, const fj::pack::Packing& p, const std::string& title, double density) {
+  fj::post::WholeFile f(path);
   int types = 1;
   for (const auto& s : p.spheres) types = std::max(types, s.type);
-  std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n%d atom types\n\n", title.c_str(), p.spheres.size(), types);
+  f.print("LIGGGHTS data file: %s\n\n%zu atoms\n%d atom types\n\n", title.c_str(), p.spheres.size(), types);
   const char* axis[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d) std::fprintf(f, "0 %.17g %slo %shi\n", p.box[d], axis[d], axis[d]);
-  std::fprintf(f, "\nAtoms\n\n");
+  for (int d = 0; d < 3; ++d) f.print("0 %.17g %slo %shi\n", p.box[d], axis[d], axis[d]);
+  f.print("\nAtoms\n\n");
   for (size_t n = 0; n < p.spheres.size(); ++n) {
     const auto& s = p.spheres[n];
-    std::fprintf(f, "%zu %d %.17g %.17g %.17g %.17g %.17g\n", n + 1, s.type, 2 * s.r, density, s.x[0], s.x[1], s.x[2]);
+    f.print("%zu %d %.17g %.17g %.17g %.17g %.17g\n", n + 1, s.type, 2 * s.r, density, s.x[0], s.x[1], s.x[2]);
   }
-  const bool ok = std::fclose(f) == 0;
-  if (!ok) return std::remove(tmp.c_str()), false;
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) std::remove(tmp.c_str());
-  return !ec;
+  f.commit();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  fj::post::ignore_file_size_signal();
+  using fj::post::cli::finite;
   CLI::App app{"fj_pack: dense random sphere packing (FIRE minimisation of overlaps) as a LIGGGHTS data file"};
   fj::pack::Spec spec;
   std::string out, periodic = "none", container = "box", faces = "cut";
@@ -48,11 +44,12 @@ int main(int argc, char** argv) {
   int inclusion_cells = 1;
   app.add_option("out", out, "data file to write (atom_style granular; type 1, and 2 in inclusions)")->required();
   app.add_option("--count", spec.count, "number of spheres")->capture_default_str();
-  app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")->capture_default_str();
-  app.add_option("--rmax", spec.rmax, "largest radius [m]")->capture_default_str();
+  app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")
+      ->check(finite(1e-9, 10, false, false, "m"))->capture_default_str();
+  app.add_option("--rmax", spec.rmax, "largest radius [m]")->check(finite(1e-9, 10, false, false, "m"))->capture_default_str();
   app.add_option("--phi", spec.phi, "solid fraction of the container, (0, 0.66]")->capture_default_str();
   app.add_option("--aspect", spec.aspect, "container edge ratios x y z (cylinder: diameter diameter height)")
-      ->capture_default_str();
+      ->check(finite(0, 1000, true))->capture_default_str();
   app.add_option("--periodic", periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")->capture_default_str();
   app.add_option("--container", container, "box or cylinder (axis z)")->capture_default_str();
   app.add_option("--faces", faces,
@@ -61,15 +58,17 @@ int main(int argc, char** argv) {
   app.add_option("--seed", spec.seed, "random seed")->capture_default_str();
   app.add_option("--tolerance", spec.tolerance, "largest overlap left, over the mean radius")->capture_default_str();
   app.add_option("--max-steps", spec.max_steps, "FIRE iterations before giving up")->capture_default_str();
-  app.add_option("--gap", gap, "report the coordination for this installation gap [m]")->capture_default_str();
-  app.add_option("--density", density, "particle density written to the file [kg/m^3]")->capture_default_str();
+  app.add_option("--gap", gap, "report the coordination for this installation gap [m]")
+      ->check(finite(0, 10, false, false, "m"))->capture_default_str();
+  app.add_option("--density", density, "particle density written to the file [kg/m^3]")
+      ->check(finite(0, 1e5, true, false, "kg/m^3"))->capture_default_str();
   app.add_option("--inclusions", inclusions, "volume fraction of FCC spherical inclusions (type 2) in a cubic periodic cell")
       ->capture_default_str();
   app.add_option("--inclusion-cells", inclusion_cells, "FCC unit cells per edge (4 inclusions each)")->capture_default_str();
   app.add_option("--pores", pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
       ->capture_default_str();
   app.add_flag("--force", force, "overwrite an existing output file");
-  CLI11_PARSE(app, argc, argv);
+  if (const int status = fj::post::cli::parse(app, argc, argv, "fj_pack"); status >= 0) return status;
 
   if (periodic != "none") {
     for (char c : periodic) {
@@ -138,8 +137,10 @@ int main(int argc, char** argv) {
                 "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu, inclusions %.4g (%d cells), pores %.4g",
                 static_cast<int>(p.spheres.size()), spec.rmin, spec.rmax, p.phi, container.c_str(), periodic.c_str(), faces.c_str(),
                 static_cast<unsigned long long>(spec.seed), inclusions, inclusion_cells, pores);
-  if (!write_data(out, p, title, density)) {
-    std::fprintf(stderr, "fj_pack: could not write %s: %s\n", out.c_str(), std::strerror(errno));
+  try {
+    write_data(out, p, title, density);
+  } catch (const fj::post::WriteError& e) {
+    std::fprintf(stderr, "fj_pack: %s\n", e.what());
     return 1;
   }
   std::printf("fj_pack: %zu spheres in %.6g x %.6g x %.6g m (%s, periodic %s)\n", p.spheres.size(), p.box[0], p.box[1],
@@ -155,5 +156,5 @@ int main(int argc, char** argv) {
     std::printf("fj_pack: installation gap %.3g m: mean coordination %.3f, spheres with < 3 neighbours %.2f %%\n", gap,
                 fj::pack::coordination(p, gap), 100 * fj::pack::rattler_fraction(p, gap, 3));
   std::printf("fj_pack: wrote %s\n", out.c_str());
-  return 0;
+  return fj::post::finish("fj_pack", 0);
 }

@@ -5,11 +5,13 @@
 // Every finished simulation is appended to WORK/calibration.log (parameters, results, run time);
 // a rerun of the same command replays the searches from the log and runs only what is missing.
 #include <CLI/CLI.hpp>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cmath>
 #include <cstdio>
@@ -23,9 +25,9 @@
 
 #include "analysis.h"
 #include "calibrate.h"
+#include "cli.h"
+#include "output.h"
 #include "readers.h"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 using namespace fj::post;
@@ -82,22 +84,7 @@ class Log {
   // `setup` names what the results depend on besides a job's parameters (files, rates, decks);
   // a log written for another setup is refused rather than answered from.
   Log(const std::string& path, const std::string& setup) : path_(path) {
-    std::ifstream in(path);
-    std::string line, k;
-    Measured m;
-    bool first = true;
-    while (std::getline(in, line)) {
-      if (first && line.rfind("# setup ", 0) == 0) {
-        if (line != "# setup " + setup)
-          throw std::runtime_error(path + " was written for another setup (" + line.substr(8) + "; now " + setup +
-                                   "): give a new --work");
-        first = false;
-        continue;
-      }
-      if (first) throw std::runtime_error(path + " has no '# setup' line: not a log of this fjcalibrate; give a new --work");
-      if (parse_log_line(line, k, m)) done_[k] = m;  // a torn line is ignored: that simulation reruns
-    }
-    in.close();
+    if (fs::exists(path)) read(setup);
     const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
     std::ofstream out(path, std::ios::app);
     if (fresh) out << "# setup " << setup << "\n";
@@ -123,9 +110,108 @@ class Log {
   size_t size() const { return done_.size(); }
 
  private:
+  // Replays the log: a line that is not whole (torn by a kill, a value missing, a failed result)
+  // is named with file:line and its simulation runs again (docs/fjcalibrate.md).
+  void read(const std::string& setup) {
+    LineReader in(path_);
+    const char *b, *e;
+    std::string k, why;
+    Measured m;
+    while (in.next(b, e)) {
+      const std::string line(b, e);
+      if (line.empty()) continue;
+      if (in.line() == 1) {
+        if (line.rfind("# setup ", 0) != 0)
+          throw std::runtime_error(path_ + " has no '# setup' line: not a log of this fjcalibrate; give a new --work");
+        if (line != "# setup " + setup)
+          throw std::runtime_error(path_ + " was written for another setup (" + line.substr(8) + "; now " + setup +
+                                   "): give a new --work");
+        continue;
+      }
+      if (parse_log_line(line, k, m, &why)) done_[k] = m;
+      else
+        std::fprintf(stderr, "fjcalibrate: warning: %s:%ld: %s; this line is not used: its simulation runs again\n",
+                     path_.c_str(), in.line(), why.c_str());
+    }
+  }
   std::string path_;
   std::map<std::string, Measured> done_;
 };
+
+// ---- simulations in process groups that die with fjcalibrate
+// Each simulation runs under a supervisor: a child that leads a new process group holding
+// /bin/sh, mpirun and the LIGGGHTS ranks. The kernel sends it SIGTERM when fjcalibrate dies, by
+// SIGKILL too (PR_SET_PDEATHSIG), and it then kills its whole group. SIGINT, SIGTERM and SIGHUP
+// to fjcalibrate are forwarded to every running group before fjcalibrate ends by the same signal.
+constexpr int kMaxGroups = 1024;
+volatile sig_atomic_t g_groups[kMaxGroups];  // process group ids of running simulations, 0 = free
+
+void kill_own_group(int) {
+  kill(0, SIGKILL);  // the supervisor, sh, mpirun and the ranks
+  _exit(137);
+}
+
+void forward_and_exit(int sig) {
+  for (int i = 0; i < kMaxGroups; ++i)
+    if (g_groups[i] > 0) kill(-static_cast<pid_t>(g_groups[i]), SIGKILL);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void on_signals(void (*handler)(int)) {
+  struct sigaction sa {};
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+// The supervisor, after fork: async-signal-safe calls only until exec.
+[[noreturn]] void supervise(const char* cmd, pid_t parent) {
+  setpgid(0, 0);
+  on_signals(kill_own_group);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) kill_own_group(0);  // fjcalibrate died before prctl
+  const pid_t sh = fork();
+  if (sh == 0) {
+    on_signals(SIG_DFL);
+    signal(SIGXFSZ, SIG_DFL);  // fjcalibrate ignores it (post/lib/output.h); LIGGGHTS gets the default
+    execl("/bin/sh", "sh", "-c", cmd, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  if (sh < 0) _exit(126);
+  int status = 0;
+  while (waitpid(sh, &status, 0) < 0 && errno == EINTR) {
+  }
+  _exit(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+}
+
+void track_group(pid_t pgid, bool running) {
+  for (int i = 0; i < kMaxGroups; ++i)
+    if (g_groups[i] == (running ? 0 : pgid)) {
+      g_groups[i] = running ? pgid : 0;
+      return;
+    }
+}
+
+// Starts `cmd` under a supervisor in its own process group; -1 when fork fails.
+pid_t start_group(const std::string& cmd) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) supervise(cmd.c_str(), parent);
+  if (pid < 0) return -1;
+  setpgid(pid, pid);  // also here: no window in which a forwarded signal misses the group
+  track_group(pid, true);
+  return pid;
+}
+
+int wait_group(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  kill(-pid, SIGKILL);  // anything the simulation left running in its group
+  track_group(pid, false);
+  return status;
+}
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -220,22 +306,20 @@ class Simulations {
       const size_t i = todo[k];
       const std::string d = dir(next_++);
       fs::create_directories(d);
-      { std::ofstream(d + "/job.txt") << Log::key(jobs[i]) << "\n" << command(s_, jobs[i], d) << "\n"; }
       const std::string cmd = command(s_, jobs[i], d);
+      write_file(d + "/job.txt", Log::key(jobs[i]) + "\n" + cmd + "\n");
       std::printf("fjcalibrate: run %s  (%s)\n", Log::key(jobs[i]).c_str(), d.c_str());
       std::fflush(stdout);
-      const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
-      pid_t pid;
-      if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0) {
-        for (auto& r : running) waitpid(r.pid, nullptr, 0);  // no child left behind
+      const pid_t pid = start_group(cmd);
+      if (pid < 0) {
+        for (auto& r : running) kill(-r.pid, SIGKILL), wait_group(r.pid);  // no child left behind
         throw std::runtime_error("cannot start /bin/sh for " + d);
       }
       running.push_back({i, pid, d, std::chrono::steady_clock::now()});
     }
     std::string failed;
     for (auto& r : running) {
-      int status = 0;
-      waitpid(r.pid, &status, 0);
+      const int status = wait_group(r.pid);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count();
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";
@@ -246,6 +330,10 @@ class Simulations {
         m = read_result(jobs[r.i], r.dir);
       } catch (const std::exception& e) {
         failed += (failed.empty() ? "" : "; ") + std::string(e.what());
+        continue;
+      }
+      if (!m.ok) {  // not logged: a rerun tries it again
+        failed += (failed.empty() ? "" : "; ") + m.error;
         continue;
       }
       m.seconds = sec;
@@ -322,6 +410,8 @@ bool positive(const char* opt, double v, const char* range = "must be > 0") {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_file_size_signal();
+  on_signals(forward_and_exit);
   CLI::App app{"fjcalibrate: local flat-joint parameters for target apparent properties (seed Fig. 4, section 4.2)"};
   Setup s;
   Targets tg;
@@ -356,7 +446,7 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", s.jobs, "simulations side by side [cores / np]");
   app.add_option("--max-simulations", s.max_new, "stop after this many new simulations (resume by rerunning)");
   app.add_option("--decks", s.decks, "source tree with examples/ (the decks)")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int status = cli::parse(app, argc, argv, "fjcalibrate"); status >= 0) return status;
 
   tg.E.set = app.count("--E") > 0, tg.nu.set = app.count("--nu") > 0;
   tg.strength.set = app.count("--strength") > 0, tg.es_ratio.set = app.count("--es-ratio") > 0;
@@ -463,15 +553,10 @@ int main(int argc, char** argv) {
     const Calibration cal = calibrate(tg, start, [&](const std::vector<Job>& j) { return sims(j); }, lim);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string t = table(tg, cal, sims, wall, s);
-    const std::string out = s.work + "/calibration.md", part = out + ".part";
-    {
-      std::ofstream f(part);
-      f << t;
-      if (!f.flush()) throw std::runtime_error(part + ": cannot write");
-    }
-    fs::rename(part, out);
+    const std::string out = s.work + "/calibration.md";
+    write_file(out, t);
     std::printf("\n%s\nfjcalibrate: wrote %s\n", t.c_str(), out.c_str());
-    return cal.all_reached ? 0 : 1;
+    return finish("fjcalibrate", cal.all_reached ? 0 : 1);
   } catch (const Interrupted& e) {
     std::fprintf(stderr, "fjcalibrate: %s; rerun the same command to resume from %s/calibration.log\n", e.what(), s.work.c_str());
     return 3;

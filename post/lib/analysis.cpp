@@ -75,7 +75,7 @@ CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector
     for (size_t i : unload)
       if (stress[i] >= 0.2 * srev && stress[i] <= 0.8 * srev) w.push_back(i);
     cr.unloading = fit_line(strain, stress, w);
-    cr.damage = out.first_loading.slope > 0 ? 1 - cr.unloading.slope / out.first_loading.slope : 0;  // formulas.md
+    cr.damage = out.first_loading.slope > 0 ? 1 - cr.unloading.slope / out.first_loading.slope : 0;  // docs/formulas.md
     // residual strain at zero stress: the last unloading point carried down the unloading line
     // (the deck stops the unloading a little above zero stress)
     const size_t last = unload.back();
@@ -221,7 +221,7 @@ ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, con
     const double gr = 15 / (4 * (Sc(0, 0) + Sc(1, 1) + Sc(2, 2)) - 4 * (Sc(0, 1) + Sc(0, 2) + Sc(1, 2)) +
                             3 * (Sc(3, 3) + Sc(4, 4) + Sc(5, 5)));
     r.bulk_hill = 0.5 * (kv + kr), r.shear_hill = 0.5 * (gv + gr);
-    r.e_hill = 9 * r.bulk_hill * r.shear_hill / (3 * r.bulk_hill + r.shear_hill);                          // formulas.md
+    r.e_hill = 9 * r.bulk_hill * r.shear_hill / (3 * r.bulk_hill + r.shear_hill);                          // docs/formulas.md
     r.nu_hill = (3 * r.bulk_hill - 2 * r.shear_hill) / (2 * (3 * r.bulk_hill + r.shear_hill));
     r.anisotropy_au = 5 * gv / gr + kv / kr - 6;
   }

@@ -1,4 +1,4 @@
-// Post-processing formulas (no LIGGGHTS types); ../shared/reference/formulas.md lists them.
+// Post-processing formulas (no LIGGGHTS types), derived in docs/formulas.md.
 #pragma once
 
 #include <array>

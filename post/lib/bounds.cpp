@@ -6,14 +6,14 @@
 namespace fj::post {
 namespace {
 
-// HS bulk modulus with reference phase a (fraction fa) and other phase b (formulas.md, K-).
+// HS bulk modulus with reference phase a (fraction fa) and other phase b (docs/formulas.md, K-).
 double hs_bulk(double Ka, double Ga, double fa, double Kb, double fb) {
   if (Kb == Ka || fb == 0) return Ka;
   if (3 * Ka + 4 * Ga == 0) return fa == 0 ? Kb : 0;  // void reference: a connected void carries nothing
   return Ka + fb / (1 / (Kb - Ka) + 3 * fa / (3 * Ka + 4 * Ga));
 }
 
-// HS shear modulus with reference phase a (formulas.md, G-).
+// HS shear modulus with reference phase a (docs/formulas.md, G-).
 double hs_shear(double Ka, double Ga, double fa, double Gb, double fb) {
   if (Gb == Ga || fb == 0) return Ga;
   if (Ga == 0) return fa == 0 ? Gb : 0;
@@ -28,7 +28,7 @@ double reuss(double a, double fa, double b, double fb) {
 }  // namespace
 
 Moduli from_youngs_poisson(double E, double nu) {
-  return {E / (3 * (1 - 2 * nu)), E / (2 * (1 + nu))};  // formulas.md
+  return {E / (3 * (1 - 2 * nu)), E / (2 * (1 + nu))};  // docs/formulas.md
 }
 
 double youngs(const Moduli& m) { return m.K + m.G > 0 ? 9 * m.K * m.G / (3 * m.K + m.G) : 0; }

@@ -167,27 +167,44 @@ std::string log_line(const std::string& key, const Measured& m) {
          " es_ratio " + digits(m.es_ratio, 17) + " seconds " + digits(m.seconds, 4) + " end";
 }
 
-bool parse_log_line(const std::string& line, std::string& key, Measured& m) {
-  const auto bar = line.find(" | ");
-  if (bar == std::string::npos || line.find(" | ", bar + 3) != std::string::npos) return false;
-  std::istringstream r(line.substr(bar + 3));
-  Measured x;
-  std::string k, text;
-  bool closed = false;
-  while (r >> k) {
-    if (k == "end") { closed = true; break; }
-    if (!(r >> text)) break;
+namespace {
+// Reads "NAME VALUE ... end" into m; "" or why the results are not whole.
+std::string parse_results(const std::string& text, Measured& m) {
+  static const char* kNames[5] = {"E", "nu", "strength", "es_ratio", "seconds"};
+  double* slots[5] = {&m.E, &m.nu, &m.strength, &m.es_ratio, &m.seconds};
+  bool seen[5] = {false, false, false, false, false};
+  std::istringstream r(text);
+  std::string k, value, rest;
+  while (r >> k && k != "end") {
+    const auto* it = std::find_if(std::begin(kNames), std::end(kNames), [&](const char* n) { return k == n; });
+    if (it == std::end(kNames)) return "unknown name '" + k + "'";
+    const size_t i = static_cast<size_t>(it - std::begin(kNames));
+    if (!(r >> value)) return "no value of " + k;
     char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);  // accepts nan and inf, unlike >> double
-    if (end == text.c_str() || *end != '\0') return false;  // a torn or joined line
-    if (k == "E") x.E = v;
-    else if (k == "nu") x.nu = v;
-    else if (k == "strength") x.strength = v;
-    else if (k == "es_ratio") x.es_ratio = v;
-    else if (k == "seconds") x.seconds = v;
+    *slots[i] = std::strtod(value.c_str(), &end);  // accepts nan and inf, unlike >> double
+    if (end == value.c_str() || *end != '\0') return k + " '" + value + "' is not a number";  // a torn or joined line
+    if (seen[i]) return k + " given twice";
+    seen[i] = true;
   }
-  std::string rest;
-  if (!closed || (r >> rest)) return false;  // nothing may follow "end"
+  if (k != "end") return "no closing 'end' (cut off while it was written)";
+  if (r >> rest) return "text after 'end'";  // two lines joined
+  for (size_t i = 0; i < 5; ++i)
+    if (!seen[i]) return std::string("no value of ") + kNames[i];
+  if (!std::isfinite(m.E)) return "E " + digits(m.E, 6) + " is not a finite result (a failed simulation)";
+  return "";
+}
+}  // namespace
+
+bool parse_log_line(const std::string& line, std::string& key, Measured& m, std::string* why) {
+  std::string problem;
+  Measured x;
+  const auto bar = line.find(" | ");
+  if (bar == std::string::npos || line.find(" | ", bar + 3) != std::string::npos)
+    problem = "not 'KEY | RESULTS' (one ' | ')";
+  else
+    problem = parse_results(line.substr(bar + 3), x);
+  if (why) *why = problem;
+  if (!problem.empty()) return false;
   x.ok = true;
   key = line.substr(0, bar), m = x;
   return true;

@@ -99,8 +99,10 @@ Calibration calibrate(const Targets& targets, const LocalParams& start, const Ev
 // The simulation log's line: "<key> | E .. nu .. strength .. es_ratio .. seconds .. end" with the
 // results in all 17 digits (a replay recomputes the same next parameters bit for bit).
 std::string log_line(const std::string& key, const Measured& m);
-// Parses a log line; false for a line without the closing "end" (a run killed while writing).
-bool parse_log_line(const std::string& line, std::string& key, Measured& m);
+// Parses a log line; false, with the reason in *why, for a line that is not whole: without the
+// closing "end" (a run killed while writing), without one of the five values, with a value that
+// is not a number, or with a non-finite E (a failed simulation). Such a simulation runs again.
+bool parse_log_line(const std::string& line, std::string& key, Measured& m, std::string* why = nullptr);
 
 // Error of `achieved` against a target (relative or absolute as the target says).
 double target_error(const Target& t, double achieved);

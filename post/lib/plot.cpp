@@ -3,35 +3,58 @@
 #include <plplot/plplot.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
-namespace fj::post {
+#include "output.h"
 
-void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title) {
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  bool any = false;
-  for (const Curve& c : curves)
-    for (size_t i = 0; i < c.x.size(); ++i) {
-      lo[0] = std::min(lo[0], c.x[i]), hi[0] = std::max(hi[0], c.x[i]);
-      lo[1] = std::min(lo[1], c.y[i]), hi[1] = std::max(hi[1], c.y[i]);
-      any = true;
-    }
-  if (!any) throw std::runtime_error(out + ": nothing to plot");
-  if (curves.front().shade) lo[1] = std::min(lo[1], 0.0);
-  const std::string part = out + ".part.png";
-  plsdev("pngcairo");
-  plsfnam(part.c_str());
-  plspage(0, 0, 900, 650, 0, 0);
-  plscolbg(255, 255, 255);
-  plscol0(15, 0, 0, 0);  // axes and labels in black on the white background
-  plscol0(7, 200, 215, 240);  // light blue for shaded areas
-  plinit();
+namespace fj::post {
+namespace {
+
+// PLplot reports through C callbacks: the session's state lives here (one plot at a time).
+std::string g_part;     // the file PLplot is writing, removed on a fatal error
+std::string g_aborted;  // messages of aborted operations in this session
+
+void on_abort(PLCHAR_VECTOR message) {
+  if (!g_aborted.empty()) g_aborted += "; ";
+  g_aborted += message ? message : "(no message)";
+}
+
+int on_exit(PLCHAR_VECTOR message) {
+  if (!g_part.empty()) std::remove(g_part.c_str());
+  std::fprintf(stderr, "PLplot: %s: fatal error, no PNG written\n", message ? message : "");
+  return 1;  // plexit then ends the process with this status
+}
+
+// Axis limits [lo - pad, hi + pad]: 5 % of the span, at least 1e-6 of the magnitude (PLplot
+// aborts on an empty range and loops on one below its tick resolution).
+void limits(double lo, double hi, double& a, double& b, const char* axis) {
+  const double span = hi - lo, mag = std::max({std::abs(lo), std::abs(hi), 1e-290});
+  if (!std::isfinite(span) || !std::isfinite(1.2 * mag))
+    throw std::runtime_error(std::string(axis) + " values span " + std::to_string(lo) + " to " + std::to_string(hi) +
+                             ": too wide to draw (allowed magnitudes up to 1e307)");
+  const double pad = std::max(0.05 * span, 0.5e-6 * mag);
+  a = lo - pad, b = hi + pad;
+}
+
+void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol) {
+  const PLINT n = static_cast<PLINT>(labels.size());
+  std::vector<PLINT> opt(n, PL_LEGEND_LINE), tcol(n, 15), lsty(n, 1), zero(n, 0);
+  std::vector<PLFLT> lwid(n, 2), fzero(n, 0);
+  std::vector<const char*> text(n), sym(n, "");
+  for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
+  PLFLT w, h;
   plcol0(15);
-  const double dx = (hi[0] - lo[0]) * 0.05 + 1e-300, dy = (hi[1] - lo[1]) * 0.05 + 1e-300;
-  plenv(lo[0] - dx, hi[0] + dx, lo[1] - dy, hi[1] + dy, 0, 0);
-  pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP, 0.02, 0.02,
+           0.1, 0, 15, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 1.0, tcol.data(), text.data(), zero.data(),
+           zero.data(), fzero.data(), fzero.data(), lcol.data(), lsty.data(), lwid.data(), zero.data(), fzero.data(),
+           zero.data(), sym.data());
+}
+
+void draw_curves(const std::vector<Curve>& curves) {
   const PLINT colours[] = {9, 1, 3, 8, 12, 13};
   plwidth(2);
   std::vector<std::string> labels;
@@ -50,24 +73,71 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
     else plline(n, cv.x.data(), cv.y.data());
     if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colours[c % 6]);
   }
-  if (!labels.empty()) {
-    const PLINT n = static_cast<PLINT>(labels.size());
-    std::vector<PLINT> opt(n, PL_LEGEND_LINE), tcol(n, 15), lsty(n, 1), zero(n, 0);
-    std::vector<PLFLT> lwid(n, 2), fzero(n, 0);
-    std::vector<const char*> text(n), sym(n, "");
-    for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
-    PLFLT w, h;
-    plcol0(15);
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP, 0.02, 0.02,
-             0.1, 0, 15, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 1.0, tcol.data(), text.data(), zero.data(),
-             zero.data(), fzero.data(), fzero.data(), lcol.data(), lsty.data(), lwid.data(), zero.data(), fzero.data(),
-             zero.data(), sym.data());
-  }
+  if (!labels.empty()) legend(labels, lcol);
+}
+
+}  // namespace
+
+std::string png_problem(const std::string& path) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) return "PLplot wrote no file";
+  const std::streamoff size = f.tellg();
+  char head[8] = {}, tail[12] = {};
+  if (size < 20) return "PLplot wrote " + std::to_string(size) + " bytes, not a PNG";
+  f.seekg(0), f.read(head, 8);
+  f.seekg(size - 12), f.read(tail, 12);
+  if (!f || std::memcmp(head, sig, 8) != 0) return "not a PNG";
+  if (std::memcmp(tail, iend, 12) != 0) return "the PNG is cut short, without its IEND chunk: a full disk?";
+  return "";
+}
+
+void render_png(const std::string& out, const std::function<void()>& draw) {
+  WholeFile file(out);  // creates OUT.part: a path PLplot could not open fails here, not in plexit
+  file.release();
+  g_part = file.part(), g_aborted.clear();
+  plsabort(on_abort);
+  plsexit(on_exit);
+  plsdev("pngcairo");
+  plsfnam(file.part().c_str());
+  plspage(0, 0, 900, 650, 0, 0);
+  plscolbg(255, 255, 255);
+  plscol0(15, 0, 0, 0);       // axes and labels in black on the white background
+  plscol0(7, 200, 215, 240);  // light blue for shaded areas
+  plinit();
+  plcol0(15);
+  draw();
   plend();
-  if (std::rename(part.c_str(), out.c_str()) != 0) {
-    std::remove(part.c_str());
-    throw std::runtime_error(out + ": cannot write");
-  }
+  g_part.clear();
+  const std::string aborted = g_aborted;
+  plsabort(nullptr);
+  plsexit(nullptr);
+  file.commit_checked(aborted.empty() ? png_problem(file.part()) : "PLplot aborted: " + aborted);
+}
+
+void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
+              const std::string& ylabel, const std::string& title) {
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  bool any = false;
+  for (const Curve& c : curves)
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]))
+        throw std::runtime_error(out + ": point " + std::to_string(i + 1) + " of a curve is not finite");
+      lo[0] = std::min(lo[0], c.x[i]), hi[0] = std::max(hi[0], c.x[i]);
+      lo[1] = std::min(lo[1], c.y[i]), hi[1] = std::max(hi[1], c.y[i]);
+      any = true;
+    }
+  if (!any) throw std::runtime_error(out + ": nothing to plot");
+  if (curves.front().shade) lo[1] = std::min(lo[1], 0.0);
+  double x0, x1, y0, y1;
+  limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
+  limits(lo[1], hi[1], y0, y1, (out + ": y").c_str());
+  render_png(out, [&] {
+    plenv(x0, x1, y0, y1, 0, 0);
+    pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
+    draw_curves(curves);
+  });
 }
 
 }  // namespace fj::post

@@ -31,18 +31,32 @@ bool blank(const char* b, const char* e) {
   return true;
 }
 
+bool separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; }
+
 }  // namespace
+
+std::string bad_value(const char* b, const char* e, size_t parsed, const std::vector<std::string>& names) {
+  for (size_t k = 0;; ++k) {  // the token after the `parsed` good ones
+    while (b < e && separator(*b)) ++b;
+    const char* t = b;
+    while (b < e && !separator(*b)) ++b;
+    if (k < parsed) continue;
+    std::string text(t, std::min<size_t>(static_cast<size_t>(b - t), 40));
+    return "column " + std::to_string(parsed + 1) + (parsed < names.size() ? " (" + names[parsed] + ")" : "") + ": '" +
+           text + "' is not a finite number";
+  }
+}
 
 size_t parse_numbers(const char* b, const char* e, std::vector<double>& out, bool& ok) {
   size_t n = 0;
   ok = true;
   while (b < e) {
-    while (b < e && (*b == ' ' || *b == '\t' || *b == '\r' || *b == ',')) ++b;
+    while (b < e && separator(*b)) ++b;
     if (b == e) break;
     double v;
     if (*b == '+') ++b;  // from_chars does not take a leading '+'
     const auto r = std::from_chars(b, e, v);
-    if (r.ec != std::errc() || (r.ptr < e && *r.ptr != ' ' && *r.ptr != '\t' && *r.ptr != '\r' && *r.ptr != ',')) {
+    if (r.ec != std::errc() || (r.ptr < e && !separator(*r.ptr))) {
       if (r.ec == std::errc::result_out_of_range) {  // denormals: take them as they are
         v = std::strtod(std::string(b, r.ptr).c_str(), nullptr);
       } else {
@@ -71,10 +85,23 @@ LineReader::~LineReader() {
   if (file_) std::fclose(file_);
 }
 
+void LineReader::fill() {
+  // move the partial line to the front and read more; the buffer (4 MiB) holds the longest line
+  const size_t rest = len_ - pos_;
+  std::memmove(buf_.data(), buf_.data() + pos_, rest);
+  pos_ = 0, len_ = rest;
+  const size_t got = std::fread(buf_.data() + len_, 1, buf_.size() - len_, file_);
+  if (got == 0) eof_ = true;
+  len_ += got;
+}
+
 bool LineReader::next(const char*& begin, const char*& end) {
   for (;;) {
     const char* start = buf_.data() + pos_;
     const char* nl = static_cast<const char*>(std::memchr(start, '\n', len_ - pos_));
+    if (len_ - pos_ > kMaxLineBytes && (!nl || static_cast<size_t>(nl - start) > kMaxLineBytes))
+      throw ParseError(where(path_, line_ + 1) + "line longer than " + std::to_string(kMaxLineBytes) +
+                       " bytes (1 MiB, the longest a line may be): not a text table or dump");
     if (nl) {
       begin = start, end = nl;
       terminated_ = true;
@@ -90,15 +117,13 @@ bool LineReader::next(const char*& begin, const char*& end) {
       ++line_;
       return true;
     }
-    // move the partial line to the front, grow if one line fills the buffer, read more
-    const size_t rest = len_ - pos_;
-    std::memmove(buf_.data(), buf_.data() + pos_, rest);
-    pos_ = 0, len_ = rest;
-    if (len_ == buf_.size()) buf_.resize(buf_.size() * 2);
-    const size_t got = std::fread(buf_.data() + len_, 1, buf_.size() - len_, file_);
-    if (got == 0) eof_ = true;
-    len_ += got;
+    fill();
   }
+}
+
+bool LineReader::at_end() {
+  if (pos_ == len_ && !eof_) fill();
+  return pos_ == len_ && eof_;
 }
 
 // ------------------------------------------------------------------ series tables
@@ -190,7 +215,7 @@ Series read_series(const std::string& path) {
       s.warnings.push_back(where(path, r.line()) + "last line incomplete; dropped");
       break;
     }
-    if (!ok) throw ParseError(where(path, r.line()) + "not a (finite) number");
+    if (!ok) throw ParseError(where(path, r.line()) + "not a (finite) number: " + bad_value(b, e, row.size(), s.names));
     if (row.size() != s.names.size())
       throw ParseError(where(path, r.line()) + std::to_string(row.size()) + " values, the title (line " +
                        std::to_string(title_line) + ") names " + std::to_string(s.names.size()));
@@ -218,21 +243,31 @@ DumpReader::DumpReader(const std::string& path) : lines_(path) {}
 
 void DumpReader::fail(const std::string& what) const { throw ParseError(where(lines_.path(), lines_.line()) + what); }
 
+void DumpReader::fail_no_snapshot() const {
+  const std::string kind = kind_ == 1 ? "a bond (local) dump" : kind_ == 0 ? "a dump of atoms" : "a LIGGGHTS dump";
+  if (cut_.empty()) throw ParseError(lines_.path() + ": " + kind + " without a complete snapshot");
+  throw ParseError(lines_.path() + ": " + kind + " whose only snapshot is truncated: " + cut_ + "; nothing to analyse");
+}
+
 bool DumpReader::next(Snapshot& s) {
   const long start = lines_.line();
   s.first_line = 0;
   try {
     return read_snapshot(s);
   } catch (const ParseError& err) {
-    // a defect in the last, unterminated line of the file, or a header cut by the end of the
-    // file, is a truncated last snapshot (its writer was stopped): skipped with a warning
-    const char *b, *e;
-    if (lines_.terminated() && lines_.next(b, e)) throw;
+    // a defect in the last line of the file, unterminated (its writer was stopped mid-line), is
+    // a truncated last snapshot: skipped with a warning. A whole line (it ends with a newline)
+    // is data, and its defect an error.
+    if (lines_.terminated()) throw;
     if (count_ == 0 && start == 0 && lines_.line() <= 1) throw;
-    warnings_.push_back(where(lines_.path(), s.first_line ? s.first_line : start + 1) +
-                        "last snapshot truncated (" + err.what() + "); skipped");
-    return false;
+    return truncated(s.first_line ? s.first_line : start + 1, err.what());
   }
+}
+
+bool DumpReader::truncated(long first_line, const std::string& what, long at) {
+  cut_ = where(lines_.path(), at ? at : first_line) + what;
+  warnings_.push_back(where(lines_.path(), first_line) + "last snapshot truncated (" + what + "); skipped");
+  return false;
 }
 
 bool DumpReader::read_snapshot(Snapshot& s) {
@@ -250,46 +285,60 @@ bool DumpReader::read_snapshot(Snapshot& s) {
   pending_ = false;
   s.first_line = lines_.line();
   auto more = [&] { return lines_.next(b, e); };  // false: the file ends inside this snapshot
-  auto truncated = [&](const std::string& what) {
-    warnings_.push_back(where(lines_.path(), s.first_line) + "last snapshot truncated (" + what + "); skipped");
-    return false;
-  };
   std::vector<double> tmp;
   bool ok;
-  if (!more()) return truncated("no step");
+  if (!more()) return truncated(s.first_line, "no step");
   tmp.clear();
   if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] != std::floor(tmp[0]) || std::abs(tmp[0]) > 9e15)
     fail("time step: expected one integer");
   s.step = static_cast<long>(tmp[0]);
   if (s.step <= last_step_ && count_ > 0)
-    fail("time step " + std::to_string(s.step) + " does not follow " + std::to_string(last_step_));
-  if (!more()) return truncated("no count");
+    fail("time step " + std::to_string(s.step) + " does not follow " + std::to_string(last_step_) +
+         " (time steps go backwards or repeat)");
+  if (!more()) return truncated(s.first_line, "no count");
   if (!starts_with(b, e, "ITEM: NUMBER OF ")) fail("expected 'ITEM: NUMBER OF ATOMS' or 'ENTRIES'");
-  if (!more()) return truncated("no count");
+  if (!more()) return truncated(s.first_line, "no count");
   tmp.clear();
   if (parse_numbers(b, e, tmp, ok) != 1 || !ok || tmp[0] < 0 || tmp[0] != std::floor(tmp[0]) || tmp[0] > 2e9)
     fail("expected the number of rows (an integer 0..2e9)");
   s.rows = static_cast<size_t>(tmp[0]);
-  if (!more()) return truncated("no box");
+  if (!more()) return truncated(s.first_line, "no box");
   if (starts_with(b, e, "ITEM: BOX BOUNDS")) {
     for (int d = 0; d < 3; ++d) {
-      if (!more()) return truncated("box bounds");
+      if (!more()) return truncated(s.first_line, "box bounds");
       tmp.clear();
       if (parse_numbers(b, e, tmp, ok) < 2 || !ok) fail("box bounds: expected two numbers");
       s.box[d][0] = tmp[0], s.box[d][1] = tmp[1];
     }
-    if (!more()) return truncated("no columns");
+    if (!more()) return truncated(s.first_line, "no columns");
   }
   if (starts_with(b, e, "ITEM: ATOMS")) s.local = false;
   else if (starts_with(b, e, "ITEM: ENTRIES")) s.local = true;
   else fail("expected 'ITEM: ATOMS ...' or 'ITEM: ENTRIES ...'");
+  if (kind_ < 0) kind_ = s.local ? 1 : 0;
   auto cols = words(b + (s.local ? 13 : 11), e);
   if (cols.empty()) fail("no column names");
   s.columns = std::move(cols);
+  return read_rows(s);
+}
+
+// What is wrong with a whole row (it ends with a newline) that did not parse as the header's columns.
+std::string DumpReader::row_defect(const Snapshot& s, const char* b, const char* e, size_t got, bool ok) {
+  const std::string what = !ok ? bad_value(b, e, got, s.columns)
+                               : std::to_string(got) + " values, the header names " + std::to_string(s.columns.size()) + " columns";
+  return lines_.at_end() ? what + " (the last line, but whole: it ends with a newline, so it is not a row cut off by a stopped writer)"
+                         : what;
+}
+
+bool DumpReader::read_rows(Snapshot& s) {
+  const char *b, *e;
+  bool ok;
   s.values.clear();
   s.values.reserve(std::min<size_t>(s.rows, 1u << 20) * s.columns.size());
   for (size_t r = 0; r < s.rows; ++r) {
-    if (!lines_.next(b, e)) return truncated(std::to_string(r) + " of " + std::to_string(s.rows) + " rows");
+    if (!lines_.next(b, e))
+      return truncated(s.first_line, "it has " + std::to_string(r) + (s.local ? " entries" : " atoms") + ", its header says " +
+                              std::to_string(s.rows));
     if (starts_with(b, e, "ITEM:")) {
       if (starts_with(b, e, "ITEM: TIMESTEP")) {  // a snapshot cut short by a restarted writer
         pending_ = true;
@@ -300,18 +349,53 @@ bool DumpReader::read_snapshot(Snapshot& s) {
       fail("unexpected " + std::string(b, e));
     }
     const size_t got = parse_numbers(b, e, s.values, ok);
-    if (!ok || got != s.columns.size()) {
-      const long bad = lines_.line();
-      const std::string what = !ok ? "not a number" : std::to_string(got) + " values, the header names " +
-                                                          std::to_string(s.columns.size()) + " columns";
-      if (!lines_.next(b, e)) return truncated("row " + std::to_string(r + 1) + " cut short");  // the file ends here
-      throw ParseError(where(lines_.path(), bad) + what);
+    const std::string row = std::to_string(r + 1);
+    if ((!ok || got != s.columns.size()) && lines_.terminated()) {
+      if (!(ok && got < s.columns.size() && lines_.at_end())) fail(row_defect(s, b, e, got, ok));
+      return truncated(s.first_line, std::string(s.local ? "entry" : "row") + " has " + std::to_string(got) +
+                                         " values, header names " + std::to_string(s.columns.size()) + " columns (row " +
+                                         row + " of " + std::to_string(s.rows) + "): cut short at the end of the file",
+                       lines_.line());
     }
-    if (!lines_.terminated()) return truncated("row " + std::to_string(r + 1) + " has no newline: cut short");
+    if (!lines_.terminated()) return truncated(s.first_line, "row " + row + " has no newline: cut short", lines_.line());
   }
   last_step_ = s.step;
   ++count_;
   return true;
+}
+
+Snapshot pick_snapshot(const std::string& path, long step, std::vector<std::string>& warnings) {
+  DumpReader reader(path);
+  Snapshot cur, best;
+  bool found = false;
+  while (!found && reader.next(cur)) {
+    if (step >= 0 && cur.step != step) continue;
+    std::swap(cur, best);  // cur keeps the older buffers for reuse
+    found = step >= 0;
+  }
+  warnings.insert(warnings.end(), reader.warnings().begin(), reader.warnings().end());
+  if (reader.snapshots() == 0) reader.fail_no_snapshot();
+  if (step >= 0 && !found) throw ParseError(path + ": no complete snapshot at step " + std::to_string(step));
+  return best;
+}
+
+void read_rows(const std::string& path, const std::function<void(const std::vector<double>&, long)>& row,
+               std::vector<std::string>& warnings) {
+  LineReader r(path);
+  const char *b, *e;
+  std::vector<double> v;
+  bool ok;
+  while (r.next(b, e)) {
+    if (blank(b, e) || *b == '#') continue;
+    v.clear();
+    parse_numbers(b, e, v, ok);
+    if (!ok && !r.terminated()) {
+      warnings.push_back(where(path, r.line()) + "last line incomplete; dropped");
+      break;
+    }
+    if (!ok) throw ParseError(where(path, r.line()) + bad_value(b, e, v.size(), {}));
+    row(v, r.line());
+  }
 }
 
 ProbeRows probe_rows(const Series& s) {

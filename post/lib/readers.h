@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -48,7 +49,12 @@ std::string sniff(const std::string& path);
 // Whether a dump holds local entries (ITEM: ENTRIES) rather than atoms, from its first header only.
 bool dump_is_local(const std::string& path);
 
-// Line source over a large buffer: fread blocks, lines split with memchr.
+// Longest line a reader takes: a longer one (a binary file, a file without line breaks) is
+// refused with file:line instead of being held in memory whole.
+constexpr size_t kMaxLineBytes = size_t(1) << 20;
+
+// Line source over a large buffer: fread blocks, lines split with memchr; lines longer than
+// kMaxLineBytes throw ParseError naming the file and line.
 class LineReader {
  public:
   explicit LineReader(const std::string& path);
@@ -59,6 +65,7 @@ class LineReader {
   bool next(const char*& begin, const char*& end);
   long line() const { return line_; }
   bool terminated() const { return terminated_; }  // the last line read ended with a newline
+  bool at_end();  // no line follows the last one read (reads ahead, consumes nothing)
   const std::string& path() const { return path_; }
 
  private:
@@ -68,6 +75,7 @@ class LineReader {
   size_t pos_ = 0, len_ = 0;
   bool eof_ = false, terminated_ = true;
   long line_ = 0;
+  void fill();
 };
 
 struct Snapshot {
@@ -90,15 +98,39 @@ class DumpReader {
   bool next(Snapshot& s);
   const std::vector<std::string>& warnings() const { return warnings_; }
   long snapshots() const { return count_; }
+  // Throws "PATH: a bond (local) dump whose only snapshot is truncated (...)" (or a dump of atoms,
+  // or a dump cut before its header says which) when no snapshot was complete; else "no snapshot".
+  [[noreturn]] void fail_no_snapshot() const;
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
   bool read_snapshot(Snapshot& s);
+  bool read_rows(Snapshot& s);
+  bool truncated(long first_line, const std::string& what, long at = 0);  // warns; false
+  std::string row_defect(const Snapshot& s, const char* b, const char* e, size_t got, bool ok);
   LineReader lines_;
   std::vector<std::string> warnings_;
+  std::string cut_;  // "file:line: what" of the truncated last snapshot
   long count_ = 0, last_step_ = -1;
+  int kind_ = -1;         // of the first header: 1 ENTRIES (local), 0 ATOMS, -1 not seen
   bool pending_ = false;  // a line "ITEM: TIMESTEP" already read
 };
+
+// The snapshot at `step` of a dump (the last complete one when step < 0); the reader's warnings
+// (a truncated last snapshot skipped) are appended to `warnings`. Throws ParseError naming the
+// file when no snapshot is complete or none is at `step`.
+Snapshot pick_snapshot(const std::string& path, long step, std::vector<std::string>& warnings);
+
+// Rows of a plain table of numbers (whitespace or commas between them; blank lines and lines
+// starting with '#' skipped), each passed to `row` with its line number. A value that is not a
+// finite number throws ParseError with file:line and column; an unterminated last line that does
+// not parse (a file still being written) is dropped with a warning appended to `warnings`.
+void read_rows(const std::string& path, const std::function<void(const std::vector<double>&, long)>& row,
+               std::vector<std::string>& warnings);
+
+// "column K (NAME): 'TEXT' is not a finite number" for the first bad value of a row whose
+// parse_numbers stopped after `parsed` values; NAME left out when `names` has no such column.
+std::string bad_value(const char* b, const char* e, size_t parsed, const std::vector<std::string>& names);
 
 // Parses whitespace-separated finite doubles of [b, e) into out (appended); returns how many;
 // ok = false at the first token that is not a finite number.
