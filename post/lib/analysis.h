@@ -35,7 +35,7 @@ struct CycleResult {
   int cycle = 0;
   double peak_stress = 0, reversal_strain = 0;
   LineFit unloading;           // E = unloading.slope over [lo, hi] x the reversal stress
-  double damage = 0;           // D = 1 - E / E_ap (formulas.md)
+  double damage = 0;           // D = 1 - E / E_ap (docs/formulas.md)
   double residual_strain = 0;  // strain at zero stress: last unloading point - its stress / E
 };
 struct CyclicResult {

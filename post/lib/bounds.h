@@ -1,4 +1,4 @@
-// Bounds on the elastic moduli of an isotropic two-phase composite (formulas.md, elastic
+// Bounds on the elastic moduli of an isotropic two-phase composite (docs/formulas.md, elastic
 // homogenisation): Voigt, Reuss and Hashin-Shtrikman (Hashin & Shtrikman, J. Mech. Phys. Solids
 // 11, 127, 1963). A phase of zero moduli is a pore.
 #pragma once
@@ -18,7 +18,7 @@ struct Bounds {
 };
 
 // Bounds for phase 1 with volume fraction 1 - f2 and phase 2 with f2 (0 <= f2 <= 1). The HS
-// bounds of formulas.md, the softer phase as reference for the lower bound and the stiffer for
+// bounds of docs/formulas.md, the softer phase as reference for the lower bound and the stiffer for
 // the upper, chosen per modulus. They are rigorous bounds for well-ordered phases (one phase has
 // both the larger K and the larger G, as glass / alumina and pores); for other phases Walpole's
 // form would be needed and these values are estimates.

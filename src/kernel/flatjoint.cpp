@@ -317,7 +317,7 @@ Result assemble(const Kinematics& k, double fn_sum, const Vec2& q_sum, const Vec
 
 
 // ---- intact bonds in closed form: while no element has failed, every element follows the
-// linear law, so the element sums reduce to the layout totals (exact, flat-joint.md), and
+// linear law, so the element sums reduce to the layout totals (exact, docs/cohesion_flatjoint.md), and
 // a conservative bound on the most loaded element decides whether the element loop is needed.
 struct Intact {
   double ux, uy;  // accumulated tangential displacement after this update, local frame [m]
@@ -478,7 +478,7 @@ Result update(double* h, const Pair& p, const BondParams& bp, const Layout& layo
     }
     if (carries_normal) {
       fn_sum += fn;
-      // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (flat-joint.md)
+      // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (docs/cohesion_flatjoint.md)
       const double kq = bp.kn * rb2 * rb;
       qx += kq * (dn * el.first_moment.x() + el.ixx * bx + el.ixy * by);
       qy += kq * (dn * el.first_moment.y() + el.ixy * bx + el.iyy * by);

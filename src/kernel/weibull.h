@@ -13,7 +13,7 @@ struct WeibullLaw {
 
   bool uniform() const;
   double cdf(double x) const;  // P_f(x)
-  // Inverse transform: sigma_0 (-ln(1 - u))^(1/m) for u in (0, 1) (formulas.md)
+  // Inverse transform: sigma_0 (-ln(1 - u))^(1/m) for u in (0, 1) (docs/formulas.md)
   double quantile(double u) const;
   // sigma_0 Gamma(1 + 1/m), and sqrt(Gamma(1 + 2/m) / Gamma(1 + 1/m)^2 - 1)
   double mean() const;

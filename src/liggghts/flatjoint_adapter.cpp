@@ -395,7 +395,7 @@ void FlatJointBond::report_installation() {
 }
 
 void FlatJointBond::report_weibull() {
-  // drawn values beside the law's own mean and CoV (seed D3.1 section 4.1; formulas.md)
+  // drawn values beside the law's own mean and CoV (seed D3.1 section 4.1; docs/formulas.md)
   const int n = ntypes_ + 1;
   for (int i = 1; i < n; ++i)
     for (int j = i; j < n; ++j) {

@@ -1,4 +1,4 @@
-// Flat-joint kernel against closed forms (flat-joint.md; Potyondy 2012).
+// Flat-joint kernel against closed forms (docs/cohesion_flatjoint.md; Potyondy 2012).
 #include <catch2/catch.hpp>
 
 #include <cmath>

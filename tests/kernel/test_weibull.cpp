@@ -1,4 +1,4 @@
-// Weibull bond strengths against the law (seed D3.1 Eq. 1; formulas.md).
+// Weibull bond strengths against the law (seed D3.1 Eq. 1; docs/formulas.md).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -48,7 +48,7 @@ TEST_CASE("Weibull draws follow the law: KS below the 1 % critical value, mean a
   }
 }
 
-TEST_CASE("Weibull law: closed-form mean of formulas.md", "[weibull]") {
+TEST_CASE("Weibull law: closed-form mean of docs/formulas.md", "[weibull]") {
   CHECK(WeibullLaw{3, 6e6}.mean() == Approx(5.36e6).epsilon(1e-3));  // sigma_0 Gamma(4/3)
   CHECK(WeibullLaw{5, 6e6}.mean() == Approx(5.51e6).epsilon(1e-3));  // sigma_0 Gamma(6/5)
 }

@@ -1,5 +1,5 @@
 // A regular simple-cubic bonded lattice in uniaxial tension reproduces the lattice's closed-form
-// Young's modulus E = k_n A / a = pi E* / 4 within 2 % (issue 4; flat-joint.md deformability).
+// Young's modulus E = k_n A / a = pi E* / 4 within 2 % (issue 4; docs/cohesion_flatjoint.md, deformability).
 #include <catch2/catch.hpp>
 
 #include "sim.h"

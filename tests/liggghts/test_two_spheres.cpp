@@ -1,5 +1,5 @@
 // Two-sphere decks (tests/decks/two_spheres.in) run through the same library and style
-// registration as liggghts-fj, against the closed forms of flat-joint.md.
+// registration as liggghts-fj, against the closed forms of docs/cohesion_flatjoint.md.
 // Tolerance: fix move sets x = x0 + v t exactly and forces come from the total opening, so
 // normal, bending and twist agree to round-off (1e-9 relative); the shear case also turns the
 // line of centres by du/d = 2.5e-6 rad, a second-order effect far below 1e-6.

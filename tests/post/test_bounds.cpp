@@ -20,7 +20,7 @@ TEST_CASE("E and nu round trip through K and G", "[bounds]") {
 }
 
 TEST_CASE("glass / 30 % alumina: HS bounds of the seed's model material", "[bounds]") {
-  // reference values from formulas.md's HS formulas evaluated independently (double precision)
+  // reference values from docs/formulas.md's HS formulas evaluated independently (double precision)
   const auto b = composite_bounds(glass, alumina, 0.3);
   CHECK(fj::post::youngs(b.hs_lower) == Approx(114.12110830976698e9).epsilon(1e-10));
   CHECK(fj::post::poisson(b.hs_lower) == Approx(0.21182604228825597).epsilon(1e-10));
