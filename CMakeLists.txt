@@ -106,6 +106,7 @@ target_compile_options(fj_pack PRIVATE ${FJ_WARNINGS})
 add_executable(fjcalibrate tools/fjcalibrate.cpp)
 target_link_libraries(fjcalibrate PRIVATE fjpost_lib CLI11::CLI11)
 target_compile_definitions(fjcalibrate PRIVATE FJ_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(fjcalibrate PRIVATE src/kernel)  # fnv1a.h
 target_compile_options(fjcalibrate PRIVATE ${FJ_WARNINGS})
 add_executable(fj_bounds post/fj_bounds.cpp)
 target_link_libraries(fj_bounds PRIVATE fjpost_lib CLI11::CLI11)

@@ -3,7 +3,8 @@
 #   pair_style issued again after installation is refused; a pair displaced beyond the bond
 #   range between runs is counted as 16 tension failures releasing the energy it held; a run
 #   pushed past the stable step (flatjointTimestepFraction 4, 2.5 and 3 x dt_crit) stops with a
-#   blow-up message; the time step that a refusal suggests is accepted.
+#   blow-up message; the time step that a refusal suggests is accepted; a run continues the last
+#   one exactly when nothing changed, and recomputes its forces when a property did.
 # usage: faults.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -uo pipefail
 build=$1 decks=$2 work=$3
@@ -25,6 +26,15 @@ echo "$line" | awk '{ for (k = 1; k < NF; k++) v[$k] = $(k + 1)
   d = v["released"] - v["held_before"]; if (d < 0) d = -d
   ok = v["held_before"] > 0 && d <= 1e-6 * v["held_before"]
   printf "%s released %s J, held %s J\n", ok ? "ok" : "FAIL", v["released"], v["held_before"]; exit !ok }' || status=1
+
+out=$(fj -var decks "$decks" -var case 3 -in "$decks/faults.in")
+check "an unchanged state continues exactly" "flatjoint: this run continues the last one exactly" "$out"
+out=$(fj -var decks "$decks" -var case 4 -in "$decks/faults.in")
+if printf '%s\n' "$out" | grep -aq "continues the last one exactly"; then
+  echo "FAIL a changed flat-joint property must not continue with the old forces"; status=1
+else
+  check "a changed property recomputes the forces" "^FAULTS case 4" "$out"
+fi
 
 # the spinning pair of tests/energy.sh, pushed past the limit
 printf 'LIGGGHTS data file\n\n2 atoms\n1 atom types\n\n-0.006 0.006 xlo xhi\n-0.006 0.006 ylo yhi\n-0.006 0.006 zlo zhi\n\nAtoms\n\n1 1 0.002 2500 0 0 0\n2 1 0.002 2500 0.002 0 0\n\nVelocities\n\n1 0 0 0 20 -20 0\n2 0 0 0 20 20 0\n' > pair.data

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "fnv1a.h"
 #include "analysis.h"
 #include "calibrate.h"
 #include "cli.h"
@@ -67,10 +68,10 @@ bool ends_without_newline(const std::string& path) {
 std::string file_hash(const std::string& path) {
   if (path.empty()) return "-";
   std::ifstream f(path, std::ios::binary);
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = fj::kFnvBasis;
   char b[65536];
   while (f.read(b, sizeof b) || f.gcount() > 0) {
-    for (std::streamsize i = 0; i < f.gcount(); ++i) h = (h ^ static_cast<unsigned char>(b[i])) * 1099511628211ull;
+    h = fj::fnv1a(b, static_cast<std::size_t>(f.gcount()), h);
     if (!f) break;
   }
   char out[32];

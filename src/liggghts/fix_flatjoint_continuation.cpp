@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "flatjoint_adapter.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -38,11 +39,17 @@ void FixFlatJointContinuation::keep(int i, double* row) const {
     row[10 + c] = atom->v[i][c];
     row[13 + c] = atom->omega[i][c];
   }
+  row[16] = law_signature();
+}
+
+double FixFlatJointContinuation::law_signature() const {
+  const FlatJointBond* bond = FlatJointBond::of(lmp);
+  return bond ? bond->law_signature() : 0.0;
 }
 
 bool FixFlatJointContinuation::matches(int i) const {
   const double* row = kept_[i];
-  if (row[0] != atom->tag[i]) return false;
+  if (row[0] != atom->tag[i] || row[16] != law_signature()) return false;
   for (int c = 0; c < 3; ++c)
     if (row[7 + c] != atom->x[i][c] || row[10 + c] != atom->v[i][c] || row[13 + c] != atom->omega[i][c])
       return false;

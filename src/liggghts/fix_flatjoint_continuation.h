@@ -6,8 +6,9 @@
 // that grows into a different fracture. So the forces and torques of the last step are kept
 // per atom, with the positions, velocities and spins they belong to, migrated with the atoms
 // and written to restart files; at the next setup, if every atom is where and as fast as it was
-// (bit for bit, on every rank), they replace the recomputed ones. Any change made between the
-// runs (displace_atoms, velocity, set, new atoms) keeps the recomputed forces.
+// (bit for bit, on every rank), and the bond laws are the same, they replace the recomputed
+// ones. Any change made between the runs (displace_atoms, velocity, set, new atoms, another
+// flat-joint property) keeps the recomputed forces.
 #pragma once
 
 #include "fix.h"
@@ -38,10 +39,12 @@ public:
   bool restored() const { return restored_; }
 
 private:
-  // per atom: tag (0: nothing kept), force, torque, position, velocity, spin
-  static constexpr int kRow = 16;
+  // per atom: tag (0: nothing kept), force, torque, position, velocity, spin, and the
+  // signature of the bond laws the forces were computed with
+  static constexpr int kRow = 17;
   void keep(int i, double* row) const;
   bool matches(int i) const;
+  double law_signature() const;
   bool later_fix_changes_forces() const;
 
   double** kept_ = nullptr;

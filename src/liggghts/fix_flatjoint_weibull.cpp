@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fnv1a.h"
 
 namespace fjl {
 
@@ -113,9 +114,8 @@ FixFlatJointWeibull::FixFlatJointWeibull(LAMMPS_NS::LAMMPS* lmp, int narg, char*
   if (!have_law) fail("missing keywords m and sigma0");
   sig << seed_ << " " << global_.m << " " << global_.scale << " " << scatter_;
   // 52-bit FNV-1a of the parameters: exact as a double in the restart file
-  uint64_t h = 1469598103934665603ull;
-  for (char c : sig.str()) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  signature_ = static_cast<double>((h >> 12) | 1);
+  const std::string text = sig.str();
+  signature_ = fj::signature52(fj::fnv1a(text.data(), text.size()));
 }
 
 void FixFlatJointWeibull::init() {

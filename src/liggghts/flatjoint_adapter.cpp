@@ -16,6 +16,7 @@
 #include "error.h"
 #include "fix_flatjoint_ledger.h"
 #include "fix_flatjoint_weibull.h"
+#include "fnv1a.h"
 #include "fix_property_global.h"
 #include "force.h"
 #include "modify.h"
@@ -322,6 +323,11 @@ void FlatJointBond::read_properties() {
   if (!why.empty())
     error->all(FLERR, (std::string(kCaller) + ": flatjointElements: " + why).c_str());
   layout_ = fj::Layout(nr, nal);
+  // what the forces depend on, for the exact continuation of a run (fix flatjoint/continuation)
+  std::uint64_t h = fj::fnv1a(&nr, sizeof nr);
+  h = fj::fnv1a(&nal, sizeof nal, h);
+  for (const Law& l : laws_) h = fj::fnv1a(&l.m, sizeof l.m, h);
+  law_signature_ = fj::signature52(h);
 }
 
 void FlatJointBond::set_contact_range() {

@@ -62,6 +62,8 @@ public:
   // critical time step found at the last setup [s] (0 before the first run or with no bond)
   double critical_time_step() const { return critical_dt_; }
   bool exact_sums() const { return exact_enabled_; }
+  // signature of the bond laws and layout read at the last init
+  double law_signature() const { return law_signature_; }
 
   // The adapter of this LAMMPS instance, or nullptr.
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
@@ -94,6 +96,7 @@ private:
   std::vector<Law> laws_;  // (ntypes+1)^2, 1-based
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
   double critical_dt_ = 0;
+  double law_signature_ = 0;
   double safe_fraction_ = 1.0;  // accepted dt / critical dt
   FixFlatJointLedger* ledger_ = nullptr;
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
