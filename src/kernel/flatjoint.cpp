@@ -68,9 +68,13 @@ Frame reorthonormal(const Vec3& t1_turned, const Vec3& n) {
 }
 
 // The interface frame halfway through a step, from the frames at its start (t1_old, n_old)
-// and its end: normalised means of the axes, second-order accurate in the turn per step.
+// and its end: normalised means of the axes, second-order accurate in the turn per step. The
+// means of two unit vectors a turn phi apart have length 1 - O(phi^2): one Newton step of
+// 1/sqrt(|v|^2) normalises them to O(phi^4), below round-off for the turns of a stable step.
 Frame mid_frame(const Vec3& t1_old, const Vec3& n_old, const Frame& end) {
-  return orthonormal(t1_old + end.t1, (n_old + end.n).normalized());
+  Vec3 n = 0.5 * (n_old + end.n);
+  n *= 1.5 - 0.5 * n.squaredNorm();
+  return reorthonormal(0.5 * (t1_old + end.t1), n);
 }
 
 // Strain energy of one element: 1/2 k_n int u^2 dA (exact for the linear opening field

@@ -588,6 +588,8 @@ void FlatJointBond::deliver(SurfacesCloseData& d, ForceData& fi, ForceData& fj_f
   if (!ok) non_finite(i, j);
   fi.reset();
   fj_forces.reset();
+  // delivered: the pair style has nothing left to add (it still adds the zeros of a touching pair)
+  d.has_force_update = false;
 }
 
 void FlatJointBond::deliver_unbonded(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
@@ -674,9 +676,9 @@ void FlatJointBond::apply(SurfacesCloseData& d, ForceData& fi, ForceData& fj_for
     f2.delta_F[c] += r.force2[c];
     f2.delta_torque[c] += r.torque2[c];
   }
-  d.has_force_update = true;
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
   if (exact_) deliver(d, fi, fj_forces, true);
+  else d.has_force_update = true;
 
   if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
   if (setup_pass_) accumulate_stiffness(i_first ? i : j, i_first ? j : i, p, bp);
