@@ -60,7 +60,7 @@ fj_bad_input("weibull seed beyond 2^63-1" "fix flatjoint/weibull: seed 922337203
 fj_bad_input("exact sums not 0 or 1" "property flatjointExactSums must be a scalar 0 or 1 \\(2 given\\)" -var exact 2)
 fj_bad_input("no atom map" "needs an atom map to find bond partners: add 'atom_modify map array'" -var map 0)
 # the message of a stop on one rank reaches the screen before the abort (no mpirun, no log)
-fj_bad_input("non-finite force reported before the abort" "ERROR on proc 0: flatjoint: non-finite force or torque in the contact between atoms 1 and 2 at step 0" -var same 1)
+fj_bad_input("non-finite force reported before the abort" "ERROR on proc 0: flatjoint: non-finite force or torque .*in the contact between atoms 1 and 2 at step 0" -var same 1)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart

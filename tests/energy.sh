@@ -4,8 +4,8 @@
 #   1: the spinning pair of issue 14 (omega1 = (20, -20, 0), omega2 = (20, 20, 0) rad/s, bond on x),
 #   2: a pair with random spins and velocities,
 #   3: a 13-sphere FCC cluster (a centre and its 12 touching neighbours, 42 bonds), random motion,
-# each with 1 and 16 elements, on 1 and 2 MPI ranks. Passes when every |drift| < 1e-5 and
-# nothing failed. Usage: energy.sh BUILD_DIR DECKS_DIR WORK_DIR
+# each with 1 and 16 elements, on 1 and 2 MPI ranks. Passes when every |drift| < 1e-5, nothing
+# failed, the bonds exist and hold energy. Usage: energy.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -euo pipefail
 build=$1 decks=$2 work=$3
 mkdir -p "$work" && cd "$work"
@@ -48,7 +48,7 @@ for c in 1 2 3; do
       if [ -z "$line" ]; then echo "FAIL case $c elements $1x$2 ranks $np: no ENERGY line"; status=1; continue; fi
       verdict=$(echo "$line" | awk -v tol=$tolerance '{ for (k = 1; k < NF; k++) v[$k] = $(k + 1)
         d = v["drift"] < 0 ? -v["drift"] : v["drift"]
-        print (d < tol && v["broken"] == 0) ? "ok" : "FAIL" }')
+        print (d < tol && v["broken"] == 0 && v["intact_bonds"] > 0 && v["mean"] > 0) ? "ok" : "FAIL" }')
       echo "$verdict ranks $np: $line"
       [ "$verdict" = ok ] || status=1
     done

@@ -4,7 +4,8 @@
 #   range between runs is counted as 16 tension failures releasing the energy it held; a run
 #   pushed past the stable step (flatjointTimestepFraction 4, 2.5 and 3 x dt_crit) stops with a
 #   blow-up message; the time step that a refusal suggests is accepted; a run continues the last
-#   one exactly when nothing changed, and recomputes its forces when a property did.
+#   one exactly when nothing changed, and recomputes its forces when a property changed or a
+#   bond partner was deleted.
 # usage: faults.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -uo pipefail
 build=$1 decks=$2 work=$3
@@ -34,6 +35,15 @@ if printf '%s\n' "$out" | grep -aq "continues the last one exactly"; then
   echo "FAIL a changed flat-joint property must not continue with the old forces"; status=1
 else
   check "a changed property recomputes the forces" "^FAULTS case 4" "$out"
+fi
+
+out=$(fj -var decks "$decks" -var case 5 -in "$decks/faults.in")
+if printf '%s\n' "$out" | grep -aq "continues the last one exactly"; then
+  echo "FAIL a deleted partner must not continue with the old forces"; status=1
+else
+  # (its failures are not counted: LIGGGHTS rebuilds the history records from the old list, which
+  # no longer names the deleted atom; docs/cohesion_flatjoint.md, "Bond range")
+  check "a deleted partner: no bond left, forces recomputed" "^FAULTS case 5 tracked 0 " "$out"
 fi
 
 # the spinning pair of tests/energy.sh, pushed past the limit

@@ -17,6 +17,10 @@
 // take: not finite or above the range).
 #pragma once
 
+#ifdef __FAST_MATH__
+#error "exact_sum.h needs strict IEEE arithmetic: its rounding steps do not survive -ffast-math"
+#endif
+
 #include <cmath>
 #include <vector>
 

@@ -8,6 +8,7 @@
 #include "comm.h"
 #include "error.h"
 #include "flatjoint_adapter.h"
+#include "fnv1a.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -30,7 +31,7 @@ FixFlatJointContinuation::~FixFlatJointContinuation() {
   memory->destroy(kept_);
 }
 
-void FixFlatJointContinuation::keep(int i, double* row) const {
+void FixFlatJointContinuation::keep(int i, double* row, double signature) const {
   row[0] = atom->tag[i];
   for (int c = 0; c < 3; ++c) {
     row[1 + c] = atom->f[i][c];
@@ -39,17 +40,34 @@ void FixFlatJointContinuation::keep(int i, double* row) const {
     row[10 + c] = atom->v[i][c];
     row[13 + c] = atom->omega[i][c];
   }
-  row[16] = law_signature();
+  row[16] = signature;
+  row[17] = atom->radius[i];
+  row[18] = atom->rmass[i];
+  row[19] = atom->type[i];
+  row[20] = static_cast<double>(atom->natoms);
 }
 
-double FixFlatJointContinuation::law_signature() const {
+// The bond laws and properties (the adapter's signature) and the force-changing fixes (IDs and
+// styles): what else the last forces depend on.
+double FixFlatJointContinuation::state_signature() const {
   const FlatJointBond* bond = FlatJointBond::of(lmp);
-  return bond ? bond->law_signature() : 0.0;
+  std::uint64_t h = fj::kFnvBasis;
+  const double laws = bond ? bond->law_signature() : 0.0;
+  h = fj::fnv1a(&laws, sizeof laws, h);
+  for (int k = 0; k < modify->nfix; ++k) {
+    if (!(modify->fmask[k] & LAMMPS_NS::FixConst::POST_FORCE)) continue;
+    const LAMMPS_NS::Fix* f = modify->fix[k];
+    h = fj::fnv1a(f->id, strlen(f->id) + 1, h);
+    h = fj::fnv1a(f->style, strlen(f->style) + 1, h);
+  }
+  return fj::signature52(h);
 }
 
 bool FixFlatJointContinuation::matches(int i) const {
   const double* row = kept_[i];
-  if (row[0] != atom->tag[i] || row[16] != law_signature()) return false;
+  if (row[0] != atom->tag[i] || row[16] != signature_now_ || row[17] != atom->radius[i] ||
+      row[18] != atom->rmass[i] || row[19] != atom->type[i] || row[20] != static_cast<double>(atom->natoms))
+    return false;
   for (int c = 0; c < 3; ++c)
     if (row[7 + c] != atom->x[i][c] || row[10 + c] != atom->v[i][c] || row[13 + c] != atom->omega[i][c])
       return false;
@@ -70,11 +88,15 @@ bool FixFlatJointContinuation::later_fix_changes_forces() const {
 }
 
 void FixFlatJointContinuation::post_run() {
-  for (int i = 0; i < atom->nlocal; ++i) keep(i, kept_[i]);
+  const double signature = state_signature();
+  for (int i = 0; i < atom->nlocal; ++i) keep(i, kept_[i], signature);
 }
 
 void FixFlatJointContinuation::setup(int) {
-  int mismatch = later_fix_changes_forces() ? 1 : 0;
+  signature_now_ = state_signature();
+  const FlatJointBond* bond = FlatJointBond::of(lmp);
+  // bonds retired at this setup (pairs moved apart or deleted) took forces with them
+  int mismatch = later_fix_changes_forces() || (bond && bond->retired_at_setup() > 0) ? 1 : 0;
   for (int i = 0; i < atom->nlocal && !mismatch; ++i) mismatch = !matches(i);
   int any = 0;
   MPI_Allreduce(&mismatch, &any, 1, MPI_INT, MPI_MAX, world);
@@ -112,7 +134,7 @@ int FixFlatJointContinuation::pack_restart(int i, double* buf) {
   // within a run (restart every N steps) the state now is the last step's; between runs, what
   // the last run left (a command since may have moved the atoms: setup then finds the mismatch)
   buf[0] = kRow + 1;
-  if (update->whichflag != 0) keep(i, buf + 1);
+  if (update->whichflag != 0) keep(i, buf + 1, state_signature());
   else memcpy(buf + 1, kept_[i], kRow * sizeof(double));
   return kRow + 1;
 }

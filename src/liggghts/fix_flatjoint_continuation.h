@@ -6,9 +6,10 @@
 // that grows into a different fracture. So the forces and torques of the last step are kept
 // per atom, with the positions, velocities and spins they belong to, migrated with the atoms
 // and written to restart files; at the next setup, if every atom is where and as fast as it was
-// (bit for bit, on every rank), and the bond laws are the same, they replace the recomputed
-// ones. Any change made between the runs (displace_atoms, velocity, set, new atoms, another
-// flat-joint property) keeps the recomputed forces.
+// (bit for bit, on every rank: position, velocity, spin, radius, mass, type, the atom count),
+// the property/global values and the force-changing fixes are the same and no bond was retired
+// at this setup, they replace the recomputed ones. Any other change made between the runs keeps
+// the recomputed forces.
 #pragma once
 
 #include "fix.h"
@@ -39,16 +40,17 @@ public:
   bool restored() const { return restored_; }
 
 private:
-  // per atom: tag (0: nothing kept), force, torque, position, velocity, spin, and the
-  // signature of the bond laws the forces were computed with
-  static constexpr int kRow = 17;
-  void keep(int i, double* row) const;
+  // per atom: tag (0: nothing kept), force, torque, position, velocity, spin, the signature of
+  // the bond laws, properties and force-changing fixes, radius, mass, type, the atom count
+  static constexpr int kRow = 21;
+  void keep(int i, double* row, double signature) const;
   bool matches(int i) const;
-  double law_signature() const;
+  double state_signature() const;
   bool later_fix_changes_forces() const;
 
   double** kept_ = nullptr;
   int nmax_kept_ = 0;
+  double signature_now_ = 0;  // state_signature() at this setup
   bool restored_ = false;
 };
 

@@ -323,11 +323,29 @@ void FlatJointBond::read_properties() {
   if (!why.empty())
     error->all(FLERR, (std::string(kCaller) + ": flatjointElements: " + why).c_str());
   layout_ = fj::Layout(nr, nal);
-  // what the forces depend on, for the exact continuation of a run (fix flatjoint/continuation)
+  law_signature_ = property_signature(nr, nal);
+}
+
+// What the forces depend on besides the atoms, for the exact continuation of a run (fix
+// flatjoint/continuation): the element layout, the flat-joint laws and the values of every
+// property/global fix (the deck's other contact models read theirs there too).
+double FlatJointBond::property_signature(int nr, int nal) const {
   std::uint64_t h = fj::fnv1a(&nr, sizeof nr);
   h = fj::fnv1a(&nal, sizeof nal, h);
   for (const Law& l : laws_) h = fj::fnv1a(&l.m, sizeof l.m, h);
-  law_signature_ = fj::signature52(h);
+  auto add = [&h](double v) { h = fj::fnv1a(&v, sizeof v, h); };
+  for (int k = 0; k < modify->nfix; ++k) {
+    Fix* f = modify->fix[k];
+    if (strcmp(f->style, "property/global") != 0) continue;
+    h = fj::fnv1a(f->id, strlen(f->id) + 1, h);
+    if (f->scalar_flag) add(f->compute_scalar());
+    if (f->vector_flag)
+      for (int i = 0; i < f->size_vector; ++i) add(f->compute_vector(i));
+    if (f->array_flag)
+      for (int i = 0; i < f->size_array_rows; ++i)
+        for (int j = 0; j < f->size_array_cols; ++j) add(f->compute_array(i, j));
+  }
+  return fj::signature52(h);
 }
 
 void FlatJointBond::set_contact_range() {
@@ -340,6 +358,7 @@ void FlatJointBond::set_contact_range() {
   const double rmin = global[0];
   if (rmin >= 1e300) return;  // no atoms yet: the range is set at the next init
   set_force_scales(-global[1]);
+  scales_set_ = true;
   double gmax = 0;
   for (const Law& l : laws_) gmax = std::max(gmax, l.m.gap);
   // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range"); the
@@ -365,7 +384,8 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   // the sums replace the pair style's own force update, unless something reads the per-contact
   // forces on their way (compute pair/gran/local, contact-force storage, CFD coupling, relax)
   PairGran* pg = static_cast<PairGran*>(force->pair);
-  exact_ = exact_enabled_ && sidata.computeflag && !pg->cpl() && !pg->storeContactForces() &&
+  // (and not before the sums' scales are known: a deck that starts without atoms)
+  exact_ = exact_enabled_ && scales_set_ && sidata.computeflag && !pg->cpl() && !pg->storeContactForces() &&
            !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
   if (exact_) sums_.reserve(atom->nlocal);
   if (installing_) drawn_.assign((ntypes_ + 1) * (ntypes_ + 1), Drawn{});
@@ -528,8 +548,9 @@ bool FlatJointBond::claims(SurfacesCloseData& d) {
 void FlatJointBond::non_finite(int a, int b) {
   char msg[512];
   snprintf(msg, sizeof msg,
-           "flatjoint: non-finite force or torque in the contact between atoms %d and %d at step "
-           BIGINT_FORMAT " (check the time step and the positions); the run stopped here",
+           "flatjoint: non-finite force or torque (or one beyond 3e4 E*_max R_max^2, the range of the "
+           "exact sums) in the contact between atoms %d and %d at step " BIGINT_FORMAT
+           " (check the time step and the positions); the run stopped here",
            atom->tag[a], atom->tag[b], update->ntimestep);
   stop_here(lmp, msg);
 }
@@ -610,6 +631,7 @@ void FlatJointBond::flush_sums() {
 }
 
 void FlatJointBond::retire_departed(bool in_run) {
+  if (!in_run) retired_at_setup_ = 0;
   LAMMPS_NS::FixContactHistory* hist = static_cast<PairGran*>(force->pair)->get_fix_history();
   if (!hist || !ledger_ || !ledger_->installed() || offset_ < 0) return;
   const long step = static_cast<long>(update->ntimestep);
@@ -629,14 +651,16 @@ void FlatJointBond::retire_departed(bool in_run) {
         gap = dist - radsum;
       }
       // within a run a bond is retired while the pair is still visited (the contact distance
-      // reaches 10 % beyond the range); one that left unseen jumped that margin in one step
-      if (in_run) blow_up_unseen(i, tag_j, gap);
+      // reaches 10 % beyond the range); one that left unseen jumped that margin in one step (a
+      // partner not found at all was removed: lost through a boundary, deleted by a fix)
+      if (in_run && j >= 0) blow_up_unseen(i, tag_j, gap);
       // a partner beyond the ghost cut-off is taken with this atom's type and radius for its
       // stiffness (docs: "Bond range")
       const int jtype = j >= 0 ? atom->type[j] : atom->type[i];
       const double rj = j >= 0 ? atom->radius[j] : atom->radius[i];
       const fj::Result r = fj::retire(h, params(atom->type[i], jtype, atom->radius[i], rj), layout_, step);
       if (atom->tag[i] < tag_j) count_failures(r);  // each bond once: on its lower tag's owner
+      if (!in_run) ++retired_at_setup_;
     }
 }
 

@@ -64,6 +64,8 @@ public:
   bool exact_sums() const { return exact_enabled_; }
   // signature of the bond laws and layout read at the last init
   double law_signature() const { return law_signature_; }
+  // bonds retired at the last setup because their pair had left the contact distance (this rank)
+  int retired_at_setup() const { return retired_at_setup_; }
 
   // The adapter of this LAMMPS instance, or nullptr.
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
@@ -84,6 +86,7 @@ private:
   [[noreturn]] void blow_up_unseen(int a, int tag_b, double gap);
   void claim_ledger();
   void set_force_scales(double rmax);
+  double property_signature(int nr, int nal) const;
   void deliver(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
                LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
   void flush_sums();
@@ -97,6 +100,8 @@ private:
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
   double critical_dt_ = 0;
   double law_signature_ = 0;
+  bool scales_set_ = false;
+  int retired_at_setup_ = 0;
   double safe_fraction_ = 1.0;  // accepted dt / critical dt
   FixFlatJointLedger* ledger_ = nullptr;
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
