@@ -1,0 +1,69 @@
+# Post-processing, specimen and calibration tools (included from tests/CMakeLists.txt).
+# ---- post-processing tools
+add_test(NAME "fj_bonds: known table and bad input"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fj_bonds.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/fj_bonds")
+
+# ---- fj_pack command line: errors name the option, value and range; nothing half-written
+function(fj_pack_case name regex)
+  add_test(NAME "fj_pack: ${name}" COMMAND fj_pack ${ARGN})
+  set_tests_properties("fj_pack: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+fj_pack_case("phi out of range" "--phi 0.7: allowed \\(0, 0.66\\]" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --phi 0.7)
+fj_pack_case("bad periodic axes" "--periodic xq: allowed none or letters x, y, z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xq)
+fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
+fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
+             "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)
+
+# ---- fjpost: formulas against known curves, readers against malformed files, the command line
+add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp)
+target_link_libraries(fjpost_tests PRIVATE fjpost_lib Catch2::Catch2)
+target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")
+set(FJ_POST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/post/data")
+set(FJ_POST_OUT "${CMAKE_CURRENT_BINARY_DIR}/fjpost_out")
+function(fjpost_case name regex)
+  list(JOIN ARGN " " args)
+  add_test(NAME "fjpost cli: ${name}" COMMAND ${CMAKE_COMMAND} -E env bash -c
+           "rm -rf '${FJ_POST_OUT}/${name}' && '$<TARGET_FILE:fjpost>' ${args} --out '${FJ_POST_OUT}/${name}' 2>&1")
+  set_tests_properties("fjpost cli: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+# bilinear curve: E_ap 50 GPa, peak 8 MPa at 2e-4, E_s 40 GPa
+fjpost_case("tension values" "E_ap_Pa +5e\\+10\n.*strength_Pa +8e\\+06\n +peak_strain +0.0002\n +E_s_Pa +4e\\+10\n +E_s_over_E_ap +0.8\n"
+            "${FJ_POST_DATA}/bilinear_series.txt")
+# triangle F_H(opening) from F_V through a 10 degree wedge: G_f 61.375, sigma_NT 625 kPa, B 0.016972
+fjpost_case("wst values" "F_H_max_N +2000\n.*G_f_J_per_m2 +61.375\n.*sigma_NT_Pa +625000\n +l_ch_m +4.7136\n +brittleness_B +0.016972"
+            "${FJ_POST_DATA}/triangle_wst.txt")
+fjpost_case("json" "\"kind\": \"tension\", \"E_ap_Pa\": 5e\\+10" "${FJ_POST_DATA}/bilinear_series.txt" --json --no-png)
+fjpost_case("truncated bonds dump" "warning: .*truncated_bonds.dump:12: last snapshot truncated.*\n|bonds +2\n +partly_damaged +1\n +broken +1"
+            "${FJ_POST_DATA}/truncated_bonds.dump")
+fjpost_case("not a dump" "not_a_dump.txt:1: neither a LIGGGHTS dump" "${FJ_POST_DATA}/not_a_dump.txt")
+fjpost_case("empty file" "empty.txt: empty file" "${FJ_POST_DATA}/empty.txt")
+fjpost_case("missing column" "no_strain.txt: missing column 'gauge_strain'" "${FJ_POST_DATA}/no_strain.txt")
+add_test(NAME "fjpost cli: foreign output directory refused"
+         COMMAND fjpost "${FJ_POST_DATA}/bilinear_series.txt" --out "${FJ_POST_DATA}")
+set_tests_properties("fjpost cli: foreign output directory refused" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "exists and was not made by fjpost; give another --out")
+# two atoms moved by (0, 0, 1 mm) and (0, 3 mm, 4 mm): displacements 1 and 5 mm
+fjpost_case("atom displacements" "atoms_matched +2\n +max_displacement_m +0.005\n +mean_displacement_m +0.003" "${FJ_POST_DATA}/atoms.dump")
+fjpost_case("option beats file metadata" "sigma_NT_Pa +250000" "${FJ_POST_DATA}/triangle_wst.txt" --lever 0)
+fjpost_case("two inputs, one output name" "two inputs would both write .*stress_strain.csv"
+            "${FJ_POST_DATA}/bilinear_series.txt" "${FJ_POST_DATA}/bilinear_series.txt")
+# six unit probes of the isotropic glass of seed Table 2: E 78 GPa, nu 0.206, A^U 0
+fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy_AU +[0-9.e+-]+e-1[0-9]\n" "${FJ_POST_DATA}/isotropic_probes.txt")
+# B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
+fjpost_case("wst with E from tension" "brittleness_B +0.0101833"
+            "${FJ_POST_DATA}/triangle_wst_no_e.txt" "${FJ_POST_DATA}/bilinear_series.txt" --no-png)
+# ---- fjcalibrate: round trip, resume after interruption, unreachable target
+add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate")
+set_tests_properties("fjcalibrate: round trip, resume, unreachable target" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
+fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
+fj_pack_case("pores out of range" "--pores 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)
+add_test(NAME "fjcalibrate: nu without a periodic cell refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --nu 0.2)
+set_tests_properties("fjcalibrate: nu without a periodic cell refused" PROPERTIES PASS_REGULAR_EXPRESSION "need --cell \\(a periodic cell\\)")
+add_test(NAME "fjcalibrate: E_s / E_ap out of range refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --es-ratio 1.5)
+set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES PASS_REGULAR_EXPRESSION "--es-ratio 1.5: allowed \\(0, 1\\]")
+add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
+set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
+include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)
