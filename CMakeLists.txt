@@ -23,7 +23,7 @@ fj_generate_contact_style_headers("${LIGGGHTS_INCLUDE_DIR}" "${CMAKE_BINARY_DIR}
 set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 # ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
-add_library(fj_kernel STATIC src/kernel/flatjoint.cpp src/kernel/weibull.cpp)
+add_library(fj_kernel STATIC src/kernel/layout.cpp src/kernel/properties.cpp src/kernel/flatjoint.cpp src/kernel/weibull.cpp)
 target_include_directories(fj_kernel PUBLIC src/kernel src/common)
 target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})
 target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
@@ -38,6 +38,8 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_models_hooke.cpp
   src/liggghts/flatjoint_models_stiffness.cpp
   src/liggghts/flatjoint_adapter.cpp
+  src/liggghts/flatjoint_properties.cpp
+  src/liggghts/flatjoint_timestep.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/fix_flatjoint_continuation.cpp
   src/liggghts/fix_flatjoint_weibull.cpp

@@ -20,7 +20,7 @@ int main() {
     p.x2 = Vec3(2e-3, 1e-5 * (b % 7), -1e-5 * (b % 5));
     p.w1 = Vec3(0.1, 0.2, 0.3); p.w2 = Vec3(-0.2, 0.1, 0.0);
     p.r1 = p.r2 = 1e-3;
-    install(&h[b * history_size(layout)], layout, p, m.tensile, m.cohesion);
+    install(BondView(&h[b * history_size(layout)]), layout, p, m.tensile, m.cohesion);
   }
   const BondParams bp = make_params(m, 1e-3, 1e-3);
   const int sweeps = 200;
@@ -28,7 +28,7 @@ int main() {
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < sweeps; ++s)
     for (int b = 0; b < nbonds; ++b)
-      sink += update(&h[b * history_size(layout)], pairs[b], bp, layout, 1e-8, true, s).force2.x();
+      sink += advance(BondView(&h[b * history_size(layout)]), pairs[b], bp, layout, 1e-8, s).force2.x();
   const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
   printf("kernel: %.1f ns per 16-element bond update (%d updates; checksum %g)\n", ns / (double(sweeps) * nbonds),
          sweeps * nbonds, sink);

@@ -7,6 +7,7 @@
 # usage: reproduce.sh BUILD_DIR DECKS_DIR WORK_DIR
 set -uo pipefail
 build=$1 decks=$2 work=$3
+. "$(cd "$(dirname "$0")" && pwd)/lib/columns.sh"   # fj_cols: columns by name
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 export OMPI_MCA_hwloc_base_binding_policy=none
@@ -21,7 +22,9 @@ at_1200() {  # the rows of the snapshot at step 1200 of dump $1
        /^ITEM:/ { rows = 0; next } rows && s == 1200' "$1"
 }
 snapshot() { at_1200 "$1/atoms_$2.txt"; }
-bonds() { at_1200 "$1/bonds_$2.txt" | sort -n -k1,1 -k2,2; }
+bonds() {  # sorted by the two atom IDs (c_fjl[1], c_fjl[2]: their positions from the dump header)
+  local t; t=$(fj_cols "$1/bonds_$2.txt" "c_fjl[1]" "c_fjl[2]") || return 1
+  at_1200 "$1/bonds_$2.txt" | sort -n -k${t% *},${t% *} -k${t#* },${t#* }; }
 
 run np1 1 & run np2 2; wait
 run np4 4 & run split1 1 -var split 1; wait
@@ -32,8 +35,11 @@ run read1 1 -var split 3 -var restart_file ../reproduce.restart & run read4 4 -v
 status=0
 grep -q "critical time step $dtcrit s" np1/screen || { echo "FAIL the specimen's critical step is no longer $dtcrit"; status=1; }
 snapshot np1 0 > ref.atoms; bonds np1 0 > ref.bonds
-broken=$(awk '{ s += $4 + $5 } END { print s }' ref.bonds)
-between=$(awk '$8 > 800' ref.bonds | wc -l)  # last failure after step 800
+# failures in tension and in shear, step of the last failure: c_fjl[10], [11], [14] (by name)
+cols=$(fj_cols np1/bonds_0.txt "c_fjl[10]" "c_fjl[11]" "c_fjl[14]") || { echo "FAIL no bond columns"; exit 1; }
+read -r cft cfs clast <<< "$cols"
+broken=$(awk -v ft="$cft" -v fs="$cfs" '{ s += $ft + $fs } END { print s + 0 }' ref.bonds)
+between=$(awk -v last="$clast" '$last > 800' ref.bonds | wc -l)  # last failure after step 800
 n=$(wc -l < ref.atoms)
 [ "$n" -eq 640 ] && [ "$broken" -gt 0 ] && [ "$between" -gt 0 ] || { echo "FAIL reference: $n atoms, $broken broken elements, $between bonds failing after step 800"; status=1; }
 echo "reference (1 rank): $n atoms, $(wc -l < ref.bonds) bonds, $broken broken elements, $between bonds with a failure after step 800"

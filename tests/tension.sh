@@ -10,6 +10,7 @@
 set -euo pipefail
 build=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/columns.sh"   # fj_cols, fj_ncols: columns by name
 ex=$here/../examples/tension
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 read -r _ _ gap < <(bash "$here/../examples/common/make_specimen.sh" "$build" 2500 7 specimen.data 2> pack.txt)
@@ -32,10 +33,14 @@ awk -v e1="$e1" -v e2="$e2" -v s1="$s1" -v s2="$s2" 'BEGIN {
 run np1 1 0.4 & pid=$!; run np2 2 0.4; wait "$pid"
 # the stop rule works in 500-step chunks: after fracture the two runs may stop a chunk apart, so
 # only the lines both runs wrote are compared
-paste np1/tension_series.txt np2/tension_series.txt | awk '!/^#/ && NF == 28 {
-    n++; if ($1 != $15) { print "FAIL: series lines differ in step: " $1 " vs " $15; exit 1 }
-    d = $5 - $19; if (d < 0) d = -d; if ($5 > pk) pk = $5; if ($19 > pk2) pk2 = $19
-    if ($13 + $14 == 0 && $27 + $28 == 0) { if (d > pre) pre = d } else if (d > post) post = d }
+# the columns by name from the series' title line (tests/lib/columns.sh); np2's follow np1's
+cols=$(fj_cols np1/tension_series.txt step stress_Pa failures_tension failures_shear) && nc=$(fj_ncols np1/tension_series.txt) &&
+  [ "$(fj_ncols np2/tension_series.txt)" = "$nc" ] || { echo "FAIL: the series do not name their columns alike"; exit 1; }
+read -r cstep cstress cft cfs <<< "$cols"
+paste np1/tension_series.txt np2/tension_series.txt | awk -v nc="$nc" -v cstep="$cstep" -v cs="$cstress" -v cft="$cft" -v cfs="$cfs" '!/^#/ && NF == 2 * nc {
+    n++; if ($cstep != $(nc + cstep)) { print "FAIL: series lines differ in step: " $cstep " vs " $(nc + cstep); exit 1 }
+    s1 = $cs; s2 = $(nc + cs); d = s1 - s2; if (d < 0) d = -d; if (s1 > pk) pk = s1; if (s2 > pk2) pk2 = s2
+    if ($cft + $cfs == 0 && $(nc + cft) + $(nc + cfs) == 0) { if (d > pre) pre = d } else if (d > post) post = d }
   END {
     dp = (pk - pk2) / pk; if (dp < 0) dp = -dp
     printf "1 vs 2 ranks, %d lines: largest stress difference before the first failure %.3g of the peak, after it %.3g; peaks %.6g vs %.6g Pa (%.3g)\n", n, pre / pk, post / pk, pk, pk2, dp

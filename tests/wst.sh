@@ -19,6 +19,7 @@
 set -uo pipefail   # no -e: each check reports PASS or FAIL; the set-up steps exit on failure
 build=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib/columns.sh"   # fj_cols, fj_ncols: columns by name
 ex=$here/../examples/wst
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 read -r _ _ gap < <(bash "$ex/make_wst_specimen.sh" "$build" 1500 7 specimen.data 2> pack.txt) && [ -n "${gap:-}" ] || { cat pack.txt; exit 1; }
@@ -50,14 +51,20 @@ deck np2 2 -var maxopen 1e-6 || { tail np2/screen; exit 1; }
 wait "$pid" || { tail main/screen; exit 1; }
 s=main/wst_series.txt
 spacing=$(grep -o "mean spacing [^ ]*" main/screen | awk '{ print $3 }')
+# the series' columns by name (its title line), the bond dump's by its ENTRIES header
+cols=$(fj_cols "$s" step opening fh fv fh_left fh_right imbalance failures_tension failures_shear) || exit 1
+read -r c_step c_open c_fh c_fv c_fhl c_fhr c_imb c_ft c_fs <<< "$cols"
+cv="-v c_step=$c_step -v c_open=$c_open -v c_fh=$c_fh -v c_fv=$c_fv -v c_fhl=$c_fhl -v c_fhr=$c_fhr -v c_imb=$c_imb -v c_ft=$c_ft -v c_fs=$c_fs"
+dcols=$(fj_cols main/wst.dump "c_fjl[3]" "c_fjl[4]" "c_fjl[13]") || exit 1
+read -r d_cx d_cy d_first <<< "$dcols"
 
 # (2) force relation of the wedge
-awk '/^# @wedge_angle_deg/ { a = $3 } !/^#/ { n++; t = sin(a * 3.14159265358979 / 360) / cos(a * 3.14159265358979 / 360)
-      e1 = $5 - 2 * $4 * t; e2 = $4 - 0.5 * ($6 + $7); if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2
-      if (e1 > 1e-9 * ($4 > 0 ? $4 : -$4) + 1e-12 || e2 > 1e-9 * ($4 > 0 ? $4 : -$4) + 1e-12) bad++ }
+awk $cv '/^# @wedge_angle_deg/ { a = $3 } !/^#/ { n++; t = sin(a * 3.14159265358979 / 360) / cos(a * 3.14159265358979 / 360)
+      fh = $c_fh; e1 = $c_fv - 2 * fh * t; e2 = fh - 0.5 * ($c_fhl + $c_fhr); if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2
+      if (e1 > 1e-9 * (fh > 0 ? fh : -fh) + 1e-12 || e2 > 1e-9 * (fh > 0 ? fh : -fh) + 1e-12) bad++ }
     END { printf "  %d rows, wedge angle %s deg\n", n, a; exit !(n > 10 && a == 10 && bad == 0) }' "$s"
 check $? "every row: fv = 2 fh tan(alpha/2) and fh = (fh_left + fh_right) / 2"
-awk '/^# wst/ { print "# wst step opening fv"; next } /^#/ { print; next } { print $1, $3, $5 }' "$s" > fv_only.txt
+awk $cv '/^# wst/ { print "# wst step opening fv"; next } /^#/ { print; next } { print $c_step, $c_open, $c_fv }' "$s" > fv_only.txt
 "$build/fjpost" "$s" --out fj_fh --no-png > fh.txt
 "$build/fjpost" fv_only.txt --out fj_fv --no-png > fv.txt
 awk 'FNR == NR { a[$1] = $2; next } $1 == "F_H_max_N" || $1 == "G_f_J_per_m2" { d = (a[$1] - $2) / a[$1]; if (d < 0) d = -d
@@ -66,14 +73,14 @@ awk 'FNR == NR { a[$1] = $2; next } $1 == "F_H_max_N" || $1 == "G_f_J_per_m2" { 
 check $? "fjpost's F_H from fv through the 10 deg wedge equals the deck's fh (F_H,max and G_f within 1e-6)"
 
 # (3) the crack starts at the notch tip
-awk -v sp="$spacing" 'FNR == NR { if ($2 == "@notch_tip_x") xt = $3; if ($2 == "@notch_tip_y") yt = $3; if ($2 == "@notch_width") nw = $3; next }
-    /ITEM: ENTRIES/ { f = 1; next } f && $10 >= 0 { dx = $3 - xt; if (dx < 0) dx = -dx; dx -= nw / 2; if (dx < 0) dx = 0
-      print $10, sqrt(dx^2 + ($4 - yt)^2) / sp }' "$s" main/wst.dump |
+awk -v sp="$spacing" -v cx="$d_cx" -v cy="$d_cy" -v cf="$d_first" 'FNR == NR { if ($2 == "@notch_tip_x") xt = $3; if ($2 == "@notch_tip_y") yt = $3; if ($2 == "@notch_width") nw = $3; next }
+    /ITEM: ENTRIES/ { f = 1; next } f && $cf >= 0 { dx = $cx - xt; if (dx < 0) dx = -dx; dx -= nw / 2; if (dx < 0) dx = 0
+      print $cf, sqrt(dx^2 + ($cy - yt)^2) / sp }' "$s" main/wst.dump |
   sort -g | awk 'NR <= 10' | awk '{ if ($2 > m) m = $2; n++ } END { printf "  first 10 failed bonds (steps up to %s): farthest %.2f spacings from the notch bottom\n", $1, m; exit !(n == 10 && m <= 2) }'
 check $? "the first 10 bonds to fail lie within 2 mean spacings of the notch's bottom face"
 
 # (4) left and right forces before the peak
-awk '!/^#/ { n++; f[n] = $4; im[n] = $8; if ($4 > pk) { pk = $4; ip = n } }
+awk $cv '!/^#/ { n++; f[n] = $c_fh; im[n] = $c_imb; if ($c_fh > pk) { pk = $c_fh; ip = n } }
     END { for (i = 1; i <= ip; i++) if (f[i] > 0.1 * pk) { s += im[i]; c++; if (im[i] > mx) mx = im[i] }
           printf "  %d points before the peak: |F_left - F_right| / mean: mean %.4f, largest %.4f\n", c, s / c, mx; exit !(c > 5 && s / c < 0.02 && mx < 0.1) }' "$s"
 check $? "symmetric loading: left and right F_H agree before the peak (mean imbalance < 0.02, largest < 0.1)"
@@ -87,8 +94,11 @@ awk -v sp="$spacing" 'FNR == NR { if ($2 == "@notch_tip_x") xt = $3; next } { v[
 check $? "fjpost: finite positive G_f, sigma_NT and B (G_f not a lower bound); crack plane within 2 spacings of the notch plane"
 
 # (6) 1 vs 2 ranks before any failure
-paste <(grep -v "^#" np1/wst_series.txt) <(grep -v "^#" np2/wst_series.txt) | awk '{ n++; if ($1 != $15) bad++; d = $4 - $18; if (d < 0) d = -d
-      if (d > dm) dm = d; if ($4 > pk) pk = $4; if ($13 + $14 + $27 + $28 > 0) failed++ }
+nc=$(fj_ncols np1/wst_series.txt) && [ "$(fj_ncols np2/wst_series.txt)" = "$nc" ] && [ "$(fj_cols np1/wst_series.txt step fh failures_tension failures_shear)" = "$c_step $c_fh $c_ft $c_fs" ] ||
+  { echo "FAIL: the 1- and 2-rank series do not name their columns as the main run's"; exit 1; }
+paste <(grep -v "^#" np1/wst_series.txt) <(grep -v "^#" np2/wst_series.txt) | awk $cv -v nc="$nc" '{ n++; if ($c_step != $(nc + c_step)) bad++
+      f1 = $c_fh; d = f1 - $(nc + c_fh); if (d < 0) d = -d
+      if (d > dm) dm = d; if (f1 > pk) pk = f1; if ($c_ft + $c_fs + $(nc + c_ft) + $(nc + c_fs) > 0) failed++ }
     END { printf "  %d lines, largest F_H %.4g N, largest difference %.3g of it; element failures in %d lines\n", n, pk, dm / pk, failed
           exit !(n > 10 && bad == 0 && dm <= 5e-4 * pk) }'
 check $? "1 vs 2 MPI ranks: the same F_H-opening curve in the elastic part (within 5e-4 of the largest F_H)"

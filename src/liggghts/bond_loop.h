@@ -23,7 +23,7 @@ inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* comm
   return b;
 }
 
-// f(i, j, h): i owned, j owned or ghost, h the bond's history (kFlag == 1). Bonds whose
+// f(i, j, bond): i owned, j owned or ghost, bond the bond's history (read only). Bonds whose
 // surfaces are farther apart than the bond range are left out: they are fully broken, carry
 // no force, and LIGGGHTS drops their history at the next neighbour-list build.
 template <typename F>
@@ -39,13 +39,13 @@ void for_each_bond(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
     double* hist = pg->listgranhistory->firstdouble[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      double* h = hist + dnum * jj + off;
-      if (h[fj::slot::kFlag] != 1.0 || !bond.is_owner_copy(i, j)) continue;
+      const fj::ConstBondView b(hist + dnum * jj + off);
+      if (!b.bonded() || !bond.is_owner_copy(i, j)) continue;
       double** x = lmp->atom->x;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - lmp->atom->radius[i] - lmp->atom->radius[j];
       if (gap > bond.range_gap()) continue;
-      f(i, j, h);
+      f(i, j, b);
     }
   }
 }

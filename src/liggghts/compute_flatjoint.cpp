@@ -28,13 +28,12 @@ void ComputeFlatJoint::compute_vector() {
   FlatJointBond* bond = require_flatjoint(lmp, "compute flatjoint");
   const fj::Layout& layout = bond->layout();
   double local[5] = {0, 0, 0, 0, 0};  // tracked, intact, partial, broken, stored energy
-  for_each_bond(lmp, *bond, [&](int i, int j, double* h) {
-    const int intact = fj::bonded_elements(h, layout);
+  for_each_bond(lmp, *bond, [&](int i, int j, fj::ConstBondView b) {
+    const int intact = b.bonded_elements(layout);
     local[0] += 1;
     local[intact == layout.size() ? 1 : (intact > 0 ? 2 : 3)] += 1;
     const fj::Pair p = bond->canonical_pair(i, j);
-    const fj::Result r = fj::update(h, p, bond->params(atom->type[i], atom->type[j], p.r1, p.r2),
-                                    layout, 0.0, false, update->ntimestep, true);
+    const fj::Result r = fj::evaluate(b, p, bond->params(atom->type[i], atom->type[j], p.r1, p.r2), layout);
     local[4] += r.stored;
   });
   double global[5];

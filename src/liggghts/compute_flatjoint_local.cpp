@@ -1,5 +1,6 @@
 #include "compute_flatjoint_local.h"
 
+#include "bond_columns.h"
 #include "bond_loop.h"
 #include "memory.h"
 #include "update.h"
@@ -25,7 +26,7 @@ void ComputeFlatJointLocal::compute_local() {
   FlatJointBond* bond = require_flatjoint(lmp, "compute flatjoint/local");
   const fj::Layout& layout = bond->layout();
   int n = 0;
-  for_each_bond(lmp, *bond, [&](int, int, double*) { ++n; });
+  for_each_bond(lmp, *bond, [&](int, int, fj::ConstBondView) { ++n; });
   if (n > rows_allocated_) {
     memory->destroy(array_local);
     rows_allocated_ = n;
@@ -33,32 +34,33 @@ void ComputeFlatJointLocal::compute_local() {
   }
   size_local_rows = n;
   int row = 0;
-  for_each_bond(lmp, *bond, [&](int i, int j, double* h) {
+  for_each_bond(lmp, *bond, [&](int i, int j, fj::ConstBondView b) {
+    namespace col = fj::columns;
     const fj::Pair p = bond->canonical_pair(i, j);
     const fj::BondParams bp = bond->params(atom->type[i], atom->type[j], p.r1, p.r2);
-    const fj::Result r = fj::update(h, p, bp, layout, 0.0, false, update->ntimestep);
+    const fj::Result r = fj::evaluate(b, p, bp, layout);
     const fj::Vec3 d = p.x2 - p.x1;
     const fj::Vec3 nrm = d.normalized();
     const fj::Vec3 centre = p.x1 + 0.5 * (d.norm() + p.r1 - p.r2) * nrm;
-    const int intact = fj::bonded_elements(h, layout);
+    const int intact = b.bonded_elements(layout);
     double* out = array_local[row++];
-    out[0] = std::min(atom->tag[i], atom->tag[j]);
-    out[1] = std::max(atom->tag[i], atom->tag[j]);
+    out[col::kTag1] = std::min(atom->tag[i], atom->tag[j]);
+    out[col::kTag2] = std::max(atom->tag[i], atom->tag[j]);
     for (int c = 0; c < 3; ++c) {
-      out[2 + c] = centre[c];
-      out[5 + c] = nrm[c];
+      out[col::kCentreX + c] = centre[c];
+      out[col::kNormalX + c] = nrm[c];
     }
-    out[8] = intact;
-    out[9] = fj::failed_tension(h);
-    out[10] = fj::failed_shear(h);
-    out[11] = intact == layout.size() ? 0 : (intact > 0 ? 1 : 2);
-    out[12] = h[fj::slot::kStepFirst];
-    out[13] = h[fj::slot::kStepLast];
-    out[14] = h[fj::slot::kTensile];
-    out[15] = h[fj::slot::kCohesion];
-    out[16] = bp.rb;
-    out[17] = r.normal_force;
-    out[18] = (r.force2 - r.force2.dot(nrm) * nrm).norm();
+    out[col::kIntact] = intact;
+    out[col::kFailedTension] = b.failed_tension();
+    out[col::kFailedShear] = b.failed_shear();
+    out[col::kState] = intact == layout.size() ? 0 : (intact > 0 ? 1 : 2);
+    out[col::kStepFirst] = b.step_first_failure();
+    out[col::kStepLast] = b.step_last_failure();
+    out[col::kTensileStrength] = b.tensile_strength();
+    out[col::kCohesion] = b.cohesion();
+    out[col::kRadius] = bp.rb;
+    out[col::kNormalForce] = r.normal_force;
+    out[col::kShearForce] = (r.force2 - r.force2.dot(nrm) * nrm).norm();
   });
 }
 

@@ -6,13 +6,15 @@
 //  18 normal force, tension positive [N]  19 shear force magnitude [N]
 #pragma once
 
+#include "bond_columns.h"
+
 #include "compute.h"
 
 namespace fjl {
 
 class ComputeFlatJointLocal : public LAMMPS_NS::Compute {
 public:
-  static constexpr int kColumns = 19;
+  static constexpr int kColumns = fj::columns::kCount;
   ComputeFlatJointLocal(LAMMPS_NS::LAMMPS* lmp, int& iarg, int narg, char** arg);
   ~ComputeFlatJointLocal() override;
   void init() override;

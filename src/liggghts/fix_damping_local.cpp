@@ -1,5 +1,7 @@
 #include "fix_damping_local.h"
 
+#include "flatjoint_messages.h"
+
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -16,23 +18,23 @@ FixDampingLocal::FixDampingLocal(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) :
   bool have_alpha = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (iarg + 1 >= narg) error->all(FLERR, ("fix damping/local: " + key + " needs a value" + usage).c_str());
+    if (iarg + 1 >= narg) refuse(lmp, "fix damping/local: " + key + " needs a value" + usage);
     const std::string value = arg[iarg + 1];
     if (key == "alpha") {
       char* end = nullptr;
       alpha_ = strtod(value.c_str(), &end);
       if (!end || *end || *fj::check_damping(alpha_))
-        error->all(FLERR, ("fix damping/local: alpha " + value + ": must be a number in [0, 1)" + usage).c_str());
+        refuse(lmp, "fix damping/local: alpha " + value + ": must be a number in [0, 1)" + usage);
       have_alpha = true;
     } else if (key == "rotation") {
       if (value != "yes" && value != "no")
-        error->all(FLERR, ("fix damping/local: rotation " + value + ": allowed yes, no" + usage).c_str());
+        refuse(lmp, "fix damping/local: rotation " + value + ": allowed yes, no" + usage);
       rotation_ = value == "yes";
     } else {
-      error->all(FLERR, ("fix damping/local: unknown keyword " + key + usage).c_str());
+      refuse(lmp, "fix damping/local: unknown keyword " + key + usage);
     }
   }
-  if (!have_alpha) error->all(FLERR, (std::string("fix damping/local: missing keyword alpha") + usage).c_str());
+  if (!have_alpha) refuse(lmp, std::string("fix damping/local: missing keyword alpha") + usage);
   if (rotation_ && (!atom->omega_flag || !atom->torque_flag))
     error->all(FLERR, "fix damping/local: rotation yes needs an atom style with omega and torque");
 }

@@ -1,5 +1,7 @@
 #include "fix_flatjoint_continuation.h"
 
+#include "flatjoint_messages.h"
+
 #include <mpi.h>
 
 #include <cstring>
@@ -102,9 +104,7 @@ void FixFlatJointContinuation::setup(int) {
   MPI_Allreduce(&mismatch, &any, 1, MPI_INT, MPI_MAX, world);
   restored_ = any == 0 && atom->natoms > 0;
   if (!restored_) return;
-  if (comm->me == 0)
-    for (FILE* out : {screen, logfile})
-      if (out) fprintf(out, "flatjoint: this run continues the last one exactly (its last forces kept)\n");
+  say(lmp, "flatjoint: this run continues the last one exactly (its last forces kept)");
   for (int i = 0; i < atom->nlocal; ++i)
     for (int c = 0; c < 3; ++c) {
       atom->f[i][c] = kept_[i][1 + c];

@@ -10,7 +10,10 @@
 
 #include "atom.h"
 #include "error.h"
+#include "flatjoint_messages.h"
 #include "fnv1a.h"
+#include <mpi.h>
+#include <algorithm>
 
 namespace fjl {
 
@@ -39,7 +42,7 @@ bool parse_integer(const char* s, long long lo, long long hi, long long& v) {
 }  // namespace
 
 void FixFlatJointWeibull::fail(const std::string& what) const {
-  error->all(FLERR, ("fix flatjoint/weibull: " + what + " (usage: " + kUsage + ")").c_str());
+  refuse(lmp, "fix flatjoint/weibull: " + what + " (usage: " + kUsage + ")");
   __builtin_unreachable();
 }
 
@@ -151,6 +154,42 @@ std::string FixFlatJointWeibull::describe() const {
   std::ostringstream s;
   s << "seed " << seed_ << ", scatter " << (scatter_ == kTensile ? "tensile" : scatter_ == kCohesion ? "cohesion" : "both");
   return s.str();
+}
+
+void FixFlatJointWeibull::begin_installation() { drawn_.assign((ntypes_ + 1) * (ntypes_ + 1), Drawn{}); }
+
+void FixFlatJointWeibull::record(int itype, int jtype, double tensile, double cohesion) {
+  if (drawn_.empty()) begin_installation();
+  const double v = scatter_ == kCohesion ? cohesion : tensile;
+  Drawn& s = drawn_[std::min(itype, jtype) * (ntypes_ + 1) + std::max(itype, jtype)];
+  s.n += 1;
+  s.sum += v;
+  s.sum2 += v * v;
+  s.min = std::min(s.min, v);
+  s.max = std::max(s.max, v);
+}
+
+void FixFlatJointWeibull::report_installation() {
+  // drawn values beside the law's own mean and CoV (seed D3.1 section 4.1; docs/formulas.md)
+  if (drawn_.empty()) begin_installation();
+  const int n = ntypes_ + 1;
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      const Drawn& s = drawn_[i * n + j];
+      double sums[3] = {s.n, s.sum, s.sum2}, all[3], lo, hi;
+      MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, world);
+      MPI_Allreduce(&s.min, &lo, 1, MPI_DOUBLE, MPI_MIN, world);
+      MPI_Allreduce(&s.max, &hi, 1, MPI_DOUBLE, MPI_MAX, world);
+      if (all[0] == 0) continue;
+      const double mean = all[1] / all[0];
+      const double cov = mean > 0 ? std::sqrt(std::max(0.0, all[2] / all[0] - mean * mean)) / mean : 0;
+      const fj::WeibullLaw& l = law(i, j);
+      say(lmp, "flatjoint/weibull: types " + std::to_string(i) + "-" + std::to_string(j) + ": " + num(all[0]) +
+                   " bonds drawn (m " + num(l.m) + ", sigma0 " + num(l.scale) + ", " + describe() + "): mean " +
+                   num(mean) + " (law " + num(l.mean()) + "), CoV " + num(cov) + " (law " + num(l.cov()) +
+                   "), min " + num(lo) + ", max " + num(hi));
+    }
+  drawn_.clear();
 }
 
 }  // namespace fjl

@@ -30,7 +30,17 @@ public:
   double signature() const { return signature_; }
   std::string describe() const;
 
+  // Statistics of the strengths drawn at installation, per type pair (owner copies only), and
+  // their report beside the law's own mean and CoV (collective).
+  void begin_installation();
+  void record(int itype, int jtype, double tensile, double cohesion);
+  void report_installation();
+
 private:
+  struct Drawn {
+    double n = 0, sum = 0, sum2 = 0, min = 1e300, max = -1e300;
+  };
+  std::vector<Drawn> drawn_;  // (ntypes+1)^2, lower type first
   struct PairLaw {
     int i, j;
     fj::WeibullLaw law;

@@ -1,6 +1,8 @@
-// Thin LIGGGHTS adapter of the flat-joint kernel: reads the properties, decides which
-// pairs are bonded, converts LIGGGHTS' pair data to the kernel's canonical pair and back,
-// keeps the ledger of failures, checks the time step and NaN.
+// Thin LIGGGHTS adapter of the flat-joint kernel: decides which pairs are bonded, converts
+// LIGGGHTS' pair data to the kernel's canonical pair and back, delivers the forces, keeps the
+// ledger of failures and stops on NaN or a blow-up. Properties are read by
+// flatjoint_properties, the time step is checked by flatjoint_timestep, the drawn strengths
+// are reported by the Weibull fix.
 #pragma once
 
 #include <map>
@@ -10,6 +12,8 @@
 #include "contact_interface.h"
 #include "exact_sum.h"
 #include "flatjoint.h"
+#include "flatjoint_properties.h"
+#include "flatjoint_timestep.h"
 #include "pointers.h"
 
 class PropertyRegistry;
@@ -38,10 +42,12 @@ public:
   void beginPass(LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
   void endPass(LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
 
-  // True when the pair is (or is now) bonded: the bond alone then owns the contact.
-  bool claims(LIGGGHTS::ContactModels::SurfacesCloseData& d);
-  void apply(LIGGGHTS::ContactModels::SurfacesCloseData& d,
-             LIGGGHTS::ContactModels::ForceData& fi, LIGGGHTS::ContactModels::ForceData& fj);
+  // True when the pair is bonded, or becomes so now: in the installation pass a pair within
+  // the installation gap gets a bond (its strengths drawn). The bond alone then owns the contact.
+  bool bonded_or_installed(LIGGGHTS::ContactModels::SurfacesCloseData& d);
+  // The bond's forces for this step (advancing its state in time-stepping passes).
+  void apply_bond(LIGGGHTS::ContactModels::SurfacesCloseData& d,
+                  LIGGGHTS::ContactModels::ForceData& fi, LIGGGHTS::ContactModels::ForceData& fj);
   // An unbonded contact's forces from the deck's models, on their way to the atoms: into the
   // order-independent sums (see exact_sum.h) when they are on, else left to the pair style.
   void deliver_unbonded(LIGGGHTS::ContactModels::SurfacesCloseData& d,
@@ -61,7 +67,7 @@ public:
   double range_gap() const { return range_gap_; }
   // critical time step found at the last setup [s] (0 before the first run or with no bond)
   double critical_time_step() const { return critical_dt_; }
-  bool exact_sums() const { return exact_enabled_; }
+  bool exact_sums() const { return deck_.settings.exact_sums; }
   // signature of the bond laws and layout read at the last init
   double law_signature() const { return law_signature_; }
   // bonds retired at the last setup because their pair had left the contact distance (this rank)
@@ -71,22 +77,18 @@ public:
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
 
 private:
-  struct Law {
-    fj::Material m;
-    double tan_phi;
-  };
-  void read_properties();
+  void attach_ledger();
+  void claim_ledger();
+  void find_weibull();
   void set_contact_range();
   void fit_history_pages();
-  void check_time_step();
-  void report_installation();
-  void accumulate_stiffness(int a, int b, const fj::Pair& p, const fj::BondParams& bp);
-  [[noreturn]] void non_finite(int a, int b);
-  [[noreturn]] void blow_up(int a, int b, double motion);
-  [[noreturn]] void blow_up_unseen(int a, int tag_b, double gap);
-  void claim_ledger();
   void set_force_scales(double rmax);
-  double property_signature(int nr, int nal) const;
+  void install_bond(LIGGGHTS::ContactModels::SurfacesCloseData& d, double* h);
+  void report_installation();
+  // Stops the run on the rank that found it: non-finite forces, or a blow-up of the bond
+  // between atoms a and tag_b (what: "moved by X m in one step, more than ..." or "left ...").
+  [[noreturn]] void non_finite(int a, int b);
+  [[noreturn]] void blow_up(int a, int tag_b, const std::string& what);
   void deliver(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
                LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
   void flush_sums();
@@ -94,33 +96,22 @@ private:
 
   int offset_ = -1;
   int dnum_ = 0;  // history doubles per contact (all models)
+  DeckProperties deck_;
   fj::Layout layout_;
-  int ntypes_ = 0;
-  std::vector<Law> laws_;  // (ntypes+1)^2, 1-based
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
   double critical_dt_ = 0;
   double law_signature_ = 0;
   bool scales_set_ = false;
   int retired_at_setup_ = 0;
-  double safe_fraction_ = 1.0;  // accepted dt / critical dt
+  TimeStepCheck timestep_;
   FixFlatJointLedger* ledger_ = nullptr;
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
-  struct Drawn {                            // statistics of the drawn strengths, per type pair
-    double n = 0, sum = 0, sum2 = 0, min = 1e300, max = -1e300;
-  };
-  std::vector<Drawn> drawn_;
-  void find_weibull();
-  void report_weibull();
 
   // per pass
   bool installing_ = false;
   bool setup_pass_ = false;
   long installed_here_ = 0;   // bonds installed in this pass (owner copies)
-  std::vector<double> k_trans_, k_rot_;  // per owned atom, during setup passes
-
-  // order-independent force sums (flatjointExactSums, default on)
-  bool exact_enabled_ = true;
-  bool exact_ = false;  // in this pass
+  bool exact_ = false;        // order-independent force sums in this pass
   fj::ExactSum sums_;
   long serial_ = 0;     // which pair style this is (a re-issued pair_style gets a new one)
 };

@@ -77,11 +77,15 @@ public:
     return surfaceModel.checkSurfaceIntersect(sidata);
   }
 
+  // A bonded pair (or one bonded now) is the bond's alone; the deck's models see the others.
+  bool handled_by_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj) {
+    if (!bond.bonded_or_installed(d)) return false;
+    bond.apply_bond(d, fi, fj);
+    return true;
+  }
+
   void surfacesIntersect(SurfacesIntersectData& sidata, ForceData& fi, ForceData& fj) {
-    if (bond.claims(sidata)) {
-      bond.apply(sidata, fi, fj);
-      return;
-    }
+    if (handled_by_bond(sidata, fi, fj)) return;
     surfaceModel.surfacesIntersect(sidata, fi, fj);
     normalModel.surfacesIntersect(sidata, fi, fj);
     tangentialModel.surfacesIntersect(sidata, fi, fj);
@@ -93,10 +97,7 @@ public:
     surfaceModel.endSurfacesIntersect(sidata, mesh, fi.delta_F);
   }
   void surfacesClose(SurfacesCloseData& scdata, ForceData& fi, ForceData& fj) {
-    if (bond.claims(scdata)) {
-      bond.apply(scdata, fi, fj);
-      return;
-    }
+    if (handled_by_bond(scdata, fi, fj)) return;
     surfaceModel.surfacesClose(scdata, fi, fj);
     normalModel.surfacesClose(scdata, fi, fj);
     tangentialModel.surfacesClose(scdata, fi, fj);

@@ -41,17 +41,18 @@ struct Bond {
     p.w1 = p.w2 = Vec3::Zero();
     p.r1 = p.r2 = R;
     bp = make_params(m, R, R);
-    install(h.data(), layout, p, m.tensile, m.cohesion);
+    install(view(), layout, p, m.tensile, m.cohesion);
   }
   Result advance(double dt) {
     p.x1 += v1 * dt;
     p.x2 += v2 * dt;
-    return update(h.data(), p, bp, layout, dt, true, ++step, true);
+    return fj::advance(view(), p, bp, layout, dt, ++step, Energy::kCompute);
   }
   Result peek() const {
-    std::vector<double> copy = h;
-    return update(copy.data(), p, bp, layout, 0.0, false, step, true);
+    return evaluate(state(), p, bp, layout);
   }
+  BondView view() { return BondView(h.data()); }
+  ConstBondView state() const { return ConstBondView(h.data()); }
   Vec3 n() const { return (p.x2 - p.x1).normalized(); }
 };
 
@@ -162,9 +163,9 @@ TEST_CASE("pure tension fails every element together at F = t A", "[failure]") {
   b.p.x2.x() = 2 * R + du_fail * (1 + 1e-9);
   r = b.advance(1e-9);
   CHECK(r.new_tension == 16);
-  CHECK(failed_tension(b.h.data()) == 16);
+  CHECK(b.state().failed_tension() == 16);
   CHECK(r.force2.norm() == 0.0);
-  CHECK(b.h[slot::kStepFirst] == 2);
+  CHECK(b.state().step_first_failure() == 2);
   CHECK(r.released == Approx(0.5 * m.tensile * m.tensile / b.bp.kn * area()).epsilon(1e-6));
 }
 
@@ -195,7 +196,7 @@ TEST_CASE("bending fails the outer elements first, leaving a partly damaged bond
   REQUIRE(s < steps);
   CHECK(m_at_failure == Approx(m_pred).epsilon(2.0 / steps));
   CHECK(r.new_tension == 2);  // the two outer sectors astride the t2 axis
-  CHECK(bonded_elements(b.h.data(), b.layout) == 14);
+  CHECK(b.state().bonded_elements(b.layout) == 14);
 }
 
 TEST_CASE("shear under compression fails at tau = c + sigma_c tan(phi), then slides at mu", "[failure]") {
@@ -270,7 +271,7 @@ TEST_CASE("swapping the two spheres gives equal and opposite forces", "[invarian
   Bond a(m), s(m);
   s.p.x1 = Vec3(2 * R, 0, 0);
   s.p.x2 = Vec3::Zero();
-  install(s.h.data(), s.layout, s.p, m.tensile, m.cohesion);
+  install(s.view(), s.layout, s.p, m.tensile, m.cohesion);
   const Vec3 v(1e-3, 2e-3, -1e-3), w(0.2, -0.1, 0.3);
   Result ra, rs;
   for (int k = 0; k < 50; ++k) {
@@ -340,11 +341,11 @@ TEST_CASE("an intact bond near the envelope keeps its shear when nothing fails",
   const double sigma_elem = b.bp.kn * theta * R * max_cy;        // most stressed element
   const double sigma_screen = b.bp.kn * theta * R * b.layout.max_centroid_radius();
   REQUIRE(sigma_elem < sigma_screen);
-  b.h[slot::kTensile] = 0.5 * (sigma_elem + sigma_screen);
+  b.view().set_strengths(0.5 * (sigma_elem + sigma_screen), b.state().cohesion());
   const double v = 1e-3, dt = 1e-8;
   b.v2 = Vec3(0, 0, v);
   Result r;
   for (int s = 0; s < 1000; ++s) r = b.advance(dt);
-  CHECK(failed_tension(b.h.data()) + failed_shear(b.h.data()) == 0);
+  CHECK(b.state().failed_tension() + b.state().failed_shear() == 0);
   CHECK(std::fabs(r.force2.z()) == Approx(b.bp.ks * area() * v * 1000 * dt).epsilon(1e-6));
 }

@@ -1,0 +1,152 @@
+#include "properties.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "layout.h"
+
+namespace fj {
+
+namespace {
+
+constexpr Bound none() { return Bound{}; }
+constexpr Bound above(double v) { return Bound{true, v, false}; }
+constexpr Bound at_least(double v) { return Bound{true, v, true}; }
+constexpr Bound below(double v) { return Bound{true, v, false}; }
+constexpr Bound at_most(double v) { return Bound{true, v, true}; }
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool within(const PropertySpec& s, double v) {
+  if (!std::isfinite(v)) return false;
+  if (s.integer && v != std::floor(v)) return false;
+  if (s.lower.present && (s.lower.inclusive ? v < s.lower.value : v <= s.lower.value)) return false;
+  if (s.upper.present && (s.upper.inclusive ? v > s.upper.value : v >= s.upper.value)) return false;
+  return true;
+}
+
+bool two_sided(const PropertySpec& s) { return s.lower.present && s.upper.present; }
+
+}  // namespace
+
+const std::vector<PropertySpec>& properties() {
+  using M = Material;
+  static const std::vector<PropertySpec> table = {
+      // Potyondy 2012 "emod" method: k_n = E*/(R1 + R2), k_s = k_n / K*
+      {"flatjointYoungsModulus", Style::kPerTypePair, 1, "E* (`fj_emod`)", "Pa", true, 0, above(0), none(), false,
+       "local Young's modulus of the bond", &M::emod},
+      {"flatjointStiffnessRatio", Style::kPerTypePair, 1, "K* = k_n/k_s (`fj_kratio`)", "-", true, 0, above(0),
+       none(), false, "normal to shear stiffness ratio", &M::kratio},
+      {"flatjointTensileStrength", Style::kPerTypePair, 1, "t^loc (`fj_ten`)", "Pa", true, 0, at_least(0), none(),
+       false, "local tensile strength of an element", &M::tensile},
+      {"flatjointCohesion", Style::kPerTypePair, 1, "c^loc (`fj_coh`)", "Pa", true, 0, at_least(0), none(), false,
+       "local cohesion of an element", &M::cohesion},
+      {"flatjointFrictionAngle", Style::kPerTypePair, 1, "phi^loc (`fj_fa`)", "degrees", true, 0, at_least(0),
+       below(90), false, "local friction angle of the Mohr-Coulomb envelope", &M::friction_angle},
+      {"flatjointFriction", Style::kPerTypePair, 1, "mu (`fj_fric`)", "-", true, 0, at_least(0), none(), false,
+       "residual friction coefficient of failed, closed elements", &M::friction},
+      {"flatjointInstallGap", Style::kPerTypePair, 1, "g_i", "m", true, 0, at_least(0), none(), false,
+       "pairs whose surface gap is within it are bonded at the first run", &M::gap},
+      {"flatjointRadiusMultiplier", Style::kPerTypePair, 1, "lambda (`fj_rmul`)", "-", false, 1, above(0), none(),
+       false, "interface radius R_b = lambda min(R1, R2)", &M::radius_multiplier},
+      {"flatjointElements", Style::kVector, 2, "N_r N_alpha (`fj_nr`, `fj_nal`)", "-", false, 2, at_least(1),
+       none(), true, "rings x sectors of the interface", nullptr},
+      {"flatjointTimestepFraction", Style::kScalar, 1, "-", "-", false, 1, above(0), at_most(4), false,
+       "accepted time step / critical time step (> 1 warns)", nullptr},
+      {"flatjointExactSums", Style::kScalar, 1, "-", "-", false, 1, at_least(0), at_most(1), true,
+       "order-independent force sums and exact continuation of runs", nullptr},
+  };
+  return table;
+}
+
+const PropertySpec* find_property(const std::string& name) {
+  for (const PropertySpec& s : properties())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+std::string allowed_text(const PropertySpec& s) {
+  if (s.style == Style::kVector && std::string(s.name) == "flatjointElements")
+    return "N_r 1.." + std::to_string(Layout::kMaxRings) + ", N_alpha 1.." + std::to_string(Layout::kMaxSectors) +
+           ", N_r x N_alpha <= " + std::to_string(Layout::kMaxElements);
+  if (s.integer && two_sided(s) && s.upper.value - s.lower.value == 1 && s.lower.inclusive && s.upper.inclusive)
+    return fmt(s.lower.value) + " or " + fmt(s.upper.value);
+  if (two_sided(s))
+    return std::string(s.lower.inclusive ? "[" : "(") + fmt(s.lower.value) + ", " + fmt(s.upper.value) +
+           (s.upper.inclusive ? "]" : ")");
+  if (s.lower.present) return std::string(s.lower.inclusive ? ">= " : "> ") + fmt(s.lower.value);
+  if (s.upper.present) return std::string(s.upper.inclusive ? "<= " : "< ") + fmt(s.upper.value);
+  return "any";
+}
+
+std::string default_text(const PropertySpec& s) {
+  if (s.required) return "required";
+  if (s.style == Style::kVector && std::string(s.name) == "flatjointElements") {
+    const Settings d;
+    return std::to_string(d.rings) + " " + std::to_string(d.sectors);
+  }
+  return fmt(s.fallback);
+}
+
+std::string check_value(const PropertySpec& s, double v) {
+  if (within(s, v)) return "";
+  const std::string unit = std::string(s.unit) == "-" ? "" : std::string(" ") + s.unit;
+  if (two_sided(s)) return std::string(s.name) + " " + fmt(v) + ": allowed " + allowed_text(s) + unit;
+  return std::string(s.name) + " " + fmt(v) + ": must be " + allowed_text(s);
+}
+
+std::string check(const Material& m) {
+  for (const PropertySpec& s : properties()) {
+    if (!s.field) continue;
+    const std::string why = check_value(s, m.*(s.field));
+    if (!why.empty()) return why;
+  }
+  return "";
+}
+
+std::string apply_setting(const PropertySpec& spec, const std::vector<double>& values, Settings& settings) {
+  const std::string name = spec.name;
+  if (static_cast<int>(values.size()) != spec.count)
+    return name + ": " + std::to_string(spec.count) + " value" + (spec.count > 1 ? "s" : "") + " expected (" +
+           std::to_string(values.size()) + " given)";
+  if (name == "flatjointElements") {
+    if (values[0] != std::floor(values[0]) || values[1] != std::floor(values[1]))
+      return name + " " + fmt(values[0]) + " " + fmt(values[1]) + ": must be integers, " + allowed_text(spec);
+    const std::string why = Layout::check(static_cast<int>(values[0]), static_cast<int>(values[1]));
+    if (!why.empty()) return name + ": " + why;
+    settings.rings = static_cast<int>(values[0]);
+    settings.sectors = static_cast<int>(values[1]);
+    return "";
+  }
+  const std::string why = check_value(spec, values[0]);
+  if (!why.empty()) return why;
+  if (name == "flatjointTimestepFraction") settings.timestep_fraction = values[0];
+  else if (name == "flatjointExactSums") settings.exact_sums = values[0] == 1;
+  else return name + ": not a global setting";
+  return "";
+}
+
+std::string properties_help(const std::string& indent) {
+  // one line per property: name, style, unit, default, allowed, what it is
+  std::string out;
+  char line[320];
+  snprintf(line, sizeof line, "%s%-27s %-16s %-8s %-9s %-17s %s\n", indent.c_str(), "property", "style", "unit",
+           "default", "allowed", "meaning");
+  out += line;
+  for (const PropertySpec& s : properties()) {
+    const std::string style = s.style == Style::kPerTypePair ? "peratomtypepair"
+                              : s.style == Style::kScalar    ? "scalar"
+                                                             : "vector " + std::to_string(s.count);
+    snprintf(line, sizeof line, "%s%-27s %-16s %-8s %-9s %-17s %s\n", indent.c_str(), s.name, style.c_str(), s.unit,
+             default_text(s).c_str(), allowed_text(s).c_str(), s.help);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace fj

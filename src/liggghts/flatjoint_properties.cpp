@@ -1,0 +1,129 @@
+#include "flatjoint_properties.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "fix_property_global.h"
+#include "flatjoint_messages.h"
+#include "fnv1a.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+
+namespace fjl {
+
+namespace {
+
+constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
+constexpr double kPi = 3.14159265358979323846;
+
+const char* style_word(fj::Style s) {
+  return s == fj::Style::kPerTypePair ? "peratomtypepair" : s == fj::Style::kScalar ? "scalar" : "vector";
+}
+
+FixPropertyGlobal* find_fix(LAMMPS* lmp, const char* name) {
+  for (int k = 0; k < lmp->modify->nfix; ++k) {
+    Fix* f = lmp->modify->fix[k];
+    if (strcmp(f->style, "property/global") != 0) continue;
+    FixPropertyGlobal* p = static_cast<FixPropertyGlobal*>(f);
+    for (const char* style : {"scalar", "vector", "peratomtypepair"})
+      if (p->check_fix(name, style, 0, 0, kCaller, false)) return p;
+  }
+  return nullptr;
+}
+
+[[noreturn]] void missing(LAMMPS* lmp, const fj::PropertySpec& s, int n) {
+  refuse(lmp, std::string(kCaller) + ": missing property " + s.name + " (fix ID all property/global " + s.name +
+                  " peratomtypepair " + std::to_string(n) + " <" + std::to_string(n * n) + " values>)");
+}
+
+void read_pair_property(LAMMPS* lmp, const fj::PropertySpec& s, LawTable& laws) {
+  const int n = laws.ntypes();
+  FixPropertyGlobal* p = find_fix(lmp, s.name);
+  if (!p && s.required) missing(lmp, s, n);
+  if (p && !p->check_fix(s.name, "peratomtypepair", n, n, kCaller, false))
+    refuse(lmp, std::string(kCaller) + ": property " + s.name + " must be peratomtypepair with " +
+                    std::to_string(n) + " x " + std::to_string(n) + " values");
+  for (int i = 1; i <= n; ++i)
+    for (int j = 1; j <= n; ++j) {
+      const double v = p ? p->compute_array(i - 1, j - 1) : s.fallback;
+      if (p && v != p->compute_array(j - 1, i - 1))
+        refuse(lmp, std::string(kCaller) + ": property " + s.name + " is not symmetric: types " + std::to_string(i) +
+                        " " + std::to_string(j) + " give " + num(v) + " and " + num(p->compute_array(j - 1, i - 1)));
+      laws.at(i, j).m.*(s.field) = v;
+    }
+}
+
+void read_setting(LAMMPS* lmp, const fj::PropertySpec& s, fj::Settings& settings) {
+  FixPropertyGlobal* p = find_fix(lmp, s.name);
+  if (!p) return;  // the default
+  std::vector<double> values;
+  if (s.style == fj::Style::kScalar && p->check_fix(s.name, "scalar", 0, 0, kCaller, false)) {
+    values.push_back(p->compute_scalar());
+  } else if (s.style == fj::Style::kVector && p->check_fix(s.name, "vector", 1, 0, kCaller, false)) {
+    for (int k = 0; k < p->size_vector; ++k) values.push_back(p->compute_vector(k));
+  } else {
+    refuse(lmp, std::string(kCaller) + ": property " + s.name + " must be given as " + style_word(s.style) +
+                    " (fix ID all property/global " + s.name + " " + style_word(s.style) + " ...)");
+  }
+  const std::string why = fj::apply_setting(s, values, settings);
+  if (!why.empty()) refuse(lmp, std::string(kCaller) + ": " + why);
+}
+
+}  // namespace
+
+double LawTable::max_gap() const {
+  double g = 0;
+  for (const Law& l : laws_) g = std::max(g, l.m.gap);
+  return g;
+}
+
+double LawTable::max_modulus() const {
+  double e = 0;
+  for (const Law& l : laws_) e = std::max(e, l.m.emod);
+  return e;
+}
+
+DeckProperties read_properties(LAMMPS* lmp) {
+  DeckProperties d;
+  d.laws = LawTable(lmp->atom->ntypes);
+  for (const fj::PropertySpec& s : fj::properties()) {
+    if (s.style == fj::Style::kPerTypePair) read_pair_property(lmp, s, d.laws);
+    else read_setting(lmp, s, d.settings);
+  }
+  const int n = d.laws.ntypes();
+  for (int i = 1; i <= n; ++i)
+    for (int j = 1; j <= n; ++j) {
+      Law& law = d.laws.at(i, j);
+      const std::string why = fj::check(law.m);
+      if (!why.empty())
+        refuse(lmp, std::string(kCaller) + ": " + why + " (atom types " + std::to_string(i) + " " + std::to_string(j) + ")");
+      law.tan_phi = std::tan(law.m.friction_angle * kPi / 180.0);
+    }
+  return d;
+}
+
+double property_signature(LAMMPS* lmp, const DeckProperties& p) {
+  const int nr = p.settings.rings, nal = p.settings.sectors;
+  std::uint64_t h = fj::fnv1a(&nr, sizeof nr);
+  h = fj::fnv1a(&nal, sizeof nal, h);
+  for (const Law& l : p.laws.all()) h = fj::fnv1a(&l.m, sizeof l.m, h);
+  auto add = [&h](double v) { h = fj::fnv1a(&v, sizeof v, h); };
+  for (int k = 0; k < lmp->modify->nfix; ++k) {
+    Fix* f = lmp->modify->fix[k];
+    if (strcmp(f->style, "property/global") != 0) continue;
+    h = fj::fnv1a(f->id, strlen(f->id) + 1, h);
+    if (f->scalar_flag) add(f->compute_scalar());
+    if (f->vector_flag)
+      for (int i = 0; i < f->size_vector; ++i) add(f->compute_vector(i));
+    if (f->array_flag)
+      for (int i = 0; i < f->size_array_rows; ++i)
+        for (int j = 0; j < f->size_array_cols; ++j) add(f->compute_array(i, j));
+  }
+  return fj::signature52(h);
+}
+
+}  // namespace fjl

@@ -1,0 +1,47 @@
+// Reads the flat-joint properties of a deck (fix property/global) into the kernel's types,
+// iterating over the kernel's one property table (fj::properties()); every error names the
+// property, the value and the allowed range, before the first step.
+#pragma once
+
+#include <vector>
+
+#include "flatjoint.h"
+#include "lammps.h"
+
+namespace fjl {
+
+struct Law {
+  fj::Material m;
+  double tan_phi;  // tan(phi), made once
+};
+
+// The per-type-pair laws, 1-based as LIGGGHTS' types.
+class LawTable {
+public:
+  LawTable() = default;
+  explicit LawTable(int ntypes) : n_(ntypes), laws_((ntypes + 1) * (ntypes + 1)) {}
+  int ntypes() const { return n_; }
+  Law& at(int itype, int jtype) { return laws_[itype * (n_ + 1) + jtype]; }
+  const Law& at(int itype, int jtype) const { return laws_[itype * (n_ + 1) + jtype]; }
+  const std::vector<Law>& all() const { return laws_; }
+  double max_gap() const;
+  double max_modulus() const;
+
+private:
+  int n_ = 0;
+  std::vector<Law> laws_;
+};
+
+struct DeckProperties {
+  LawTable laws;
+  fj::Settings settings;
+};
+
+DeckProperties read_properties(LAMMPS_NS::LAMMPS* lmp);
+
+// What the forces depend on besides the atoms, for the exact continuation of a run: the
+// element layout, the flat-joint laws and the values of every property/global fix (the deck's
+// other contact models read theirs there too).
+double property_signature(LAMMPS_NS::LAMMPS* lmp, const DeckProperties& p);
+
+}  // namespace fjl
