@@ -4,7 +4,9 @@
 // last snapshot is skipped with a warning); writes each output whole or not at all (output.h).
 //
 //   fj_bonds DUMP [--step N] [--vtk OUT.vtp] [--histogram OUT.csv --column NAME --bins 40]
-//            [--centre X,Y,Z]   (column names of the interface centre; default c_fjl[3..5])
+//            [--centre X,Y,Z] [--compute-id fjl]
+//   Defaults name the columns of compute flatjoint/local (src/common/bond_columns.h) of the
+//   compute ID: the histogram of the tensile strength c_fjl[15], the centre c_fjl[3..5].
 #include <CLI/CLI.hpp>
 
 #include <vtkDoubleArray.h>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bond_columns.h"
 #include "cli.h"
 #include "output.h"
 #include "readers.h"
@@ -78,6 +81,13 @@ void check_outputs(const std::string& dump, const std::string& vtk, const std::s
     throw std::runtime_error("--vtk " + vtk + " and --histogram " + hist + " name one file: give two names");
 }
 
+// The default columns for compute ID `id`: the tensile strength and the interface centre.
+std::string strength_column(const std::string& id) { return fj::columns::dump_name(id, fj::columns::kTensileStrength); }
+std::string centre_default(const std::string& id) {
+  using namespace fj::columns;
+  return dump_name(id, kCentreX) + "," + dump_name(id, kCentreY) + "," + dump_name(id, kCentreZ);
+}
+
 std::vector<std::string> centre_columns(const std::string& centre) {
   std::vector<std::string> xyz;
   std::stringstream cs(centre);
@@ -91,7 +101,8 @@ std::vector<std::string> centre_columns(const std::string& centre) {
 int main(int argc, char** argv) {
   fj::post::ignore_file_size_signal();
   CLI::App app{"fj_bonds: bond table of a flatjoint/local dump -> VTK points and histogram"};
-  std::string dump, vtk, hist, col = "c_fjl[15]", centre = "c_fjl[3],c_fjl[4],c_fjl[5]";
+  std::string dump, vtk, hist, compute_id = "fjl";
+  std::string col = strength_column(compute_id), centre = centre_default(compute_id);
   long step = -1;
   int bins = 40;
   app.add_option("dump", dump, "LIGGGHTS dump local file")->required()->check(CLI::ExistingFile);
@@ -101,7 +112,11 @@ int main(int argc, char** argv) {
   app.add_option("--column", col, "column for the histogram")->capture_default_str();
   app.add_option("--bins", bins, "histogram bins")->check(CLI::Range(1, 100000))->capture_default_str();
   app.add_option("--centre", centre, "columns of the interface centre x,y,z")->capture_default_str();
+  app.add_option("--compute-id", compute_id, "ID of the compute flatjoint/local: the defaults of --column and --centre")
+      ->check(fj::post::cli::identifier())->capture_default_str();
   if (const int status = fj::post::cli::parse(app, argc, argv, "fj_bonds"); status >= 0) return status;
+  if (!app.count("--column")) col = strength_column(compute_id);
+  if (!app.count("--centre")) centre = centre_default(compute_id);
   try {
     check_outputs(dump, vtk, hist);
     const std::vector<std::string> xyz = centre_columns(centre);

@@ -33,8 +33,20 @@ expect_error "short.dump:10: entry has 4 values, header names 6" short.dump --hi
 { snap 10 1; echo "1 2 0 0 0 1"; snap 5 1; echo "1 2 0 0 0 1"; } > back.dump
 expect_error "back.dump:.*time steps go backwards" back.dump --histogram b2.csv
 expect_error "would overwrite the input" good.dump --histogram good.dump
-[ ! -e t.csv ] && [ ! -e e.csv ] && [ ! -e c.csv ] && [ ! -e s.csv ] || { echo "FAIL: output written on error"; exit 1; }
-echo "fj_bonds: histogram and VTK of a known table right; 7 bad inputs refused with file and line"
+{ snap 0 2; echo "1 2 0 x 0 1"; echo "1 3 0 0 1 2"; } > badnum.dump   # a number error names file:line, column and text
+expect_error "badnum.dump:10: column 4 \(c_fjl\[4\]\): 'x' is not a finite number" badnum.dump --histogram n.csv
+[ ! -e t.csv ] && [ ! -e e.csv ] && [ ! -e c.csv ] && [ ! -e s.csv ] && [ ! -e n.csv ] || { echo "FAIL: output written on error"; exit 1; }
+# a truncated last snapshot is skipped with a warning, the complete one before it used (as fjpost)
+{ snap 0 2; echo "1 2 0 0 0 1"; echo "1 3 0 0 1 2"; snap 10 3; echo "1 2 0 0 0 1"; } > cut.dump
+"$bin" cut.dump --histogram cut.csv > out.txt 2>&1 || { echo "FAIL: truncated last snapshot: $(cat out.txt)"; exit 1; }
+grep -q "fj_bonds: warning: cut.dump:12: last snapshot truncated" out.txt && grep -q "fj_bonds: step 0, 2 bonds" out.txt ||
+  { echo "FAIL: truncated last snapshot: $(cat out.txt)"; exit 1; }
+# --compute-id: the default columns of another compute flatjoint/local ID
+sed 's/c_fjl\[/c_bd[/g' good.dump > bd.dump
+"$bin" bd.dump --compute-id bd --histogram hb.csv --bins 3 --vtk hb.vtp > out.txt
+[ "$(awk -F, 'NR > 2 { printf "%s ", $3 }' hb.csv)" = "$(awk -F, 'NR > 2 { printf "%s ", $3 }' h.csv)" ] || { echo "FAIL --compute-id"; exit 1; }
+expect_error "no column c_fjl\[15\]" bd.dump --histogram hb2.csv
+echo "fj_bonds: histogram and VTK of a known table right; 8 bad inputs refused with file and line; a cut last snapshot skipped; --compute-id"
 # fj_plot: a PNG from a table; a short table refused
 plot=$(dirname "$bin")/fj_plot
 printf "# x y\n0 0\n1 1\n2 4\n" > curve.txt

@@ -9,15 +9,24 @@ function(fj_pack_case name regex)
   set_tests_properties("fj_pack: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 fj_pack_case("phi out of range" "--phi 0.7: allowed \\(0, 0.66\\]" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --phi 0.7)
-fj_pack_case("bad periodic axes" "--periodic xq: allowed none or letters x, y, z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xq)
+fj_pack_case("bad periodic axes" "--periodic: xq: allowed none or letters x, y, z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xq)
 fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
 fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
              "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)
 
+# ---- fj_lattice: the positional command line checked like the options (name, value, range)
+add_test(NAME "fj_lattice (post tools): jitter out of range" COMMAND fj_lattice "${CMAKE_CURRENT_BINARY_DIR}/l.data" 4 4 8 0.001 0.7)
+set_tests_properties("fj_lattice (post tools): jitter out of range" PROPERTIES PASS_REGULAR_EXPRESSION "fj_lattice: jitter: 0.7: allowed \\[0, 0.5\\]")
+add_test(NAME "fj_lattice (post tools): cells not a whole number" COMMAND fj_lattice "${CMAKE_CURRENT_BINARY_DIR}/l.data" 4 4 x 0.001)
+set_tests_properties("fj_lattice (post tools): cells not a whole number" PROPERTIES PASS_REGULAR_EXPRESSION "fj_lattice: nz: x: allowed \\[1, 10000\\] \\(a whole number\\)")
+
 # ---- fjpost: formulas against known curves, readers against malformed files, the command line
-add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp)
-target_link_libraries(fjpost_tests PRIVATE fjpost_lib Catch2::Catch2)
-target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+find_package(nlohmann_json 3 REQUIRED)  # the JSON cases parse fjpost's output
+add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp
+               post/test_calibrate_run.cpp post/test_report.cpp)
+target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_include_directories(fjpost_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/kernel)  # fnv1a.h
+target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}" FJ_POST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/post/data")
 catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")
 set(FJ_POST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/post/data")
 set(FJ_POST_OUT "${CMAKE_CURRENT_BINARY_DIR}/fjpost_out")
@@ -33,9 +42,12 @@ fjpost_case("tension values" "E_ap_Pa +5e\\+10\n.*strength_Pa +8e\\+06\n +peak_s
 # triangle F_H(opening) from F_V through a 10 degree wedge: G_f 61.375, sigma_NT 625 kPa, B 0.016972
 fjpost_case("wst values" "F_H_max_N +2000\n.*G_f_J_per_m2 +61.375\n.*sigma_NT_Pa +625000\n +l_ch_m +4.7136\n +brittleness_B +0.016972"
             "${FJ_POST_DATA}/triangle_wst.txt")
-fjpost_case("json" "\"kind\": \"tension\", \"E_ap_Pa\": 5e\\+10" "${FJ_POST_DATA}/bilinear_series.txt" --json --no-png)
+# JSON by nlohmann-json: 5e10 in its shortest round-trip form (the parsed value: "fjpost: report: json ...")
+fjpost_case("json" "\"kind\": \"tension\",\n +\"E_ap_Pa\": 50000000000\\.0,\n" "${FJ_POST_DATA}/bilinear_series.txt" --json --no-png)
 fjpost_case("truncated bonds dump" "warning: .*truncated_bonds.dump:12: last snapshot truncated.*\n|bonds +2\n +partly_damaged +1\n +broken +1"
             "${FJ_POST_DATA}/truncated_bonds.dump")
+fjpost_case("compute ID names the bond columns" "truncated_bonds.dump:[0-9]+: missing column c_bd\\[3\\]"
+            "${FJ_POST_DATA}/truncated_bonds.dump" --compute-id bd)
 fjpost_case("not a dump" "not_a_dump.txt:1: neither a LIGGGHTS dump" "${FJ_POST_DATA}/not_a_dump.txt")
 fjpost_case("empty file" "empty.txt: empty file" "${FJ_POST_DATA}/empty.txt")
 fjpost_case("missing column" "no_strain.txt: missing column 'gauge_strain'" "${FJ_POST_DATA}/no_strain.txt")
@@ -59,11 +71,11 @@ add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
 set_tests_properties("fjcalibrate: round trip, resume, unreachable target" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
 fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
-fj_pack_case("pores out of range" "--pores 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)
+fj_pack_case("pores out of range" "--pores: 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)
 add_test(NAME "fjcalibrate: nu without a periodic cell refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --nu 0.2)
 set_tests_properties("fjcalibrate: nu without a periodic cell refused" PROPERTIES PASS_REGULAR_EXPRESSION "need --cell \\(a periodic cell\\)")
 add_test(NAME "fjcalibrate: E_s / E_ap out of range refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --es-ratio 1.5)
-set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES PASS_REGULAR_EXPRESSION "--es-ratio 1.5: allowed \\(0, 1\\]")
+set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES PASS_REGULAR_EXPRESSION "--es-ratio: 1.5: allowed \\(0, 1\\]")
 add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
 set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
 include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)

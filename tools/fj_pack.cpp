@@ -30,11 +30,23 @@ void write_data(const std::string& path, const fj::pack::Packing& p, const std::
   f.commit();
 }
 
+// none, or letters x, y, z: the periodic axes.
+CLI::Validator periodic_axes() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        bool ok = !text.empty();
+        for (char c : text) ok = ok && c >= 'x' && c <= 'z';
+        return ok || text == "none" ? std::string() : text + ": allowed none or letters x, y, z";
+      },
+      "none or xyz");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   fj::post::ignore_file_size_signal();
   using fj::post::cli::finite;
+  using fj::post::cli::one_of;
   CLI::App app{"fj_pack: dense random sphere packing (FIRE minimisation of overlaps) as a LIGGGHTS data file"};
   fj::pack::Spec spec;
   std::string out, periodic = "none", container = "box", faces = "cut";
@@ -47,14 +59,15 @@ int main(int argc, char** argv) {
   app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")
       ->check(finite(1e-9, 10, false, false, "m"))->capture_default_str();
   app.add_option("--rmax", spec.rmax, "largest radius [m]")->check(finite(1e-9, 10, false, false, "m"))->capture_default_str();
-  app.add_option("--phi", spec.phi, "solid fraction of the container, (0, 0.66]")->capture_default_str();
+  app.add_option("--phi", spec.phi, "solid fraction of the container, (0, 0.66]")->capture_default_str();  // pack::validate
   app.add_option("--aspect", spec.aspect, "container edge ratios x y z (cylinder: diameter diameter height)")
       ->check(finite(0, 1000, true))->capture_default_str();
-  app.add_option("--periodic", periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")->capture_default_str();
-  app.add_option("--container", container, "box or cylinder (axis z)")->capture_default_str();
+  app.add_option("--periodic", periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")
+      ->capture_default_str()->check(periodic_axes());
+  app.add_option("--container", container, "box or cylinder (axis z)")->capture_default_str()->check(one_of({"box", "cylinder"}));
   app.add_option("--faces", faces,
                  "non-periodic faces: cut (from a periodic cell, uniform porosity) or wall (packed against walls)")
-      ->capture_default_str();
+      ->capture_default_str()->check(one_of({"cut", "wall"}));
   app.add_option("--seed", spec.seed, "random seed")->capture_default_str();
   app.add_option("--tolerance", spec.tolerance, "largest overlap left, over the mean radius")->capture_default_str();
   app.add_option("--max-steps", spec.max_steps, "FIRE iterations before giving up")->capture_default_str();
@@ -64,49 +77,23 @@ int main(int argc, char** argv) {
       ->check(finite(0, 1e5, true, false, "kg/m^3"))->capture_default_str();
   app.add_option("--inclusions", inclusions, "volume fraction of FCC spherical inclusions (type 2) in a cubic periodic cell")
       ->capture_default_str();
-  app.add_option("--inclusion-cells", inclusion_cells, "FCC unit cells per edge (4 inclusions each)")->capture_default_str();
+  app.add_option("--inclusion-cells", inclusion_cells, "FCC unit cells per edge (4 inclusions each)")
+      ->capture_default_str()->check(fj::post::cli::whole(1, 1000));
   app.add_option("--pores", pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
-      ->capture_default_str();
+      ->capture_default_str()->check(finite(0, 0.5, false, true));
   app.add_flag("--force", force, "overwrite an existing output file");
   if (const int status = fj::post::cli::parse(app, argc, argv, "fj_pack"); status >= 0) return status;
 
-  if (periodic != "none") {
-    for (char c : periodic) {
-      if (c < 'x' || c > 'z') {
-        std::fprintf(stderr, "fj_pack: --periodic %s: allowed none or letters x, y, z\n", periodic.c_str());
-        return 2;
-      }
-      spec.periodic[c - 'x'] = true;
-    }
-  }
+  if (periodic != "none")
+    for (char c : periodic) spec.periodic[c - 'x'] = true;
   if (container == "cylinder") spec.container = fj::pack::Container::cylinder;
-  else if (container != "box") {
-    std::fprintf(stderr, "fj_pack: --container %s: allowed box, cylinder\n", container.c_str());
-    return 2;
-  }
   if (faces == "wall") spec.faces = fj::pack::Faces::wall;
-  else if (faces != "cut") {
-    std::fprintf(stderr, "fj_pack: --faces %s: allowed cut, wall\n", faces.c_str());
-    return 2;
-  }
-  if (!(density > 0)) {
-    std::fprintf(stderr, "fj_pack: --density %g: must be > 0\n", density);
-    return 2;
-  }
-  if (gap < 0) {
-    std::fprintf(stderr, "fj_pack: --gap %g: must be >= 0\n", gap);
-    return 2;
-  }
   if (const std::string e = fj::pack::validate(spec); !e.empty()) {
     std::fprintf(stderr, "fj_pack: %s\n", e.c_str());
     return 2;
   }
   if (const std::string e = fj::pack::validate_inclusions(spec, inclusions, inclusion_cells); !e.empty()) {
     std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
-    return 2;
-  }
-  if (!(pores >= 0 && pores < 0.5)) {
-    std::fprintf(stderr, "fj_pack: --pores %g: allowed [0, 0.5)\n", pores);
     return 2;
   }
   if (!force && std::filesystem::exists(out)) {

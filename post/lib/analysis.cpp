@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "constants.h"
+
 namespace fj::post {
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, const std::vector<size_t>& idx) {
@@ -89,7 +91,7 @@ CyclicResult analyse_cyclic(const std::vector<double>& strain, const std::vector
 }
 
 double splitting_force(double fv, double alpha_deg, double mu) {
-  const double t = std::tan(0.5 * alpha_deg * M_PI / 180.0);
+  const double t = std::tan(0.5 * alpha_deg * fj::kPi / 180.0);
   return fv * (1 - mu * t) / (2 * (t + mu));  // wedge equilibrium with Coulomb friction on both faces
 }
 

@@ -1,10 +1,11 @@
 #include "calibrate.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+
+#include "text.h"
 
 namespace fj::post {
 namespace {
@@ -39,13 +40,33 @@ class Runner {
   int& count_;
 };
 
-// Solves quantity(params(u)) = target on [ulo, uhi] for a monotonic relation, from two first
-// points run side by side (u0, u1), then secant steps (regula falsi once bracketed, bisection
-// when a step would leave the bracket). Reports the range seen when the target lies beyond a bound.
-Stage solve(const std::string& name, const std::string& qname, const Target& target, LocalParams& p, Test test,
-            const std::function<void(LocalParams&, double)>& set, const std::function<double(double)>& shown,
-            double u0, double u1, double ulo, double uhi, const Quantity& q, Runner& run, int max_steps,
-            Measured& last, bool proportional = false, bool start_alone = false, bool increasing = true) {
+// One stage's search: quantity(params(u)) = target for the search variable u in [ulo, uhi].
+struct Search {
+  std::string name, quantity;  // the parameter searched and the quantity it sets ("K*", "nu")
+  Target target;
+  Test test = Test::probe;
+  std::function<void(LocalParams&, double)> set;  // the parameter from u (e.g. K* = exp(u))
+  std::function<double(double)> shown;            // the parameter's value at u, for the report
+  double u0 = 0, u1 = 0, ulo = 0, uhi = 0;        // first two points, bounds
+  Quantity q;
+  bool proportional = false;  // quantity proportional to exp(u): one proportional step first
+  bool start_alone = false;   // run u0 alone first (a later round, likely on target already)
+  bool increasing = true;     // the quantity rises with u
+};
+
+// Solves a Search for a monotonic relation, from two first points run side by side (u0, u1),
+// then secant steps (regula falsi once bracketed, bisection when a step would leave the
+// bracket). Reports the range seen when the target lies beyond a bound. `last` receives the
+// measurement at the parameter found.
+Stage solve(const Search& sp, LocalParams& p, Runner& run, int max_steps, Measured& last) {
+  const std::string& name = sp.name;
+  const std::string& qname = sp.quantity;
+  const Target& target = sp.target;
+  const Test test = sp.test;
+  const auto& set = sp.set;
+  const auto& q = sp.q;
+  const double u0 = sp.u0, u1 = sp.u1, ulo = sp.ulo, uhi = sp.uhi;
+  const bool proportional = sp.proportional, start_alone = sp.start_alone, increasing = sp.increasing;
   Stage s;
   s.name = name, s.quantity = qname, s.target = target.value;
   auto params = [&](double u) { LocalParams x = p; set(x, u); return x; };
@@ -83,7 +104,7 @@ Stage solve(const std::string& name, const std::string& qname, const Target& tar
   };
   auto finish = [&](size_t b, const Measured& m) {
     set(p, pts[b].u);
-    s.value = shown(pts[b].u), s.achieved = pts[b].f, s.error = err(pts[b].f);
+    s.value = sp.shown(pts[b].u), s.achieved = pts[b].f, s.error = err(pts[b].f);
     s.reached = std::abs(s.error) <= target.tol;
     last = m;
   };
@@ -151,20 +172,60 @@ Stage solve(const std::string& name, const std::string& qname, const Target& tar
   }
 }
 
+double quantity_E(const Measured& m) { return m.E; }
+double quantity_nu(const Measured& m) { return m.nu; }
+double quantity_strength(const Measured& m) { return m.strength; }
+double quantity_es_ratio(const Measured& m) { return m.es_ratio; }
+
+// A search in u = ln of the parameter `field` (the parameter shown as exp(u)).
+Search log_search(const std::string& name, const std::string& quantity, const Target& t, Test test,
+                  double LocalParams::*field, const Quantity& q) {
+  Search s;
+  s.name = name, s.quantity = quantity, s.target = t, s.test = test, s.q = q;
+  s.set = [field](LocalParams& x, double u) { x.*field = std::exp(u); };
+  s.shown = [](double u) { return std::exp(u); };
+  return s;
+}
+
+// Over e^-10..e^10 of the start, the quantity nearly proportional to the parameter (E_ap to E*,
+// the strength to sigma0): one proportional step first.
+Search proportional_search(const std::string& name, const std::string& quantity, const Target& t, Test test,
+                           double LocalParams::*field, double start, const Quantity& q) {
+  Search s = log_search(name, quantity, t, test, field, q);
+  s.u0 = s.u1 = std::log(start), s.ulo = s.u0 - 10, s.uhi = s.u0 + 10;
+  s.proportional = true;
+  return s;
+}
+
+// K* for Poisson's ratio: secant in ln K* from K* and 2 K*, within [K_lo, K_hi] (nu rises with K*).
+Search stiffness_ratio_search(const Target& t, double K, const Limits& lim, bool later_round) {
+  Search s = log_search("K*", "nu", t, Test::probe, &LocalParams::K, quantity_nu);
+  s.u0 = std::log(K), s.u1 = std::min(std::log(K * 2), std::log(lim.K_hi));
+  s.ulo = std::log(lim.K_lo), s.uhi = std::log(lim.K_hi);
+  s.start_alone = later_round;
+  return s;
+}
+
+// Weibull modulus for E_s / E_ap: secant in u = 1 / m (u = 0: uniform, m = inf) within
+// [0, 1 / m_lo]; E_s / E_ap falls with u.
+Search weibull_search(const Target& t, double m, const Limits& lim, bool later_round) {
+  Search s;
+  s.name = "m", s.quantity = "E_s/E_ap", s.target = t, s.test = Test::tension;
+  s.set = [](LocalParams& x, double u) { x.m = u > 0 ? 1 / u : kInf; };
+  s.shown = [](double u) { return u > 0 ? 1 / u : kInf; };
+  s.u0 = std::isinf(m) ? 0 : 1 / m, s.u1 = std::isinf(m) ? 0.2 : 1 / std::max(m / 2, lim.m_lo);
+  s.ulo = 0, s.uhi = 1 / lim.m_lo;
+  s.q = quantity_es_ratio;
+  s.start_alone = later_round, s.increasing = false;
+  return s;
+}
+
 }  // namespace
 
-namespace {
-std::string digits(double v, int n) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", n, v);
-  return b;
-}
-}  // namespace
 
 std::string log_line(const std::string& key, const Measured& m) {
-  return key + " | E " + digits(m.E, 17) + " nu " + digits(m.nu, 17) + " strength " + digits(m.strength, 17) +
-         " es_ratio " + digits(m.es_ratio, 17) + " seconds " + digits(m.seconds, 4) + " end";
+  return key + " | E " + number_text(m.E, 17) + " nu " + number_text(m.nu, 17) + " strength " + number_text(m.strength, 17) +
+         " es_ratio " + number_text(m.es_ratio, 17) + " seconds " + number_text(m.seconds, 4) + " end";
 }
 
 namespace {
@@ -190,7 +251,7 @@ std::string parse_results(const std::string& text, Measured& m) {
   if (r >> rest) return "text after 'end'";  // two lines joined
   for (size_t i = 0; i < 5; ++i)
     if (!seen[i]) return std::string("no value of ") + kNames[i];
-  if (!std::isfinite(m.E)) return "E " + digits(m.E, 6) + " is not a finite result (a failed simulation)";
+  if (!std::isfinite(m.E)) return "E " + number_text(m.E, 6) + " is not a finite result (a failed simulation)";
   return "";
 }
 }  // namespace
@@ -219,14 +280,6 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
   cal.params = start;
   LocalParams& p = cal.params;
   Runner run(evaluator, cal.simulations);
-  const Quantity qE = [](const Measured& m) { return m.E; };
-  const Quantity qnu = [](const Measured& m) { return m.nu; };
-  const Quantity qS = [](const Measured& m) { return m.strength; };
-  const Quantity qR = [](const Measured& m) { return m.es_ratio; };
-  const auto set_log = [](double LocalParams::*field) {
-    return std::function<void(LocalParams&, double)>([field](LocalParams& x, double u) { x.*field = std::exp(u); });
-  };
-  const std::function<double(double)> exp_shown = [](double u) { return std::exp(u); };
   const bool brittle_strength = tg.strength.set && !tg.es_ratio.set;
 
   // 1. installation gap: tension and compression probes side by side, the gap raised by 1.5x until
@@ -252,38 +305,26 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
   for (int round = 0; round < lim.max_rounds; ++round) {
     const size_t first = cal.stages.size();
     // 2. K* for Poisson's ratio (nu does not depend on E*): secant in ln K*
-    if (tg.nu.set && tg.elastic == Test::probe) {
-      const double u0 = std::log(p.K), u1 = std::log(p.K * 2);
-      cal.stages.push_back(solve("K*", "nu", tg.nu, p, Test::probe, set_log(&LocalParams::K), exp_shown, u0,
-                                 std::min(u1, std::log(lim.K_hi)), std::log(lim.K_lo), std::log(lim.K_hi), qnu, run,
-                                 lim.max_steps, cal.elastic, false, round > 0));
-    }
+    if (tg.nu.set && tg.elastic == Test::probe)
+      cal.stages.push_back(solve(stiffness_ratio_search(tg.nu, p.K, lim, round > 0), p, run, lim.max_steps, cal.elastic));
     // 3. E*: E_ap is proportional to E* (one proportional step, then secant in ln-ln)
     if (tg.E.set) {
       const Test t = tg.elastic;
-      const double u0 = std::log(p.E);
-      cal.stages.push_back(solve("E*", "E", tg.E, p, t, set_log(&LocalParams::E), exp_shown, u0, u0, u0 - 10, u0 + 10,
-                                 qE, run, lim.max_steps, t == Test::tension ? cal.tension : cal.elastic, true));
+      cal.stages.push_back(solve(proportional_search("E*", "E", tg.E, t, &LocalParams::E, p.E, quantity_E), p, run,
+                                 lim.max_steps, t == Test::tension ? cal.tension : cal.elastic));
     }
     // 4. local tensile strength (uniform) for the apparent strength: nearly proportional
-    if (brittle_strength) {
-      const double u0 = std::log(p.sigma0);
-      cal.stages.push_back(solve(std::isinf(p.m) ? "t" : "sigma0", "strength", tg.strength, p, Test::tension,
-                                 set_log(&LocalParams::sigma0), exp_shown, u0, u0, u0 - 10, u0 + 10, qS, run,
-                                 lim.max_steps, cal.tension, true));
-    }
+    if (brittle_strength)
+      cal.stages.push_back(solve(proportional_search(std::isinf(p.m) ? "t" : "sigma0", "strength", tg.strength, Test::tension,
+                                                     &LocalParams::sigma0, p.sigma0, quantity_strength),
+                                 p, run, lim.max_steps, cal.tension));
     // 5. Weibull modulus for E_s / E_ap (falls with 1/m), then 6. sigma0 for the strength
     if (tg.es_ratio.set) {
-      const double u0 = std::isinf(p.m) ? 0 : 1 / p.m, u1 = std::isinf(p.m) ? 0.2 : 1 / std::max(p.m / 2, lim.m_lo);
-      const std::function<void(LocalParams&, double)> set_m = [](LocalParams& x, double u) { x.m = u > 0 ? 1 / u : kInf; };
-      const std::function<double(double)> shown_m = [](double u) { return u > 0 ? 1 / u : kInf; };
-      cal.stages.push_back(solve("m", "E_s/E_ap", tg.es_ratio, p, Test::tension, set_m, shown_m, u0, u1, 0,
-                                 1 / lim.m_lo, qR, run, lim.max_steps, cal.tension, false, round > 0, false));
-      if (tg.strength.set) {
-        const double u0s = std::log(p.sigma0);
-        cal.stages.push_back(solve("sigma0", "strength", tg.strength, p, Test::tension, set_log(&LocalParams::sigma0),
-                                   exp_shown, u0s, u0s, u0s - 10, u0s + 10, qS, run, lim.max_steps, cal.tension, true));
-      }
+      cal.stages.push_back(solve(weibull_search(tg.es_ratio, p.m, lim, round > 0), p, run, lim.max_steps, cal.tension));
+      if (tg.strength.set)
+        cal.stages.push_back(solve(proportional_search("sigma0", "strength", tg.strength, Test::tension, &LocalParams::sigma0,
+                                                       p.sigma0, quantity_strength),
+                                   p, run, lim.max_steps, cal.tension));
     }
     // check every target at the final parameters (cached simulations cost nothing)
     std::vector<Job> jobs;

@@ -4,10 +4,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
+
+#include "text.h"
 
 namespace fj::post::cli {
 
@@ -26,14 +31,10 @@ inline int parse(CLI::App& app, int argc, char** argv, const char* tool) {
   }
 }
 
-inline std::string number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
+// Validators: the message names the value and what is allowed (CLI11 puts the option's name in
+// front: "--phi: 0.7: allowed (0, 0.66] (a finite number)").
 
-// A finite number in [lo, hi], ends open as asked; the message names the value and the range
-// (CLI11 puts the option's name in front).
+// A finite number in [lo, hi], ends open as asked (hi = inf: no upper bound, "(0, inf)").
 inline CLI::Validator finite(double lo, double hi, bool lo_open = false, bool hi_open = false,
                              const std::string& unit = "") {
   const std::string range = std::string(lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) +
@@ -47,6 +48,44 @@ inline CLI::Validator finite(double lo, double hi, bool lo_open = false, bool hi
         return inside ? std::string() : text + ": allowed " + range + " (a finite number)";
       },
       "finite in " + range);
+}
+
+// A whole number in [lo, hi] (decimal digits, an optional sign).
+inline CLI::Validator whole(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        const bool number = !text.empty() && end && *end == '\0' && errno == 0;
+        return number && v >= lo && v <= hi ? std::string() : text + ": allowed " + range + " (a whole number)";
+      },
+      "whole in " + range);
+}
+
+// One of the given words: "xq: allowed box, cylinder".
+inline CLI::Validator one_of(const std::vector<std::string>& words) {
+  std::string list;
+  for (const auto& w : words) list += (list.empty() ? "" : ", ") + w;
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        for (const auto& w : words)
+          if (text == w) return std::string();
+        return text + ": allowed " + list;
+      },
+      "one of " + list);
+}
+
+// A LIGGGHTS ID (compute, fix): letters, digits and underscores.
+inline CLI::Validator identifier() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        bool ok = !text.empty();
+        for (const char c : text) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+        return ok ? std::string() : text + ": allowed letters, digits and underscores (a LIGGGHTS ID)";
+      },
+      "ID");
 }
 
 }  // namespace fj::post::cli

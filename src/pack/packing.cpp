@@ -3,24 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "constants.h"
+#include "text.h"
 
 namespace fj::pack {
 namespace {
 
 using Vec = std::array<double, 3>;
-constexpr double kPi = 3.14159265358979323846;
+using fj::kPi;
 
-double unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+double unit(std::mt19937_64& g) { return unit_random(g); }
+std::string fmt(double v) { return post::number_text(v); }
 
 // Container edges for a solid volume vs at fraction phi; box: L_i = a_i s, cylinder: D = a_x s, H = a_z s.
 Vec container_size(const Spec& spec, double vs) {
@@ -142,6 +138,8 @@ struct Energy {
 
 }  // namespace
 
+double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+
 std::string validate(const Spec& s) {
   // messages name the fj_pack option, the value and the allowed range
   if (s.count < 2 || s.count > 5000000) return "--count " + std::to_string(s.count) + ": allowed 2..5000000";
@@ -193,7 +191,7 @@ Packing cut_from_periodic_cell(const Spec& spec) {
     p.spheres.swap(kept);
   }
   double solid = 0;
-  for (const Sphere& s : p.spheres) solid += 4.0 / 3.0 * kPi * s.r * s.r * s.r;
+  for (const Sphere& s : p.spheres) solid += sphere_volume(s.r);
   p.phi = solid / container_volume(p);
   return p;
 }
@@ -209,7 +207,7 @@ Packing make_packing(const Spec& spec) {
   double vs = 0;
   for (auto& ri : r) {
     ri = (spec.rmin + (spec.rmax - spec.rmin) * unit(g)) / rmean;
-    vs += 4.0 / 3.0 * kPi * ri * ri * ri;
+    vs += sphere_volume(ri);
   }
   const Vec box = container_size(spec, vs);
   std::vector<Vec> x(spec.count);

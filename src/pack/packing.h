@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,13 @@ struct Packing {
   long steps = 0;           // FIRE iterations used
   bool converged = false;
 };
+
+// A double uniform in [0, 1) from the top 53 bits of one draw: the same on every machine (the
+// standard distributions are not specified bit for bit).
+inline double unit_random(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+// Volume of a sphere of radius r: 4/3 pi r^3.
+double sphere_volume(double r);
 
 // Checks the spec; returns an empty string or a message naming the field, value and range.
 std::string validate(const Spec& spec);

@@ -5,11 +5,13 @@
 #include <sstream>
 #include <vector>
 
+#include "constants.h"
+
 namespace fj::pack {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using fj::kPi;
 
-double volume(const Sphere& s) { return 4.0 / 3.0 * kPi * s.r * s.r * s.r; }
+double volume(const Sphere& s) { return sphere_volume(s.r); }
 
 double solid_volume(const Packing& p) {
   double v = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis.h"
+#include "constants.h"
 
 using namespace fj::post;
 
@@ -56,7 +57,7 @@ TEST_CASE("cyclic: known unloading moduli give the damage per cycle") {
 }
 
 TEST_CASE("wst: splitting force of a frictionless and of a rough wedge") {
-  const double t = std::tan(5 * M_PI / 180);
+  const double t = std::tan(5 * fj::kPi / 180);
   CHECK(splitting_force(1000, 10, 0) == Approx(1000 / (2 * t)));
   // Coulomb friction mu on both faces: F_H = F_V (1 - mu tan) / (2 (tan + mu))
   CHECK(splitting_force(1000, 10, 0.1) == Approx(1000 * (1 - 0.1 * t) / (2 * (t + 0.1))));

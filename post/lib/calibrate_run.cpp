@@ -1,0 +1,375 @@
+#include "calibrate_run.h"
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "analysis.h"
+#include "fnv1a.h"
+#include "output.h"
+#include "readers.h"
+#include "text.h"
+
+namespace fs = std::filesystem;
+
+namespace fj::post {
+namespace {
+
+// Parameters in keys and commands: 10 digits ("inf" for a uniform strength, m = inf).
+std::string num(double v) { return number_text(v, 10); }
+
+bool ends_without_newline(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f || f.tellg() == 0) return false;
+  f.seekg(-1, std::ios::end);
+  char c = 0;
+  f.get(c);
+  return c != '\n';
+}
+
+// ---- simulations in process groups that die with fjcalibrate
+// Each simulation runs under a supervisor: a child that leads a new process group holding
+// /bin/sh, mpirun and the LIGGGHTS ranks. The kernel sends it SIGTERM when fjcalibrate dies, by
+// SIGKILL too (PR_SET_PDEATHSIG), and it then kills its whole group. SIGINT, SIGTERM and SIGHUP
+// to fjcalibrate are forwarded to every running group before fjcalibrate ends by the same signal.
+constexpr int kMaxGroups = 1024;
+volatile sig_atomic_t g_groups[kMaxGroups];  // process group ids of running simulations, 0 = free
+
+void kill_own_group(int) {
+  kill(0, SIGKILL);  // the supervisor, sh, mpirun and the ranks
+  _exit(137);
+}
+
+void forward_and_exit(int sig) {
+  for (int i = 0; i < kMaxGroups; ++i)
+    if (g_groups[i] > 0) kill(-static_cast<pid_t>(g_groups[i]), SIGKILL);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+void on_signals(void (*handler)(int)) {
+  struct sigaction sa {};
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
+}
+
+// The supervisor, after fork: async-signal-safe calls only until exec.
+[[noreturn]] void supervise(const char* cmd, pid_t parent) {
+  setpgid(0, 0);
+  on_signals(kill_own_group);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) kill_own_group(0);  // fjcalibrate died before prctl
+  const pid_t sh = fork();
+  if (sh == 0) {
+    on_signals(SIG_DFL);
+    signal(SIGXFSZ, SIG_DFL);  // fjcalibrate ignores it (post/lib/output.h); LIGGGHTS gets the default
+    execl("/bin/sh", "sh", "-c", cmd, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  if (sh < 0) _exit(126);
+  int status = 0;
+  while (waitpid(sh, &status, 0) < 0 && errno == EINTR) {
+  }
+  _exit(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+}
+
+void track_group(pid_t pgid, bool running) {
+  for (int i = 0; i < kMaxGroups; ++i)
+    if (g_groups[i] == (running ? 0 : pgid)) {
+      g_groups[i] = running ? pgid : 0;
+      return;
+    }
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+const char* test_name(Test t) { return t == Test::probe ? "probe" : t == Test::compression ? "compression" : "tension"; }
+
+std::string file_hash(const std::string& path) {
+  if (path.empty()) return "-";
+  std::ifstream f(path, std::ios::binary);
+  std::uint64_t h = fj::kFnvBasis;
+  char b[65536];
+  while (f.read(b, sizeof b) || f.gcount() > 0) {
+    h = fj::fnv1a(b, static_cast<std::size_t>(f.gcount()), h);
+    if (!f) break;
+  }
+  char out[32];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::string setup_text(const RunSetup& s) {
+  return "cell " + file_hash(s.cell) + " specimen " + file_hash(s.specimen) + " erate " + num(s.erate) + " cohesion " +
+         num(s.cohesion) + " seed " + std::to_string(s.seed) + " probe_strain " + num(s.probe_strain) + " probe_deck " +
+         file_hash(s.decks + "/examples/homogenisation/in.probe") + " tension_deck " +
+         file_hash(s.decks + "/examples/tension/in.tension") + " specimen_deck " +
+         file_hash(s.decks + "/examples/common/specimen.in");
+}
+
+SimulationLog::SimulationLog(const std::string& path, const std::string& setup) : path_(path) {
+  if (fs::exists(path)) read(setup);
+  const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
+  std::ofstream out(path, std::ios::app);
+  if (fresh) out << "# setup " << setup << "\n";
+  else if (ends_without_newline(path)) out << "\n";  // a torn last line stays alone on its line
+  if (!out.flush()) throw std::runtime_error(path + ": cannot write the simulation log");
+}
+
+std::string SimulationLog::key(const Job& j) {
+  std::string k = std::string(test_name(j.test)) + " gap " + num(j.p.gap) + " E " + num(j.p.E) + " K " + num(j.p.K);
+  if (j.test == Test::tension) k += " sigma0 " + num(j.p.sigma0) + " m " + num(j.p.m);
+  return k;
+}
+
+const Measured* SimulationLog::find(const std::string& k) const {
+  const auto it = done_.find(k);
+  return it == done_.end() ? nullptr : &it->second;
+}
+
+void SimulationLog::add(const std::string& k, const Measured& m) {
+  std::ofstream out(path_, std::ios::app);
+  out << log_line(k, m) << "\n";
+  out.flush();
+  if (!out) throw std::runtime_error(path_ + ": cannot append to the simulation log");
+  done_[k] = m;
+}
+
+// Replays the log: a line that is not whole (torn by a kill, a value missing, a failed result)
+// is named with file:line and its simulation runs again (docs/fjcalibrate.md).
+void SimulationLog::read(const std::string& setup) {
+  LineReader in(path_);
+  const char *b, *e;
+  std::string k, why;
+  Measured m;
+  while (in.next(b, e)) {
+    const std::string line(b, e);
+    if (line.empty()) continue;
+    if (in.line() == 1) {
+      if (line.rfind("# setup ", 0) != 0)
+        throw std::runtime_error(path_ + " has no '# setup' line: not a log of this fjcalibrate; give a new --work");
+      if (line != "# setup " + setup)
+        throw std::runtime_error(path_ + " was written for another setup (" + line.substr(8) + "; now " + setup +
+                                 "): give a new --work");
+      continue;
+    }
+    if (parse_log_line(line, k, m, &why)) done_[k] = m;
+    else
+      std::fprintf(stderr, "fjcalibrate: warning: %s:%ld: %s; this line is not used: its simulation runs again\n",
+                   path_.c_str(), in.line(), why.c_str());
+  }
+}
+
+void forward_signals_to_simulations() { on_signals(forward_and_exit); }
+
+pid_t start_group(const std::string& cmd) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid == 0) supervise(cmd.c_str(), parent);
+  if (pid < 0) return -1;
+  setpgid(pid, pid);  // also here: no window in which a forwarded signal misses the group
+  track_group(pid, true);
+  return pid;
+}
+
+int wait_group(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  kill(-pid, SIGKILL);  // anything the simulation left running in its group
+  track_group(pid, false);
+  return status;
+}
+
+std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir) {
+  std::ostringstream c;
+  c << "cd " << quote(dir) << " && mpirun -np " << s.np << " " << quote(s.liggghts) << " -log log -echo none";
+  if (j.test == Test::tension) {
+    c << " -var common " << quote(s.decks + "/examples/common") << " -var data " << quote(s.specimen) << " -var erate "
+      << num(s.erate) << " -var gap " << num(j.p.gap) << " -var fjE " << num(j.p.E) << " -var fjK " << num(j.p.K)
+      << " -var fjc " << num(s.cohesion) << " -var sigma0 " << num(j.p.sigma0) << " -var m " << num(j.p.m)
+      << " -var seed " << s.seed << " -in " << quote(s.decks + "/examples/tension/in.tension");
+  } else {
+    const double eps = j.test == Test::compression ? -s.probe_strain : s.probe_strain;
+    c << " -var data " << quote(s.cell) << " -var gap " << num(j.p.gap) << " -var E1 " << num(j.p.E) << " -var K1 "
+      << num(j.p.K) << " -var eps " << num(eps) << " -in " << quote(s.decks + "/examples/homogenisation/in.probe");
+  }
+  c << " > screen 2>&1";
+  return c.str();
+}
+
+Measured read_result(const Job& j, const std::string& dir) {
+  Measured m;
+  if (j.test == Test::tension) {
+    const Series s = read_series(dir + "/tension_series.txt");
+    const TensionResult t = analyse_tension(s.column("gauge_strain"), s.column("stress_Pa"));
+    m.E = t.fit.slope, m.strength = t.peak_stress, m.es_ratio = t.ratio;
+  } else {
+    const Series s = read_series(dir + "/probe_series.txt");
+    const ProbeRows rows = probe_rows(s);
+    if (s.has("relaxed"))
+      for (double v : s.column("relaxed"))
+        if (v != 1) { m.error = dir + "/probe_series.txt: a probe did not relax (raise -var maxchunks)"; return m; }
+    const ProbeResult p = analyse_probes(rows.strain, rows.stress);
+    m.E = p.e_mean, m.nu = p.nu_mean;
+  }
+  m.ok = std::isfinite(m.E);
+  if (!m.ok) m.error = dir + ": no finite result";
+  return m;
+}
+
+Simulations::Simulations(const RunSetup& s, const std::string& setup, Command command)
+    : s_(s), log_(s.work + "/calibration.log", setup), command_(std::move(command)) {
+  if (!command_) command_ = [this](const Job& j, const std::string& d) { return simulation_command(s_, j, d); };
+  fs::create_directories(s.work + "/sims");
+  while (fs::exists(dir(next_))) ++next_;
+}
+
+std::vector<Measured> Simulations::operator()(const std::vector<Job>& jobs) {
+  std::vector<Measured> out(jobs.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (const Measured* m = log_.find(SimulationLog::key(jobs[i]))) {
+      out[i] = *m, ++cached, seconds_logged += m->seconds;
+    } else {
+      bool dup = false;  // the same job twice in one batch runs once
+      for (size_t t : todo) dup = dup || SimulationLog::key(jobs[t]) == SimulationLog::key(jobs[i]);
+      if (!dup) todo.push_back(i);
+    }
+  }
+  for (size_t first = 0; first < todo.size();) {
+    size_t n = std::min(todo.size() - first, static_cast<size_t>(s_.jobs));
+    if (s_.max_new >= 0) n = std::min(n, static_cast<size_t>(std::max(0, s_.max_new - ran)));
+    if (n == 0) throw Interrupted("stopped after " + std::to_string(ran) + " new simulations (--max-simulations)");
+    run_batch(jobs, todo, first, first + n, out);
+    first += n;
+  }
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (!out[i].ok && out[i].error.empty()) out[i] = *log_.find(SimulationLog::key(jobs[i]));
+  return out;
+}
+
+std::string Simulations::dir(int n) const {
+  char b[32];
+  std::snprintf(b, sizeof b, "%04d", n);
+  return s_.work + "/sims/" + b;
+}
+
+void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
+               std::vector<Measured>& out) {
+  struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; };
+  std::vector<Running> running;
+  for (size_t k = first; k < last; ++k) {
+    const size_t i = todo[k];
+    const std::string d = dir(next_++);
+    fs::create_directories(d);
+    const std::string cmd = command_(jobs[i], d);
+    write_file(d + "/job.txt", SimulationLog::key(jobs[i]) + "\n" + cmd + "\n");
+    std::printf("fjcalibrate: run %s  (%s)\n", SimulationLog::key(jobs[i]).c_str(), d.c_str());
+    std::fflush(stdout);
+    const pid_t pid = start_group(cmd);
+    if (pid < 0) {
+      for (auto& r : running) kill(-r.pid, SIGKILL), wait_group(r.pid);  // no child left behind
+      throw std::runtime_error("cannot start /bin/sh for " + d);
+    }
+    running.push_back({i, pid, d, std::chrono::steady_clock::now()});
+  }
+  std::string failed;
+  for (auto& r : running) {
+    const int status = wait_group(r.pid);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count();
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";
+      continue;
+    }
+    Measured m;
+    try {
+      m = read_result(jobs[r.i], r.dir);
+    } catch (const std::exception& e) {
+      failed += (failed.empty() ? "" : "; ") + std::string(e.what());
+      continue;
+    }
+    if (!m.ok) {  // not logged: a rerun tries it again
+      failed += (failed.empty() ? "" : "; ") + m.error;
+      continue;
+    }
+    m.seconds = sec;
+    log_.add(SimulationLog::key(jobs[r.i]), m);
+    out[r.i] = m, ++ran, seconds_run += sec;
+    std::printf("fjcalibrate: done %s in %.1f s: E %.5g nu %.4g strength %.5g E_s/E_ap %.4g\n",
+                SimulationLog::key(jobs[r.i]).c_str(), sec, m.E, m.nu, m.strength, m.es_ratio);
+    std::fflush(stdout);
+  }
+  if (!failed.empty()) throw std::runtime_error(failed);
+}
+
+std::string calibration_table(const Targets& tg, const Calibration& cal, const Simulations& sims, double wall,
+                              const RunSetup& s) {
+  std::ostringstream o;
+  const Measured& el = tg.elastic == Test::probe ? cal.elastic : cal.tension;
+  auto row = [&](const char* name, const Target& t, double got) {
+    if (!t.set) return;
+    const double e = target_error(t, got);
+    char b[256];
+    if (t.relative)
+      std::snprintf(b, sizeof b, "| %s | %.6g | %.6g | %+.2f %% | %.3g %% | %s |\n", name, t.value, got, 100 * e, 100 * t.tol,
+                    std::abs(e) <= t.tol ? "yes" : "no");
+    else
+      std::snprintf(b, sizeof b, "| %s | %.6g | %.6g | %+.4f | %.3g | %s |\n", name, t.value, got, e, t.tol,
+                    std::abs(e) <= t.tol ? "yes" : "no");
+    o << b;
+  };
+  o << "| target | asked | achieved | error | tolerance | reached |\n| --- | --- | --- | --- | --- | --- |\n";
+  row(tg.elastic == Test::probe ? "E (periodic cell) [Pa]" : "E_ap (tension) [Pa]", tg.E, el.E);
+  row("nu (periodic cell)", tg.nu, el.nu);
+  row("apparent tensile strength [Pa]", tg.strength, cal.tension.strength);
+  row("E_s / E_ap", tg.es_ratio, cal.tension.es_ratio);
+  o << "\n| stage | quantity | target | achieved | parameter found | simulations | note |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& st : cal.stages) {
+    char b[512];
+    std::snprintf(b, sizeof b, "| %s | %s | %.6g | %.6g | %s | %d | %s |\n", st.name.c_str(), st.quantity.c_str(), st.target,
+                  st.achieved, num(st.value).c_str(), st.simulations, st.note.c_str());
+    o << b;
+  }
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "\nsimulations: %d asked, %d run now (%.1f s of simulation), %d answered by the log (%.1f s when they ran); "
+                "wall time of this run %.1f s\n",
+                cal.simulations, sims.ran, sims.seconds_run, sims.cached, sims.seconds_logged, wall);
+  o << b;
+  o << (cal.all_reached ? "all targets reached\n" : "NOT all targets reached (see the stages)\n");
+  const LocalParams& p = cal.params;
+  o << "\ndeck lines (property values for one atom type):\n```\n";
+  o << "fix fj1 all property/global flatjointYoungsModulus peratomtypepair 1 " << num(p.E) << "\n";
+  o << "fix fj2 all property/global flatjointStiffnessRatio peratomtypepair 1 " << num(p.K) << "\n";
+  if (tg.strength.set || tg.es_ratio.set) {
+    o << "fix fj3 all property/global flatjointTensileStrength peratomtypepair 1 " << num(p.sigma0) << "\n";
+    o << "fix fj4 all property/global flatjointCohesion peratomtypepair 1 " << num(s.cohesion) << "\n";
+  }
+  o << "fix fj7 all property/global flatjointInstallGap peratomtypepair 1 " << num(p.gap) << "\n";
+  if (tg.strength.set || tg.es_ratio.set)
+    o << "fix weibull all flatjoint/weibull seed " << s.seed << " m " << num(p.m) << " sigma0 " << num(p.sigma0)
+      << " scatter tensile\n";
+  o << "```\n";
+  return o.str();
+}
+
+}  // namespace fj::post

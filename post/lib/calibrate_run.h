@@ -1,0 +1,102 @@
+// fjcalibrate's simulations (docs/fjcalibrate.md): each job of calibrate.h run as one LIGGGHTS
+// deck in its own directory and process group, its result read with post/lib's readers and
+// analyses, and appended to the simulation log, from which a rerun answers what already ran.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "calibrate.h"
+
+namespace fj::post {
+
+// What every simulation of one calibration shares (the files, rates and decks it runs with).
+struct RunSetup {
+  std::string cell, specimen, work, decks, liggghts;  // decks: a source tree with examples/
+  int np = 1, jobs = 1, max_new = -1;                 // MPI ranks, side-by-side runs, new runs allowed (-1: any)
+  double erate = 0.1, cohesion = 30e6, probe_strain = 1e-5;
+  long seed = 15485863;
+};
+
+// Thrown when --max-simulations stops the run (a rerun resumes from the log).
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* test_name(Test t);
+
+// FNV-1a of a file's bytes as 16 hex digits ("-" for no file): the log's setup names files by content.
+std::string file_hash(const std::string& path);
+
+// The log's setup: what the results depend on besides a job's parameters (files, rates, decks).
+std::string setup_text(const RunSetup& s);
+
+// The simulation log: a `# setup` line, then one line per finished simulation, `key | results`
+// (calibrate.h: log_line).
+class SimulationLog {
+ public:
+  // Replays PATH when it exists; a log written for another setup (or not a log) is refused
+  // rather than answered from; a line that is not whole is named with file:line on stderr and
+  // its simulation runs again.
+  SimulationLog(const std::string& path, const std::string& setup);
+  static std::string key(const Job& j);  // "tension gap .. E .. K .. sigma0 .. m .."
+  const Measured* find(const std::string& k) const;
+  void add(const std::string& k, const Measured& m);  // appended and flushed; throws when it cannot
+  size_t size() const { return done_.size(); }
+
+ private:
+  void read(const std::string& setup);
+  std::string path_;
+  std::map<std::string, Measured> done_;
+};
+
+// The shell command that runs one job in `dir` (mpirun, liggghts-fj, the deck and its -var).
+std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir);
+
+// The result of a finished job from the series its deck wrote in `dir` (ok = false with the reason).
+Measured read_result(const Job& j, const std::string& dir);
+
+// ---- simulations in process groups that die with fjcalibrate
+// Installs the handlers of SIGINT, SIGTERM and SIGHUP: forwarded to every running group (SIGKILL),
+// then fjcalibrate ends by the same signal.
+void forward_signals_to_simulations();
+// Starts `cmd` (/bin/sh -c) under a supervisor leading its own process group, which the kernel
+// tells to kill the group when fjcalibrate dies (PR_SET_PDEATHSIG); -1 when fork fails.
+pid_t start_group(const std::string& cmd);
+// Waits for the supervisor, then kills what is left in its group; the wait status.
+int wait_group(pid_t pid);
+
+// Runs jobs as an Evaluator of calibrate.h: answered from the log where it can, the rest in
+// batches of `jobs` side by side, each in WORK/sims/NNNN (job.txt, screen, the deck's files).
+class Simulations {
+ public:
+  using Command = std::function<std::string(const Job&, const std::string& dir)>;
+  // `command` defaults to simulation_command(s, ...); the log is WORK/calibration.log.
+  Simulations(const RunSetup& s, const std::string& setup, Command command = {});
+  std::vector<Measured> operator()(const std::vector<Job>& jobs);
+  size_t logged() const { return log_.size(); }
+  int ran = 0, cached = 0;                       // new simulations run, answered by the log
+  double seconds_run = 0, seconds_logged = 0;    // their run times
+
+ private:
+  std::string dir(int n) const;
+  void run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
+                 std::vector<Measured>& out);
+  const RunSetup& s_;
+  SimulationLog log_;
+  Command command_;
+  int next_ = 0;
+};
+
+// calibration.md: targets asked and achieved, the stages, the simulation counts and times, and
+// the deck lines of the parameters found.
+std::string calibration_table(const Targets& tg, const Calibration& cal, const Simulations& sims, double wall,
+                              const RunSetup& s);
+
+}  // namespace fj::post

@@ -1,0 +1,414 @@
+#include "reports.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "bond_columns.h"
+#include "bounds.h"
+
+namespace fs = std::filesystem;
+
+namespace fj::post {
+namespace {
+
+const auto num = report_number;
+
+const std::vector<double>& strain_column(const Series& s, const PostOptions& o) {
+  return s.column(o.strain == "grip" ? "grip_strain" : "gauge_strain");
+}
+
+// Points with integer and double arrays as VTK XML PolyData, written whole or not at all.
+void write_vtp(Outputs& out, const std::string& name, vtkPoints* pts, std::initializer_list<vtkIntArray*> ints,
+               std::initializer_list<vtkDoubleArray*> doubles) {
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  for (auto* a : ints) pd->GetPointData()->AddArray(a);
+  for (auto* a : doubles) pd->GetPointData()->AddArray(a);
+  out.polydata(name, pd);
+}
+
+// Voigt, Reuss and HS bounds beside a probe result when the series names the two phases
+// (`# @phase1_E`, `@phase1_nu`, `@phase2_E`, `@phase2_nu`, `@fraction` of phase 2; phase 2 with
+// E = 0 is a pore), and where E and nu lie between the HS bounds (0 on HS-, 1 on HS+).
+void add_bounds(const Series& s, double E, double nu, Report& r) {
+  const auto meta = [&](const char* k) { const auto it = s.meta.find(k); return it == s.meta.end() ? 0.0 : it->second; };
+  const double e1 = meta("phase1_E"), e2 = meta("phase2_E"), f = meta("fraction");
+  if (!(e1 > 0)) return;
+  const Moduli m1 = from_youngs_poisson(e1, meta("phase1_nu"));
+  const Moduli m2 = e2 > 0 ? from_youngs_poisson(e2, meta("phase2_nu")) : Moduli{0, 0};
+  const Bounds b = composite_bounds(m1, m2, f);
+  const double el = youngs(b.hs_lower), eu = youngs(b.hs_upper);
+  const double nl = poisson(b.hs_lower), nu_u = poisson(b.hs_upper);
+  r.add("fraction", f);
+  r.add("E_HS_lower_Pa", el);
+  r.add("E_HS_upper_Pa", eu);
+  r.add("E_voigt_Pa", youngs(b.voigt));
+  r.add("E_reuss_Pa", youngs(b.reuss));
+  r.add("E_HS_position", eu > el ? (E - el) / (eu - el) : std::nan(""));
+  r.add("nu_HS_lower", nl);
+  r.add("nu_HS_upper", nu_u);
+  r.add("nu_HS_position", nu_u != nl ? (nu - nl) / (nu_u - nl) : std::nan(""));
+  const double tol = 1e-9 * std::max(std::abs(eu), 1.0);
+  if (E < el - tol || E > eu + tol) r.notes.push_back("E lies outside the HS bounds");
+}
+
+// A bond dump X.dump with its series X_series.txt beside it (the WST deck writes wst.dump and
+// wst_series.txt): `fjpost wst.dump` analyses both, the series first.
+void add_companion_series(std::vector<std::string>& inputs, const std::function<void(const std::string&)>& say) {
+  const std::vector<std::string> given = inputs;
+  for (const auto& in : given) {
+    const fs::path p(in);
+    if (p.extension() != ".dump") continue;
+    const fs::path series = p.parent_path() / (p.stem().string() + "_series.txt");
+    bool listed = false;
+    for (const auto& g : inputs) listed = listed || (fs::exists(g) && fs::exists(series) && fs::equivalent(g, series));
+    if (!listed && fs::is_regular_file(series)) {
+      inputs.insert(inputs.begin(), series.string());
+      say(in + ": with its series " + series.string());
+    }
+  }
+}
+
+}  // namespace
+
+Report tension(const Series& s, PostOptions& o, Outputs& out) {
+  Report r{s.path, "tension", {}, {}};
+  const auto& e = strain_column(s, o);
+  const auto& sg = s.column("stress_Pa");
+  const TensionResult t = analyse_tension(e, sg, {o.lo, o.hi});
+  o.tension_e = t.fit.slope;
+  r.add("E_ap_Pa", t.fit.slope);
+  r.add("E_ap_fit_R2", t.fit.r2);
+  r.count("E_ap_fit_points", static_cast<long>(t.fit.points));
+  r.add("strength_Pa", t.peak_stress);
+  r.add("peak_strain", t.peak_strain);
+  r.add("E_s_Pa", t.secant);
+  r.add("E_s_over_E_ap", t.ratio);
+  r.add("post_peak_slope_Pa", t.softening);
+  r.add("final_stress_Pa", t.final_stress);
+  r.notes.push_back("E_ap: least-squares line of stress against " + o.strain + " strain before the peak, stress in [" +
+                    num(o.lo) + ", " + num(o.hi) + "] x peak; E_s = peak / strain at the peak");
+  if (s.has("grip_imbalance")) {
+    const auto& q = s.column("grip_imbalance");
+    double m = 0;
+    for (size_t i = 0; i <= t.peak_index; ++i) m += q[i];
+    m /= t.peak_index + 1;
+    r.add("grip_imbalance_before_peak", m);
+    if (m > 0.05) r.notes.push_back("warning: mean grip-force imbalance " + num(m) + " > 0.05: loading too fast to be quasi-static");
+  }
+  out.text("stress_strain.csv", csv({o.strain + "_strain", "stress_Pa"}, {&e, &sg}));
+  if (!o.no_png) {
+    std::vector<double> mpa(sg.size());
+    for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
+    Curve c{e, mpa, "", false, false};
+    Curve fit{{0, t.peak_strain}, {t.fit.intercept * 1e-6, (t.fit.intercept + t.fit.slope * t.peak_strain) * 1e-6},
+              "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false};
+    out.png("stress_strain.png", {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
+  }
+  return r;
+}
+
+Report cyclic(const Series& s, const PostOptions& o, Outputs& out) {
+  Report r{s.path, "cyclic", {}, {}};
+  const auto& e = strain_column(s, o);
+  const auto& sg = s.column("stress_Pa");
+  const CyclicResult c = analyse_cyclic(e, sg, s.column("cycle"), s.column("phase"));
+  r.add("E_ap_Pa", c.first_loading.slope);
+  r.add("E_ap_fit_R2", c.first_loading.r2);
+  std::vector<double> k, pk, rev, eu, d, res;
+  for (const CycleResult& cr : c.cycles) {
+    const std::string p = "cycle" + std::to_string(cr.cycle) + "_";
+    r.add(p + "peak_stress_Pa", cr.peak_stress);
+    r.add(p + "reversal_strain", cr.reversal_strain);
+    r.add(p + "unloading_modulus_Pa", cr.unloading.slope);
+    r.add(p + "damage", cr.damage);
+    r.add(p + "residual_strain", cr.residual_strain);
+    k.push_back(cr.cycle), pk.push_back(cr.peak_stress), rev.push_back(cr.reversal_strain), eu.push_back(cr.unloading.slope);
+    d.push_back(cr.damage);
+    res.push_back(cr.residual_strain);
+  }
+  r.notes.push_back("E_ap: first loading, stress in [0.2, 0.9] x its reversal stress; E per cycle: unloading in [0.2, 0.8] x its reversal stress; D = 1 - E / E_ap; residual strain = last unloading point - its stress / E");
+  out.text("stress_strain.csv", csv({o.strain + "_strain", "stress_Pa"}, {&e, &sg}));
+  out.text("cycles.csv", csv({"cycle", "peak_stress_Pa", "reversal_strain", "unloading_modulus_Pa", "damage", "residual_strain"},
+                             {&k, &pk, &rev, &eu, &d, &res}));
+  if (!o.no_png) {
+    std::vector<double> mpa(sg.size());
+    for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
+    out.png("stress_strain.png", {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
+    out.png("damage.png", {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
+  }
+  return r;
+}
+
+Report wst(const Series& s, const PostOptions& o, Outputs& out) {
+  Report r{s.path, "wst", {}, {}};
+  WstGeometry g = o.wst;
+  auto meta = [&](const char* key, const char* option, double& v) {  // an option given on the command line wins
+    if (!o.given.count(option) && s.meta.count(key)) v = s.meta.at(key);
+  };
+  meta("ligament_width", "--ligament-width", g.ligament_width);
+  meta("ligament_height", "--ligament-height", g.ligament_height);
+  meta("lever", "--lever", g.lever);
+  meta("youngs_modulus", "--E", g.youngs_modulus);
+  if (g.youngs_modulus == 0 && o.tension_e > 0) {  // E_ap of a tension series given in the same run
+    g.youngs_modulus = o.tension_e;
+    r.notes.push_back("E for l_ch and B: E_ap " + num(o.tension_e) + " Pa of the tension series of this run");
+  }
+  meta("wedge_angle_deg", "--wedge-angle", g.wedge_angle_deg);
+  meta("wedge_friction", "--wedge-friction", g.wedge_friction);
+  const auto& d = s.column("opening");
+  std::vector<double> fh;
+  if (s.has("fh")) fh = s.column("fh");
+  else for (double fv : s.column("fv")) fh.push_back(splitting_force(fv, g.wedge_angle_deg, g.wedge_friction));
+  const WstResult w = analyse_wst(d, fh, g);
+  r.add("F_H_max_N", w.fh_max);
+  // quasi-static indicators up to the peak, over the points above 10 % of it (the start-up excluded)
+  size_t ipk = 0;
+  for (size_t i = 0; i < fh.size(); ++i) if (fh[i] > fh[ipk]) ipk = i;
+  for (const char* col : {"imbalance", "ke_over_strain_energy"}) {
+    if (!s.has(col)) continue;
+    const auto& q = s.column(col);
+    double sum = 0, top = 0;
+    int n = 0;
+    for (size_t i = 0; i <= ipk; ++i)
+      if (fh[i] > 0.1 * w.fh_max) sum += q[i], top = std::max(top, q[i]), ++n;
+    if (std::string(col) == "imbalance") {
+      r.add("left_right_imbalance", n ? sum / n : 0);
+      if (n && sum / n > 0.05) r.notes.push_back("warning: mean left/right imbalance above 0.05: not quasi-static or not symmetric");
+    } else {
+      r.add("ke_over_strain_max_to_peak", top);
+    }
+  }
+  r.add("opening_at_F_H_max_m", w.opening_at_max);
+  r.add("G_f_J_per_m2", w.gf);
+  r.add("cutoff_opening_m", w.cutoff_opening);
+  r.add("sigma_NT_Pa", w.sigma_nt);
+  if (g.youngs_modulus > 0) r.add("l_ch_m", w.lch), r.add("brittleness_B", w.brittleness);
+  else r.notes.push_back("no Young's modulus (--E or '# @youngs_modulus'): l_ch and B not computed");
+  r.notes.push_back("G_f integrates F_H d(opening) up to F_H = " + num(g.cutoff) + " F_max after the peak" +
+                    (w.reached_cutoff ? "" : " (not reached: G_f is a lower bound)"));
+  out.text("fh_opening.csv", csv({"opening_m", "F_H_N"}, {&d, &fh}));
+  if (!o.no_png) {
+    Curve area{{}, {}, "G_f area", true, false};
+    for (size_t i = 0; i < d.size() && d[i] <= w.cutoff_opening; ++i) area.x.push_back(d[i]), area.y.push_back(fh[i]);
+    std::vector<Curve> cs;
+    if (area.x.size() > 1) cs.push_back(area);
+    cs.push_back({d, fh, "F_H", false, false});
+    out.png("fh_opening.png", cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
+  }
+  return r;
+}
+
+// Periodic homogenisation probes (kind "probe"): one row per relaxed probe, strains e_xx .. e_xy
+// (engineering shear) and stresses s_xx .. s_xy [Pa] in Voigt order.
+Report probe(const Series& s, Outputs& out) {
+  Report r{s.path, "probe", {}, {}};
+  static const char* comp[6] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+  const ProbeRows rows = probe_rows(s);
+  const ProbeResult p = analyse_probes(rows.strain, rows.stress);
+  r.count("probes", p.probes);
+  if (s.has("relaxed")) {
+    int unrelaxed = 0;
+    for (double v : s.column("relaxed")) unrelaxed += v != 1;
+    if (unrelaxed) r.notes.push_back("warning: " + std::to_string(unrelaxed) + " probe(s) did not relax (column relaxed 0): raise maxchunks");
+  }
+  for (int i = 0; i < 3; ++i) r.add(std::string("E_") + "xyz"[i] + "_Pa", p.youngs[i]);
+  r.add("E_mean_Pa", p.e_mean);
+  r.add("nu_mean", p.nu_mean);
+  r.add("E_directional_spread", p.e_spread);
+  r.add("nu_spread", p.nu_spread);
+  r.add("normal_shear_coupling", p.shear_coupling);
+  if (p.full) {
+    r.add("E_hill_Pa", p.e_hill);
+    r.add("nu_hill", p.nu_hill);
+    r.add("anisotropy_AU", p.anisotropy_au);
+  } else {
+    r.notes.push_back("shear probes missing: only the probed columns of C; E_i and nu_ij from the normal block");
+  }
+  add_bounds(s, p.full ? p.e_hill : p.e_mean, p.full ? p.nu_hill : p.nu_mean, r);
+  std::ostringstream c;
+  c << "row,C_1,C_2,C_3,C_4,C_5,C_6\n";
+  for (int i = 0; i < 6; ++i) {
+    c << comp[i];
+    for (int j = 0; j < 6; ++j) c << "," << (std::isnan(p.stiffness[i][j]) ? "" : num(p.stiffness[i][j]));
+    c << "\n";
+  }
+  out.text("stiffness.csv", c.str());
+  return r;
+}
+
+Report bonds(const std::string& path, const PostOptions& o, Outputs& out) {
+  Report r{path, "bonds", {}, {}};
+  std::vector<std::string> warnings;
+  const Snapshot last = pick_snapshot(path, -1, warnings);
+  for (const auto& w : warnings) r.notes.push_back("warning: " + w);
+  if (!last.local) throw ParseError(path + ": a dump of atoms, not of bonds (dump local of compute flatjoint/local)");
+  namespace bc = columns;
+  const auto name = [&](int column) { return bc::dump_name(o.compute_id, column); };
+  auto col = [&](int column) {
+    const int i = last.index(name(column));
+    if (i < 0) throw ParseError(path + ":" + std::to_string(last.first_line) + ": missing column " + name(column));
+    return i;
+  };
+  const int cx = col(bc::kCentreX), cy = col(bc::kCentreY), cz = col(bc::kCentreZ), cst = col(bc::kState);
+  const int ct = col(bc::kFailedTension), cs = col(bc::kFailedShear), cfirst = col(bc::kStepFirst);
+  const int crad = last.index(name(bc::kRadius)), cstr = last.index(name(bc::kTensileStrength));
+  std::vector<BondRow> rows(last.rows);
+  for (size_t i = 0; i < last.rows; ++i)
+    rows[i] = {{last.at(i, cx), last.at(i, cy), last.at(i, cz)}, static_cast<int>(last.at(i, cst)),
+               static_cast<int>(last.at(i, ct)), static_cast<int>(last.at(i, cs)), crad >= 0 ? last.at(i, crad) : 0};
+  const int axis = o.crack_axis[0] - 'x';
+  const CrackResult c = analyse_cracks(rows, axis, o.have_plane ? &o.plane : nullptr);
+  r.count("snapshot_step", static_cast<long>(last.step));
+  r.count("bonds", static_cast<long>(c.bonds));
+  r.count("partly_damaged", static_cast<long>(c.damaged));
+  r.count("broken", static_cast<long>(c.broken));
+  r.count("element_failures_tension", static_cast<long>(c.tension_elements));
+  r.count("element_failures_shear", static_cast<long>(c.shear_elements));
+  r.add("crack_plane_m", c.plane);
+  r.add("crack_spread_m", c.spread);
+  r.add("crack_spread_broken_m", c.spread_broken);
+  if (crad >= 0) r.add("crack_spread_over_bond_radius", c.spread_over_size);
+  r.notes.push_back(std::string("crack spread: RMS distance along ") + o.crack_axis + " of damaged and broken bonds from " +
+                    (o.have_plane ? "the given plane" : "their median plane") + "; small: a straight crack, large: deviated or branched");
+  // failures over time (cumulative bonds whose first failure happened by each step), by dominant mode
+  std::map<long, std::pair<long, long>> by_step;
+  for (size_t i = 0; i < last.rows; ++i) {
+    const long first = static_cast<long>(last.at(i, cfirst));
+    if (first < 0) continue;
+    auto& p = by_step[first];
+    (rows[i].tension >= rows[i].shear ? p.first : p.second)++;
+  }
+  std::vector<double> st, ten, she;
+  long a = 0, b = 0;
+  for (const auto& [step, p] : by_step) a += p.first, b += p.second, st.push_back(step), ten.push_back(a), she.push_back(b);
+  if (!st.empty()) out.text("failures_over_time.csv", csv({"step", "bonds_failed_tension", "bonds_failed_shear"}, {&st, &ten, &she}));
+  // failed bonds for ParaView: points coloured by state, mode and first-failure step
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIntArray> state, mode;
+  vtkNew<vtkDoubleArray> first, strength;
+  state->SetName("state"), mode->SetName("mode_tension0_shear1"), first->SetName("first_failure_step"), strength->SetName("tensile_strength_Pa");
+  for (size_t i = 0; i < last.rows; ++i) {
+    if (rows[i].state < 1) continue;
+    pts->InsertNextPoint(rows[i].x);
+    state->InsertNextValue(rows[i].state);
+    mode->InsertNextValue(rows[i].tension >= rows[i].shear ? 0 : 1);
+    first->InsertNextValue(last.at(i, cfirst));
+    strength->InsertNextValue(cstr >= 0 ? last.at(i, cstr) : 0);
+  }
+  write_vtp(out, "cracks.vtp", pts, {state, mode}, {first, strength});
+  // every bond: its state and local strengths (the seed's Fig. 11 strength map)
+  vtkNew<vtkPoints> all;
+  vtkNew<vtkIntArray> all_state;
+  vtkNew<vtkDoubleArray> all_strength;
+  all_state->SetName("state"), all_strength->SetName("tensile_strength_Pa");
+  for (size_t i = 0; i < last.rows; ++i) {
+    all->InsertNextPoint(rows[i].x);
+    all_state->InsertNextValue(rows[i].state);
+    all_strength->InsertNextValue(cstr >= 0 ? last.at(i, cstr) : 0);
+  }
+  write_vtp(out, "bonds.vtp", all, {all_state}, {all_strength});
+  return r;
+}
+
+// A dump of atoms (dump custom with id x y z): displacements of the last snapshot from the first,
+// as a DIC-like map for ParaView (the seed compares crack paths with DIC, Fig. 15).
+Report atoms(const std::string& path, Outputs& out) {
+  Report r{path, "atoms", {}, {}};
+  DumpReader reader(path);
+  Snapshot first, snap, last;
+  if (!reader.next(first)) reader.fail_no_snapshot();
+  auto cols = [&](const Snapshot& sn) {
+    static const char* names[4] = {"id", "x", "y", "z"};
+    std::array<int, 4> c{};
+    for (int k = 0; k < 4; ++k)
+      if ((c[k] = sn.index(names[k])) < 0)
+        throw ParseError(path + ":" + std::to_string(sn.first_line) + ": missing column " + names[k] +
+                         " (dump custom ... id x y z ...)");
+    return c;
+  };
+  const auto c0 = cols(first);
+  std::map<long, std::array<double, 3>> start;
+  for (size_t i = 0; i < first.rows; ++i)
+    start[static_cast<long>(first.at(i, c0[0]))] = {first.at(i, c0[1]), first.at(i, c0[2]), first.at(i, c0[3])};
+  last = first;
+  while (reader.next(snap)) std::swap(snap, last);
+  for (const auto& w : reader.warnings()) r.notes.push_back("warning: " + w);
+  const auto c1 = cols(last);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIntArray> ids;
+  vtkNew<vtkDoubleArray> disp, mag;
+  ids->SetName("id"), disp->SetName("displacement"), disp->SetNumberOfComponents(3), mag->SetName("displacement_magnitude");
+  double umax = 0, usum = 0;
+  long matched = 0;
+  for (size_t i = 0; i < last.rows; ++i) {
+    const auto it = start.find(static_cast<long>(last.at(i, c1[0])));
+    if (it == start.end()) continue;
+    const double x[3] = {last.at(i, c1[1]), last.at(i, c1[2]), last.at(i, c1[3])};
+    const double u[3] = {x[0] - it->second[0], x[1] - it->second[1], x[2] - it->second[2]};
+    const double m = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    pts->InsertNextPoint(x);
+    ids->InsertNextValue(static_cast<int>(it->first));
+    disp->InsertNextTuple(u);
+    mag->InsertNextValue(m);
+    umax = std::max(umax, m), usum += m, ++matched;
+  }
+  r.count("snapshots", static_cast<long>(reader.snapshots()));
+  r.count("first_step", static_cast<long>(first.step));
+  r.count("last_step", static_cast<long>(last.step));
+  r.count("atoms_matched", static_cast<long>(matched));
+  r.add("max_displacement_m", umax);
+  r.add("mean_displacement_m", matched ? usum / matched : 0);
+  write_vtp(out, "displacements.vtp", pts, {ids}, {disp, mag});
+  return r;
+}
+
+Report analyse(const std::string& in, PostOptions& o, Outputs& out) {
+  const std::string what = sniff(in);
+  if (what == "dump") return dump_is_local(in) ? bonds(in, o, out) : atoms(in, out);
+  if (what == "empty") throw ParseError(in + ": empty file");
+  if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
+  Series s = read_series(in);
+  if (!o.kind.empty()) s.kind = o.kind;
+  if (!o.given.count("--crack-axis") && s.meta.count("crack_axis")) {  // the deck says which axis the crack is normal to
+    const int a = static_cast<int>(s.meta.at("crack_axis"));
+    if (a >= 0 && a <= 2) o.crack_axis = std::string(1, "xyz"[a]);
+  }
+  const std::string kind = s.kind;
+  if (kind.empty()) throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
+  Report r;
+  if (kind == "tension") r = tension(s, o, out);
+  else if (kind == "cyclic") r = cyclic(s, o, out);
+  else if (kind == "wst") r = wst(s, o, out);
+  else if (kind == "probe") r = probe(s, out);
+  else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe (or give --kind)");
+  for (const auto& w : s.warnings) r.notes.push_back("warning: " + w);
+  return r;
+}
+
+std::vector<Report> analyse_inputs(PostOptions& o, Outputs& out, const std::function<void(const std::string&)>& say) {
+  for (const auto& in : o.inputs)
+    if (fs::equivalent(fs::path(in).parent_path().empty() ? "." : fs::path(in).parent_path(), out.dir()))
+      throw std::runtime_error(in + ": lies in the output directory; give another --out");
+  add_companion_series(o.inputs, say);
+  std::vector<Report> reps;
+  // tension series first: their E_ap serves a WST series of the same run
+  std::vector<std::string> order;
+  for (const auto& in : o.inputs) if (sniff(in) == "tension") order.push_back(in);
+  for (const auto& in : o.inputs) if (sniff(in) != "tension") order.push_back(in);
+  for (const auto& in : order) reps.push_back(analyse(in, o, out));
+  return reps;
+}
+
+}  // namespace fj::post

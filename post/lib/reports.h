@@ -1,0 +1,43 @@
+// fjpost's analyses, one per kind of input (docs/fjpost.md; formulas in analysis.h and
+// docs/formulas.md): a series table (tension, cyclic, wst, probe) or a dump (bonds of
+// `compute flatjoint/local`, atoms) -> a Report and its files in an Outputs directory.
+#pragma once
+
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "analysis.h"
+#include "readers.h"
+#include "report.h"
+
+namespace fj::post {
+
+struct PostOptions {
+  std::vector<std::string> inputs;
+  std::string out, kind, strain = "gauge", crack_axis = "z";
+  std::string compute_id = "fjl";  // ID of compute flatjoint/local: dump columns c_<ID>[k]
+  bool json = false, no_png = false, have_plane = false;
+  std::set<std::string> given;  // options given on the command line
+  double tension_e = 0;         // E_ap of a tension series analysed in this run (for B)
+  double lo = 0.1, hi = 0.5, plane = 0;
+  WstGeometry wst;
+};
+
+Report tension(const Series& s, PostOptions& o, Outputs& out);
+Report cyclic(const Series& s, const PostOptions& o, Outputs& out);
+Report wst(const Series& s, const PostOptions& o, Outputs& out);
+Report probe(const Series& s, Outputs& out);
+Report bonds(const std::string& path, const PostOptions& o, Outputs& out);
+Report atoms(const std::string& path, Outputs& out);
+
+// One input, by what it is (sniff): a dump of bonds or atoms, or a series of its kind.
+Report analyse(const std::string& in, PostOptions& o, Outputs& out);
+
+// Every input of o, tension series first (their E_ap serves a WST series of the same run); a bond
+// dump X.dump brings its series X_series.txt along (each such pairing passed to `say`). Inputs
+// inside the output directory are refused.
+std::vector<Report> analyse_inputs(PostOptions& o, Outputs& out, const std::function<void(const std::string&)>& say);
+
+}  // namespace fj::post

@@ -1,0 +1,160 @@
+// fjcalibrate's simulations (post/lib/calibrate_run.h) without LIGGGHTS: the log replayed, torn
+// lines run again, a log of another setup refused; jobs run as shell commands in their own
+// directories (a stand-in copies a known tension series), answered from the log on a rerun,
+// stopped by --max-simulations, and a failed one named with its directory.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "calibrate_run.h"
+#include "fnv1a.h"
+#include "tmp_dir.h"
+
+using namespace fj::post;
+namespace fs = std::filesystem;
+
+namespace {
+std::string fresh_dir(const std::string& name) { return fresh_test_dir("calibrate_run_" + name); }
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Job tension_job(double E) {
+  Job j{Test::tension, {}};
+  j.p.E = E;
+  return j;
+}
+
+Measured measured(double E) {
+  Measured m;
+  m.E = E, m.nu = 0.2, m.strength = 8e6, m.es_ratio = 0.8, m.seconds = 1.5, m.ok = true;
+  return m;
+}
+
+// A stand-in for LIGGGHTS: the bilinear tension series (E_ap 50 GPa, peak 8 MPa) as the deck's output.
+std::string copy_bilinear(const Job&, const std::string& dir) {
+  return "cp '" + std::string(FJ_POST_DATA) + "/bilinear_series.txt' '" + dir + "/tension_series.txt'";
+}
+}  // namespace
+
+TEST_CASE("calibrate run: file hash is the kernel's FNV-1a (fnv1a.h) of all the bytes, read in blocks", "[calibrate_run]") {
+  const std::string d = fresh_dir("hash");
+  std::string bytes;
+  for (int i = 0; i < 200000; ++i) bytes += static_cast<char>(i * 7 % 251);  // three 64 KiB blocks and a rest
+  std::ofstream(d + "/big", std::ios::binary) << bytes;
+  std::ofstream(d + "/empty");
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fj::fnv1a(bytes.data(), bytes.size())));
+  CHECK(file_hash(d + "/big") == hex);
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fj::kFnvBasis));
+  CHECK(file_hash(d + "/empty") == hex);
+  CHECK(file_hash("") == "-");
+}
+
+TEST_CASE("calibrate run: log keys name the test and the parameters to 10 digits", "[calibrate_run]") {
+  Job j{Test::tension, {}};
+  CHECK(SimulationLog::key(j) == "tension gap 0.0001 E 7.8e+10 K 2 sigma0 6000000 m inf");
+  j.test = Test::probe, j.p.K = 1.0 / 3;
+  CHECK(SimulationLog::key(j) == "probe gap 0.0001 E 7.8e+10 K 0.3333333333");
+}
+
+TEST_CASE("calibrate run: the log is replayed; torn lines run again; another setup is refused", "[calibrate_run]") {
+  const std::string log = fresh_dir("log") + "/calibration.log";
+  {
+    SimulationLog l(log, "cell abc");
+    CHECK(l.size() == 0);
+    l.add("k1", measured(1e9));
+  }
+  CHECK(slurp(log).rfind("# setup cell abc\nk1 | E 1000000000 nu ", 0) == 0);
+  std::ofstream(log, std::ios::app) << "k2 | E 2e9 nu 0.2 strength";  // killed while writing
+  {
+    SimulationLog l(log, "cell abc");
+    CHECK(l.size() == 1);
+    REQUIRE(l.find("k1") != nullptr);
+    CHECK(l.find("k1")->E == 1e9);
+    CHECK(l.find("k1")->seconds == 1.5);
+    CHECK(l.find("k2") == nullptr);
+    l.add("k2", measured(2e9));  // on a line of its own, after the torn one
+  }
+  CHECK(SimulationLog(log, "cell abc").size() == 2);
+  CHECK_THROWS_WITH(SimulationLog(log, "cell xyz"), Catch::Contains("was written for another setup (cell abc; now cell xyz)"));
+  std::ofstream(log) << "not a log\n";
+  CHECK_THROWS_WITH(SimulationLog(log, "cell abc"), Catch::Contains("has no '# setup' line"));
+}
+
+TEST_CASE("calibrate run: jobs run in their directories, once; a rerun answers from the log", "[calibrate_run]") {
+  RunSetup s;
+  s.work = fresh_dir("sims");
+  s.jobs = 2;
+  {
+    Simulations sims(s, "setup 1", copy_bilinear);
+    const auto r = sims({tension_job(1e9), tension_job(2e9), tension_job(1e9)});
+    REQUIRE(r.size() == 3);
+    CHECK(sims.ran == 2);  // the same job twice in one batch runs once
+    for (const auto& m : r) {
+      CHECK(m.ok);
+      CHECK(m.E == Approx(5e10));
+      CHECK(m.strength == Approx(8e6));
+    }
+    CHECK(fs::exists(s.work + "/sims/0000/job.txt"));
+    CHECK(fs::exists(s.work + "/sims/0001/tension_series.txt"));
+    CHECK_FALSE(fs::exists(s.work + "/sims/0002"));
+  }
+  Simulations again(s, "setup 1", [](const Job&, const std::string&) { return std::string("exit 1"); });
+  CHECK(again.logged() == 2);
+  const auto r = again({tension_job(2e9)});
+  CHECK(again.ran == 0);
+  CHECK(again.cached == 1);
+  CHECK(r[0].E == Approx(5e10));
+}
+
+TEST_CASE("calibrate run: --max-simulations stops; a failed simulation is named and not logged", "[calibrate_run]") {
+  RunSetup s;
+  s.work = fresh_dir("stop");
+  s.max_new = 1;
+  Simulations sims(s, "setup", copy_bilinear);
+  CHECK_THROWS_AS(sims({tension_job(1e9), tension_job(2e9)}), Interrupted);
+  CHECK(sims.ran == 1);
+  RunSetup f;
+  f.work = fresh_dir("fail");
+  Simulations failing(f, "setup", [](const Job&, const std::string&) { return std::string("exit 3"); });
+  CHECK_THROWS_WITH(failing({tension_job(1e9)}), Catch::Contains("LIGGGHTS stopped in " + f.work + "/sims/0000"));
+  CHECK(failing.logged() == 0);
+  Simulations no_series(f, "setup", [](const Job&, const std::string&) { return std::string("true"); });
+  CHECK_THROWS_WITH(no_series({tension_job(1e9)}), Catch::Contains("tension_series.txt: cannot open"));
+}
+
+TEST_CASE("calibrate run: the command runs the deck of the test with the job's parameters", "[calibrate_run]") {
+  RunSetup s;
+  s.decks = "/src", s.liggghts = "/bin/liggghts-fj", s.specimen = "/d/spec.data", s.cell = "/d/cell.data", s.np = 2;
+  const std::string t = simulation_command(s, tension_job(1e9), "/w/sims/0000");
+  CHECK(t.rfind("cd '/w/sims/0000' && mpirun -np 2 '/bin/liggghts-fj' -log log -echo none -var common '/src/examples/common'", 0) == 0);
+  CHECK(t.find("-var fjE 1000000000 -var fjK 2") != std::string::npos);
+  CHECK(t.find("-var m inf -var seed 15485863 -in '/src/examples/tension/in.tension' > screen 2>&1") != std::string::npos);
+  const std::string c = simulation_command(s, {Test::compression, {}}, "/w");
+  CHECK(c.find("-var data '/d/cell.data' -var gap 0.0001 -var E1 7.8e+10 -var K1 2 -var eps -1e-05") != std::string::npos);
+}
+
+TEST_CASE("calibrate run: the table says what was reached and gives the deck lines", "[calibrate_run]") {
+  RunSetup s;
+  s.work = fresh_dir("table");
+  Simulations sims(s, "setup");
+  Targets tg;
+  tg.E.set = true, tg.E.value = 5e10, tg.E.tol = 0.01, tg.elastic = Test::tension;
+  Calibration cal;
+  cal.tension = measured(5.01e10);
+  cal.all_reached = true;
+  cal.params.E = 9e10;
+  const std::string t = calibration_table(tg, cal, sims, 3.0, s);
+  CHECK(t.find("| E_ap (tension) [Pa] | 5e+10 | 5.01e+10 | +0.20 % | 1 % | yes |") != std::string::npos);
+  CHECK(t.find("all targets reached\n") != std::string::npos);
+  CHECK(t.find("fix fj1 all property/global flatjointYoungsModulus peratomtypepair 1 9e+10\n") != std::string::npos);
+}

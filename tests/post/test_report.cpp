@@ -1,0 +1,103 @@
+// fjpost's reports (post/lib/report.h, reports.h): the table and the JSON of a report, the JSON
+// values parsed back, the analyses of whole inputs, and bond dumps of another compute ID.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "report.h"
+#include "reports.h"
+#include "tmp_dir.h"
+
+using namespace fj::post;
+namespace fs = std::filesystem;
+
+namespace {
+// An output directory fjpost makes: not there yet, in a fresh parent.
+std::string fresh_dir(const std::string& name) { return fresh_test_dir("report_" + name) + "/out"; }
+
+Report example() {
+  Report r{"a \"quoted\" file.txt", "tension", {}, {}};
+  r.add("E_ap_Pa", 5e10);
+  r.add("ratio", 0.123456789);
+  r.add("E_s_over_E_ap", std::nan(""));
+  r.count("points", 42);
+  r.notes.push_back("a note");
+  return r;
+}
+}  // namespace
+
+TEST_CASE("report table: key column 34 wide, 6 digits, counts whole, null for non-finite", "[report]") {
+  const std::string t = table_text({example()}, {"out/x.csv"});
+  CHECK(t == "fjpost: a \"quoted\" file.txt: recognised: tension series\n"
+             "  E_ap_Pa                            5e+10\n"
+             "  ratio                              0.123457\n"
+             "  E_s_over_E_ap                      null\n"
+             "  points                             42\n"
+             "  # a note\n"
+             "fjpost: wrote out/x.csv\n");
+}
+
+TEST_CASE("report JSON: keys in report order, values as the table prints them, parsed back", "[report]") {
+  const auto j = nlohmann::ordered_json::parse(json_text({example()}, {"out/x.csv"}));
+  const auto& r = j.at("results").at(0);
+  CHECK(r.at("file") == "a \"quoted\" file.txt");
+  CHECK(r.at("kind") == "tension");
+  CHECK(r.at("E_ap_Pa").get<double>() == 5e10);
+  CHECK(r.at("ratio").get<double>() == 0.123457);  // rounded to 6 digits, as in the table
+  CHECK(r.at("E_s_over_E_ap").is_null());
+  CHECK(r.at("points").is_number_integer());
+  CHECK(r.at("points").get<long>() == 42);
+  CHECK(r.at("notes") == std::vector<std::string>{"a note"});
+  CHECK(j.at("written") == std::vector<std::string>{"out/x.csv"});
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : r.items()) keys.push_back(k);
+  CHECK(keys == std::vector<std::string>{"file", "kind", "E_ap_Pa", "ratio", "E_s_over_E_ap", "points", "notes"});
+}
+
+TEST_CASE("report JSON: a file name that is not UTF-8 is replaced, not an exception", "[report]") {
+  Report r{std::string("bad\xff.txt"), "wst", {}, {}};
+  CHECK_NOTHROW(nlohmann::json::parse(json_text({r}, {})));
+}
+
+TEST_CASE("report: the bilinear tension series gives E_ap 50 GPa in the parsed JSON", "[report]") {
+  std::vector<std::string> written;
+  Outputs out(fresh_dir("bilinear"), written);
+  PostOptions o;
+  o.inputs = {std::string(FJ_POST_DATA) + "/bilinear_series.txt"};
+  o.no_png = true;
+  const auto reps = analyse_inputs(o, out, [](const std::string&) {});
+  const auto j = nlohmann::json::parse(json_text(reps, written));
+  CHECK(j["results"][0]["kind"] == "tension");
+  CHECK(j["results"][0]["E_ap_Pa"].get<double>() == 5e10);
+  CHECK(j["results"][0]["strength_Pa"].get<double>() == 8e6);
+  CHECK(j["written"].size() == 1);  // stress_strain.csv
+  CHECK(fs::exists(out.dir() + "/stress_strain.csv"));
+}
+
+TEST_CASE("report: bond columns of another compute ID with --compute-id, else named as missing", "[report]") {
+  const std::string d = fresh_test_dir("report_bonds_id");
+  const std::string dump = d + "/bd.dump";
+  std::string head = "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ENTRIES\n2\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 1\n0 1\nITEM: ENTRIES";
+  for (int k = 1; k <= 19; ++k) head += " c_bd[" + std::to_string(k) + "]";
+  std::ofstream(dump) << head << "\n"
+                      << "1 2 0 0 0.5 0 0 1 16 0 0 0 -1 -1 6e6 3e7 1e-3 0 0\n"
+                      << "1 3 0 0 0.5 0 0 1 0 12 4 2 40 60 6e6 3e7 1e-3 0 0\n";
+  std::vector<std::string> written;
+  PostOptions o;
+  {
+    Outputs out(d + "/default", written);
+    CHECK_THROWS_WITH(bonds(dump, o, out), Catch::Contains("bd.dump:1: missing column c_fjl[3]"));
+  }
+  o.compute_id = "bd";
+  Outputs out(d + "/bd", written);
+  const Report r = bonds(dump, o, out);
+  CHECK(r.text("bonds") == "2");
+  CHECK(r.text("broken") == "1");
+  CHECK(r.text("element_failures_tension") == "12");
+  CHECK(r.text("snapshot_step") == "5");
+}
