@@ -7,7 +7,7 @@
 
 namespace fj {
 
-constexpr std::uint64_t kFnvBasis = 1469598103934665603ull;
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ull;  // 0xcbf29ce484222325, the 64-bit offset basis
 
 inline std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = kFnvBasis) {
   const unsigned char* p = static_cast<const unsigned char*>(data);

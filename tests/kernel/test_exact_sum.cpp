@@ -125,3 +125,11 @@ TEST_CASE("exact sums: a pair's opposite forces equal two separate adds, and tak
     CHECK((fa[0] == 0 && fa[1] == 0 && fa[2] == 0 && tqa[0] == 0 && tqa[1] == 0 && tqa[2] == 0));
   }
 }
+
+#include "fnv1a.h"
+
+TEST_CASE("FNV-1a 64 gives the published values", "[fnv1a]") {
+  CHECK(fj::fnv1a("", 0) == 0xcbf29ce484222325ull);  // the offset basis
+  CHECK(fj::fnv1a("a", 1) == 0xaf63dc4c8601ec8cull);
+  CHECK(fj::fnv1a("foobar", 6) == 0x85944171f73967e8ull);
+}
