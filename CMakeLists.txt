@@ -43,6 +43,8 @@ add_library(fj_liggghts STATIC
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/fix_flatjoint_continuation.cpp
   src/liggghts/fix_flatjoint_weibull.cpp
+  src/liggghts/fix_flatjoint_thermal.cpp
+  src/liggghts/fix_flatjoint_temperature.cpp
   src/liggghts/fix_damping_local.cpp
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp)

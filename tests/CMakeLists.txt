@@ -62,6 +62,14 @@ fj_bad_input("exact sums not 0 or 1" "flatjointExactSums 2: allowed 0 or 1" -var
 fj_bad_input("no atom map" "needs an atom map to find bond partners: add 'atom_modify map array'" -var map 0)
 # the message of a stop on one rank reaches the screen before the abort (no mpirun, no log)
 fj_bad_input("non-finite force reported before the abort" "ERROR on proc 0: flatjoint: non-finite force or torque .*in the contact between atoms 1 and 2 at step 0" -var same 1)
+fj_bad_input("thermal expansion without a reference temperature" "property flatjointThermalExpansion needs flatjointReferenceTemperature" -var thermal 1)
+fj_bad_input("reference temperature without expansion" "property flatjointReferenceTemperature needs flatjointThermalExpansion" -var thermal 2)
+fj_bad_input("thermal expansion without temperatures" "flatjointThermalExpansion needs a temperature per atom: fix flatjoint/temperature" -var thermal 3)
+fj_bad_input("negative ramp temperature" "fix flatjoint/temperature: Ta -5: must be an absolute temperature >= 0 K" -var thermal 4)
+fj_bad_input("negative field temperature" "atom 1 has the temperature -10 K at step 0: absolute temperatures must be finite and >= 0" -var thermal 5)
+fj_bad_input("thermal expansion out of range" "flatjointThermalExpansion 0.01: allowed \\(-0.001, 0.001\\) 1/K \\(atom type 1\\)" -var thermal 6)
+fj_bad_input("reference temperature given twice" "Fix property/global \\(id th3\\): There is already a fix that registers a variable of the same name" -var thermal 7)
+fj_bad_input("ramp rate zero" "fix flatjoint/temperature: rate 0: must be > 0 K/s" -var thermal 8)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart
@@ -100,6 +108,10 @@ set_tests_properties("energy: no drift at 0.9 dt_crit, spin about the bond axis 
 add_test(NAME "faults: refused, counted or stopped with a message"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/faults.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/faults")
 set_tests_properties("faults: refused, counted or stopped with a message" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ---- thermal expansion: free and periodic closed forms, 1 vs 2 ranks, restart in a ramp
+add_test(NAME "thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/thermal.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/thermal")
+set_tests_properties("thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 # ---- fracture reproduced bit for bit: 1, 2, 4 ranks, a split run, a restart
 add_test(NAME "reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/reproduce.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/reproduce")

@@ -18,7 +18,8 @@ namespace fj {
 namespace slot {
 enum : int {
   kFlag = 0,          // 0 never bonded, 1 bonded (installed)
-  kD0 = 1,            // centre distance at installation [m]
+  kD0 = 1,            // rest length at the reference temperature: the centre distance at
+                      // installation, less the thermal strains then (law/thermal.h) [m]
   kT1 = 2,            // interface frame first axis t1 (global, 3 slots)
   kNormal = 5,        // normal at the last update (global, 3 slots)
   kTheta = 8,         // relative rotation of body 2 w.r.t. 1 in (t1,t2,n) [rad] (3 slots)
@@ -56,7 +57,7 @@ public:
 
   // ---- read
   bool bonded() const { return h_[slot::kFlag] == 1.0; }
-  double install_distance() const { return h_[slot::kD0]; }
+  double reference_rest_length() const { return h_[slot::kD0]; }
   double last_distance() const { return h_[slot::kDistPrev]; }
   Vec3 t1() const { return vec3(slot::kT1); }
   Vec3 normal() const { return vec3(slot::kNormal); }
@@ -80,9 +81,10 @@ public:
     for (int k = 0; k < history_size(l); ++k) h_[k] = 0.0;
   }
   template <bool W = kWritable, class = std::enable_if_t<W>>
-  void install(double distance, const Vec3& t1, const Vec3& n, double tensile, double cohesion) const {
+  void install(double rest_length, double distance, const Vec3& t1, const Vec3& n, double tensile,
+               double cohesion) const {
     h_[slot::kFlag] = 1;
-    h_[slot::kD0] = distance;
+    h_[slot::kD0] = rest_length;
     h_[slot::kDistPrev] = distance;
     set_vec3(slot::kT1, t1);
     set_vec3(slot::kNormal, n);

@@ -6,6 +6,7 @@
 #include "law/element.h"
 #include "law/intact.h"
 #include "law/kinematics.h"
+#include "law/thermal.h"
 
 namespace fj {
 
@@ -212,7 +213,7 @@ void install(BondView b, const Layout& layout, const Pair& p, double tensile, do
   int axis = 0;  // the global axis least aligned with n gives a well-conditioned t1
   n.cwiseAbs().minCoeff(&axis);
   const Frame f = law::orthonormal(Vec3::Unit(axis), n);
-  b.install(dist, f.t1, n, tensile, cohesion);
+  b.install(law::reference_rest_length(dist, p), dist, f.t1, n, tensile, cohesion);
 }
 
 Result advance(BondView b, const Pair& p, const BondParams& bp, const Layout& layout, double dt, long step,
@@ -246,7 +247,7 @@ Result retire(BondView b, const BondParams& bp, const Layout& layout, long step)
   last.x1 = Vec3::Zero();
   last.x2 = b.last_distance() * b.normal();
   last.w1 = last.w2 = Vec3::Zero();
-  last.r1 = last.r2 = 0.5 * b.install_distance();  // radii enter only the levers, not the energy
+  last.r1 = last.r2 = 0.5 * b.reference_rest_length();  // radii enter only the levers, not the energy
   const Result held = evaluate(b, last, bp, layout);
   Result r;
   r.new_tension = fail_remaining_in_tension(b, layout, step);

@@ -17,9 +17,13 @@ struct BondParams {
 // Relative translation is taken from the positions (x2 - x1 now and at the last update), so it
 // holds for integrated spheres (half-step velocities) and prescribed ones (fix move) alike;
 // rotation from the spins w, as LIGGGHTS keeps no orientation.
+// Thermal strains e = alpha (T - T_ref) of the two spheres (0 without thermal expansion) scale
+// each sphere's contribution to the bond's rest length (law/thermal.h); r1, r2 are the radii
+// now, already expanded.
 struct Pair {
   Vec3 x1, x2, w1, w2;
   double r1, r2;
+  double e1 = 0, e2 = 0;
 };
 
 struct Result {

@@ -60,6 +60,12 @@ const std::vector<PropertySpec>& properties() {
        "accepted time step / critical time step (> 1 warns)", nullptr},
       {"flatjointExactSums", Style::kScalar, 1, "-", "-", false, 1, at_least(0), at_most(1), true,
        "order-independent force sums and exact continuation of runs", nullptr},
+      // thermal strain alpha (T - T_ref) of each sphere and of its half of every bond (law/thermal.h)
+      {"flatjointThermalExpansion", Style::kPerType, 1, "alpha", "1/K", false, 0, above(-1e-3), below(1e-3), false,
+       "linear thermal expansion coefficient of the atom type", nullptr, "flatjointReferenceTemperature"},
+      {"flatjointReferenceTemperature", Style::kScalar, 1, "T_ref", "K", false, 0, above(0), none(), false,
+       "temperature at which the data file's radii hold (bonds installed there are stress-free)", nullptr,
+       "flatjointThermalExpansion"},
   };
   return table;
 }
@@ -86,6 +92,8 @@ std::string allowed_text(const PropertySpec& s) {
 
 std::string default_text(const PropertySpec& s) {
   if (s.required) return "required";
+  if (s.needs && s.style == Style::kScalar) return std::string("with ") + s.needs;
+  if (s.needs) return "none";
   if (s.style == Style::kVector && std::string(s.name) == "flatjointElements") {
     const Settings d;
     return std::to_string(d.rings) + " " + std::to_string(d.sectors);
@@ -126,6 +134,7 @@ std::string apply_setting(const PropertySpec& spec, const std::vector<double>& v
   const std::string why = check_value(spec, values[0]);
   if (!why.empty()) return why;
   if (name == "flatjointTimestepFraction") settings.timestep_fraction = values[0];
+  else if (name == "flatjointReferenceTemperature") settings.reference_temperature = values[0];
   else if (name == "flatjointExactSums") settings.exact_sums = values[0] == 1;
   else return name + ": not a global setting";
   return "";
@@ -140,6 +149,7 @@ std::string properties_help(const std::string& indent) {
   out += line;
   for (const PropertySpec& s : properties()) {
     const std::string style = s.style == Style::kPerTypePair ? "peratomtypepair"
+                              : s.style == Style::kPerType   ? "peratomtype"
                               : s.style == Style::kScalar    ? "scalar"
                                                              : "vector " + std::to_string(s.count);
     snprintf(line, sizeof line, "%s%-27s %-16s %-8s %-9s %-17s %s\n", indent.c_str(), s.name, style.c_str(), s.unit,

@@ -22,12 +22,13 @@ struct Material {          // per type pair, as the deck gives it
 // Run settings that are one value (or one small vector) for the whole deck.
 struct Settings {
   int rings = 2, sectors = 8;      // flatjointElements (seed D3.1 Fig. 1: 2 x 8 = 16)
+  double reference_temperature = 0;  // flatjointReferenceTemperature [K] (0: not given)
   double timestep_fraction = 1.0;  // flatjointTimestepFraction
   bool exact_sums = true;          // flatjointExactSums
 };
 
 // How a property is given with `fix ID all property/global NAME STYLE ...`.
-enum class Style { kPerTypePair, kScalar, kVector };
+enum class Style { kPerTypePair, kPerType, kScalar, kVector };
 
 // One end of an allowed interval.
 struct Bound {
@@ -48,6 +49,7 @@ struct PropertySpec {
   bool integer;         // values must be whole numbers
   const char* help;     // one line: what it is
   double Material::*field;  // per-type-pair properties: where the value goes (nullptr otherwise)
+  const char* needs = nullptr;  // another property that must be given with this one
 };
 
 // Every flat-joint property, in documentation order.

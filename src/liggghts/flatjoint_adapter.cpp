@@ -14,6 +14,7 @@
 #include "contact_model_constants.h"
 #include "error.h"
 #include "fix_flatjoint_ledger.h"
+#include "fix_flatjoint_thermal.h"
 #include "fix_flatjoint_weibull.h"
 #include "flatjoint_messages.h"
 #include "force.h"
@@ -90,6 +91,7 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   law_signature_ = property_signature(lmp, deck_);
   timestep_.configure(lmp, deck_.settings.timestep_fraction);
   attach_ledger();
+  attach_thermal();
   claim_ledger();
   find_weibull();
   set_contact_range();
@@ -112,6 +114,18 @@ void FlatJointBond::attach_ledger() {
     refuse(lmp, std::string(kCaller) + ": flatjointElements " + std::to_string(layout_.rings()) + " " +
                     std::to_string(layout_.sectors()) + " differs from the layout " + std::to_string(ledger_->rings()) +
                     " " + std::to_string(ledger_->sectors()) + " the bonds were installed with");
+}
+
+void FlatJointBond::attach_thermal() {
+  thermal_ = nullptr;
+  const std::vector<double>* alpha = deck_.expansion();
+  if (!alpha) return;  // no thermal expansion: no fix, no cost
+  if (modify->find_fix(kThermalId) < 0) {
+    const char* args[3] = {kThermalId, "all", "flatjoint/thermal"};
+    modify->add_fix(3, const_cast<char**>(args));
+  }
+  thermal_ = static_cast<FixFlatJointThermal*>(modify->fix[modify->find_fix(kThermalId)]);
+  thermal_->configure(*alpha, deck_.settings.reference_temperature);
 }
 
 void FlatJointBond::claim_ledger() {
@@ -254,6 +268,10 @@ fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   p.w2 = fj::Vec3(atom->omega[b][0], atom->omega[b][1], atom->omega[b][2]);
   p.r1 = atom->radius[a];
   p.r2 = atom->radius[b];
+  if (thermal_) {
+    p.e1 = thermal_->strain(a);
+    p.e2 = thermal_->strain(b);
+  }
   return p;
 }
 

@@ -29,6 +29,7 @@ namespace fjl {
 constexpr int kCohesionFlatJoint = 40;
 
 class FixFlatJointLedger;
+class FixFlatJointThermal;
 class FixFlatJointWeibull;
 
 class FlatJointBond : protected LAMMPS_NS::Pointers {
@@ -78,6 +79,7 @@ public:
 
 private:
   void attach_ledger();
+  void attach_thermal();
   void claim_ledger();
   void find_weibull();
   void set_contact_range();
@@ -106,6 +108,7 @@ private:
   TimeStepCheck timestep_;
   FixFlatJointLedger* ledger_ = nullptr;
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
+  FixFlatJointThermal* thermal_ = nullptr;  // thermal strains (flatjointThermalExpansion), else none
 
   // per pass
   bool installing_ = false;

@@ -21,15 +21,19 @@ constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
 constexpr double kPi = 3.14159265358979323846;
 
 const char* style_word(fj::Style s) {
-  return s == fj::Style::kPerTypePair ? "peratomtypepair" : s == fj::Style::kScalar ? "scalar" : "vector";
+  return s == fj::Style::kPerTypePair ? "peratomtypepair"
+         : s == fj::Style::kPerType   ? "peratomtype"
+         : s == fj::Style::kScalar    ? "scalar"
+                                      : "vector";
 }
 
+// The property/global fix that gives `name` (LIGGGHTS refuses a second one with the same name).
 FixPropertyGlobal* find_fix(LAMMPS* lmp, const char* name) {
   for (int k = 0; k < lmp->modify->nfix; ++k) {
     Fix* f = lmp->modify->fix[k];
     if (strcmp(f->style, "property/global") != 0) continue;
     FixPropertyGlobal* p = static_cast<FixPropertyGlobal*>(f);
-    for (const char* style : {"scalar", "vector", "peratomtypepair"})
+    for (const char* style : {"scalar", "vector", "peratomtype", "peratomtypepair"})
       if (p->check_fix(name, style, 0, 0, kCaller, false)) return p;
   }
   return nullptr;
@@ -57,9 +61,27 @@ void read_pair_property(LAMMPS* lmp, const fj::PropertySpec& s, LawTable& laws) 
     }
 }
 
-void read_setting(LAMMPS* lmp, const fj::PropertySpec& s, fj::Settings& settings) {
+void read_type_property(LAMMPS* lmp, const fj::PropertySpec& s, DeckProperties& d) {
+  const int n = lmp->atom->ntypes;
+  FixPropertyGlobal* p = find_fix(lmp, s.name);
+  if (!p) return;  // not used by this deck
+  if (!p->check_fix(s.name, "peratomtype", n, 0, kCaller, false))
+    refuse(lmp, std::string(kCaller) + ": property " + s.name + " must be peratomtype with " + std::to_string(n) +
+                    " values (fix ID all property/global " + s.name + " peratomtype <one per atom type>)");
+  std::vector<double>& v = d.per_type[s.name];
+  v.assign(n + 1, 0.0);
+  for (int t = 1; t <= n; ++t) {
+    v[t] = p->compute_vector(t - 1);
+    const std::string why = fj::check_value(s, v[t]);
+    if (!why.empty()) refuse(lmp, std::string(kCaller) + ": " + why + " (atom type " + std::to_string(t) + ")");
+  }
+}
+
+void read_setting(LAMMPS* lmp, const fj::PropertySpec& s, DeckProperties& d) {
+  fj::Settings& settings = d.settings;
   FixPropertyGlobal* p = find_fix(lmp, s.name);
   if (!p) return;  // the default
+  d.given_globals[s.name] = true;
   std::vector<double> values;
   if (s.style == fj::Style::kScalar && p->check_fix(s.name, "scalar", 0, 0, kCaller, false)) {
     values.push_back(p->compute_scalar());
@@ -92,8 +114,12 @@ DeckProperties read_properties(LAMMPS* lmp) {
   d.laws = LawTable(lmp->atom->ntypes);
   for (const fj::PropertySpec& s : fj::properties()) {
     if (s.style == fj::Style::kPerTypePair) read_pair_property(lmp, s, d.laws);
-    else read_setting(lmp, s, d.settings);
+    else if (s.style == fj::Style::kPerType) read_type_property(lmp, s, d);
+    else read_setting(lmp, s, d);
   }
+  for (const fj::PropertySpec& s : fj::properties())  // properties that only make sense together
+    if (s.needs && d.given(s.name) && !d.given(s.needs))
+      refuse(lmp, std::string(kCaller) + ": property " + s.name + " needs " + s.needs + " (docs/cohesion_flatjoint.md)");
   const int n = d.laws.ntypes();
   for (int i = 1; i <= n; ++i)
     for (int j = 1; j <= n; ++j) {

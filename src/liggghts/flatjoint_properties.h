@@ -3,6 +3,8 @@
 // property, the value and the allowed range, before the first step.
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "flatjoint.h"
@@ -35,6 +37,14 @@ private:
 struct DeckProperties {
   LawTable laws;
   fj::Settings settings;
+  std::map<std::string, std::vector<double>> per_type;  // given per-atom-type properties, 1-based
+  bool given(const std::string& name) const { return per_type.count(name) > 0 || given_globals.count(name) > 0; }
+  std::map<std::string, bool> given_globals;            // scalar / vector properties the deck gave
+  // thermal expansion coefficient of each type (empty: no thermal expansion)
+  const std::vector<double>* expansion() const {
+    auto it = per_type.find("flatjointThermalExpansion");
+    return it == per_type.end() ? nullptr : &it->second;
+  }
 };
 
 DeckProperties read_properties(LAMMPS_NS::LAMMPS* lmp);

@@ -9,6 +9,8 @@
 #include "fix_damping_local.h"
 #include "fix_flatjoint_continuation.h"
 #include "fix_flatjoint_ledger.h"
+#include "fix_flatjoint_temperature.h"
+#include "fix_flatjoint_thermal.h"
 #include "fix_flatjoint_weibull.h"
 #include "flatjoint_contact_model.h"
 #include "properties.h"
@@ -64,6 +66,8 @@ void add_modify_styles(LAMMPS* lmp) {
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
   fixes["flatjoint/continuation"] = &make_fix<FixFlatJointContinuation>;
   fixes["flatjoint/weibull"] = &make_fix<FixFlatJointWeibull>;
+  fixes["flatjoint/thermal"] = &make_fix<FixFlatJointThermal>;
+  fixes["flatjoint/temperature"] = &make_fix<FixFlatJointTemperature>;
   fixes["damping/local"] = &make_fix<FixDampingLocal>;
   auto& computes = *(lmp->modify->*member(ComputeMapTag()));
   computes["flatjoint"] = &make_compute<ComputeFlatJoint>;
@@ -201,7 +205,10 @@ std::string styles_help() {
              "                                   Weibull local strengths, drawn at installation\n"
              "  fix ID group damping/local alpha A [rotation yes|no]   Cundall's local damping\n"
              "  fix flatjoint/ledger             internal (created by cohesion flatjoint)\n"
-             "  fix flatjoint/continuation       internal (created by cohesion flatjoint)\n";
+             "  fix ID group flatjoint/temperature ramp Ta Tb rate R | field v_name\n"
+             "                                   prescribed temperatures (per-atom Temp)\n"
+             "  fix flatjoint/continuation       internal (created by cohesion flatjoint)\n"
+             "  fix flatjoint/thermal            internal (created with flatjointThermalExpansion)\n";
 }
 
 }  // namespace fjl

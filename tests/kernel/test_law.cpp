@@ -187,3 +187,45 @@ TEST_CASE("evaluate changes nothing; advance commits the state once", "[law][sta
   const Result again = evaluate(f.view(), p, bp, f.layout);
   CHECK((again.force2 - a.force2).norm() <= 1e-12 * a.force2.norm());
 }
+
+TEST_CASE("thermal: a bond heated uniformly expands by alpha dT with no force", "[law][thermal]") {
+  Fixture f;
+  const BondParams bp = params();
+  const double e = 8e-6 * 500;  // alpha dT
+  Pair p = f.p;
+  p.r1 = p.r2 = R * (1 + e);
+  p.e1 = p.e2 = e;
+  p.x2 = f.p.x2 * (1 + e);  // the pair moved apart affinely
+  CHECK(law::rest_length(f.view().reference_rest_length(), p) == Approx(2 * R * (1 + e)).epsilon(1e-15));
+  const Result r = evaluate(f.view(), p, bp, f.layout);
+  CHECK(std::fabs(r.normal_force) < 1e-9 * bp.kn * kPi * R * R * 2 * R * e);  // round-off of the rest length
+  // held at its old distance instead, it pushes with k_n A (2 R e), A = pi R_b^2 of the parameters
+  Pair held = p;
+  held.x2 = f.p.x2;
+  const Result h = evaluate(f.view(), held, bp, f.layout);
+  CHECK(h.normal_force == Approx(-bp.kn * kPi * bp.rb * bp.rb * 2 * R * e).epsilon(1e-12));
+}
+
+TEST_CASE("thermal: each sphere's half follows its own strain; installation inverts the rest length",
+          "[law][thermal]") {
+  Pair p{Vec3::Zero(), Vec3(2.5e-3, 0, 0), Vec3::Zero(), Vec3::Zero(), 1e-3, 1.5e-3};
+  p.e1 = 2e-3;
+  p.e2 = -1e-3;
+  // halves at T_ref: r1_ref, r2_ref (the interface at the contact point of touching spheres)
+  const double r1 = 1e-3 / (1 + p.e1), r2 = 1.5e-3 / (1 + p.e2);
+  const double d = 2.5e-3;
+  const double d0 = law::reference_rest_length(d, p);
+  const double h1 = 0.5 * (d0 + r1 - r2), h2 = 0.5 * (d0 - r1 + r2);
+  CHECK(h1 * (1 + p.e1) + h2 * (1 + p.e2) == Approx(d).epsilon(1e-15));
+  CHECK(law::rest_length(d0, p) == Approx(d).epsilon(1e-15));
+  // without strains both are the identity, exactly
+  Pair cold = p;
+  cold.e1 = cold.e2 = 0;
+  CHECK(law::rest_length(d0, cold) == d0);
+  CHECK(law::reference_rest_length(d, cold) == d);
+  // a bond installed hot is stress-free there
+  std::vector<double> h(slot::kSize, 0.0);
+  const Layout layout(2, 8);
+  install(BondView(h.data()), layout, p, 1e7, 1e7);
+  CHECK(std::fabs(evaluate(ConstBondView(h.data()), p, params(), layout).normal_force) < 1e-6);
+}

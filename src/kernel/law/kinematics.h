@@ -7,6 +7,7 @@
 
 #include "../bond_state.h"
 #include "../pair.h"
+#include "thermal.h"
 
 namespace fj::law {
 
@@ -55,7 +56,7 @@ struct Kinematics {
   Frame f;            // interface frame at the end of the step
   double dist, c1, c2;  // centre distance; interface centre's distance from centre 1 and 2
   double gap;         // surface gap dist - R1 - R2
-  double dn;          // normal opening at the centre, total: dist - d0
+  double dn;          // normal opening at the centre, total: dist - rest length (law/thermal.h)
   Vec3 theta;         // relative rotation in the new frame, after the increment
   Vec2 du;            // tangential relative displacement increment at the centre (t1,t2)
   double dtwist;      // twist increment
@@ -87,7 +88,7 @@ inline Kinematics kinematics(ConstBondView b, const Pair& p, double dt, bool adv
   k.c1 = 0.5 * (k.dist + p.r1 - p.r2);  // interface centre on the line of centres
   k.c2 = k.dist - k.c1;
   k.gap = k.dist - p.r1 - p.r2;
-  k.dn = k.dist - b.install_distance();
+  k.dn = k.dist - rest_length(b.reference_rest_length(), p);
   k.theta = b.theta();
   k.du.setZero();
   k.dtwist = 0;

@@ -1,0 +1,57 @@
+// fix flatjoint/thermal: created by "cohesion flatjoint" when the deck gives
+// flatjointThermalExpansion (ID FJ_THERMAL). Before every force computation it sets each
+// sphere's thermal strain e = alpha_type (T - T_ref) from the per-atom temperature Temp (the
+// property fix heat/gran uses) and its radius r = r_ref (1 + e), mass unchanged; the bonds
+// take the same strains (law/thermal.h). r_ref, the radius at T_ref, is the radius the atom had
+// when this fix first saw it (the data file's), kept per atom, migrated and written to restarts.
+// Radii and strains of ghost atoms are sent every step. A deck without the property has no
+// such fix and pays nothing.
+#pragma once
+
+#include <vector>
+
+#include "fix.h"
+
+namespace fjl {
+
+constexpr const char* kThermalId = "FJ_THERMAL";
+
+class FixFlatJointThermal : public LAMMPS_NS::Fix {
+public:
+  FixFlatJointThermal(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+  ~FixFlatJointThermal() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override { expand(); }
+  void pre_force(int) override { expand(); }
+
+  // the expansion law: alpha per type (1-based) and the reference temperature [K]
+  void configure(const std::vector<double>& alpha, double reference_temperature);
+  // thermal strain of atom i (owned or ghost) at the last update
+  double strain(int i) const { return strain_[i]; }
+
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int) override;
+  void set_arrays(int i) override;
+  int pack_exchange(int i, double* buf) override;
+  int unpack_exchange(int nlocal, double* buf) override;
+  int pack_restart(int i, double* buf) override;
+  void unpack_restart(int nlocal, int nth) override;
+  int size_restart(int) override { return 2; }
+  int maxsize_restart() override { return 2; }
+  int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
+  void unpack_comm(int n, int first, double* buf) override;
+  double memory_usage() override;
+
+private:
+  void expand();
+  const double* temperatures() const;
+
+  std::vector<double> alpha_;
+  double t_ref_ = 0;
+  double* r_ref_ = nullptr;   // per owned atom: radius at T_ref (0: not seen yet)
+  double* strain_ = nullptr;  // per owned and ghost atom
+  int nmax_ = 0;
+};
+
+}  // namespace fjl
