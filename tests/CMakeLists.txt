@@ -100,20 +100,19 @@ add_test(NAME "homogenisation: lattices, 1 vs 2 ranks, HS bounds"
 set_tests_properties("homogenisation: lattices, 1 vs 2 ranks, HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 include(post.cmake)   # fjpost, fj_bonds, fj_pack, fj_bounds, fjcalibrate
 include(wst.cmake OPTIONAL)   # the wedge splitting test (examples/wst)
+# a shell test run as SCRIPT BUILD_DIR DECKS_DIR WORK_DIR that prints PASS or FAIL
+function(fj_deck_script name script work)
+  add_test(NAME "${name}" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/${script}" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
+                                  "${CMAKE_CURRENT_BINARY_DIR}/${work}")
+  set_tests_properties("${name}" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+endfunction()
 # ---- energy of undamped bonded assemblies at 0.9 dt_crit: spinning pair, random pair, 13-sphere cluster
-add_test(NAME "energy: no drift at 0.9 dt_crit, spin about the bond axis included"
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/energy.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/energy")
-set_tests_properties("energy: no drift at 0.9 dt_crit, spin about the bond axis included" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_deck_script("energy: no drift at 0.9 dt_crit, spin about the bond axis included" energy.sh energy)
 # ---- faults: pair_style again, bonds displaced out of range between runs, blow-up, the suggested step
-add_test(NAME "faults: refused, counted or stopped with a message"
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/faults.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/faults")
-set_tests_properties("faults: refused, counted or stopped with a message" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_deck_script("faults: refused, counted or stopped with a message" faults.sh faults)
 # ---- thermal expansion: free and periodic closed forms, 1 vs 2 ranks, restart in a ramp
-add_test(NAME "thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp"
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/thermal.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/thermal")
-set_tests_properties("thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_deck_script("thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp" thermal.sh thermal)
 # ---- fracture reproduced bit for bit: 1, 2, 4 ranks, a split run, a restart
-add_test(NAME "reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted"
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/reproduce.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/reproduce")
-set_tests_properties("reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+fj_deck_script("reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted" reproduce.sh reproduce)
 include(reference.cmake OPTIONAL)   # the stored-reference tier (issue 13)
+include(thermal.cmake OPTIONAL)     # thermal expansion of composites: Levin, Selsing (issue 15)

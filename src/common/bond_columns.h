@@ -27,6 +27,8 @@ enum : int {
   kRadius,            // interface radius R_b [m]
   kNormalForce,       // sum of element normal forces, tension positive [N]
   kShearForce,        // magnitude of the shear force [N]
+  kType1,             // atom type of the lower tag (phase pairs: matrix, interface, inclusion)
+  kType2,             // atom type of the higher tag
   kCount
 };
 
@@ -35,7 +37,7 @@ inline constexpr const char* kNames[kCount] = {
     "tag1",   "tag2",           "centre_x",       "centre_y",       "centre_z",
     "normal_x", "normal_y",     "normal_z",       "intact",         "failed_tension",
     "failed_shear", "state",    "step_first",     "step_last",      "tensile_strength",
-    "cohesion", "radius",       "normal_force",   "shear_force"};
+    "cohesion", "radius",       "normal_force",   "shear_force", "type1", "type2"};
 
 // The dump-local column header of column c for compute ID `id`: "c_fjl[3]" for kCentreX.
 inline std::string dump_name(const std::string& id, int c) {

@@ -61,6 +61,9 @@ void ComputeFlatJointLocal::compute_local() {
     out[col::kRadius] = bp.rb;
     out[col::kNormalForce] = r.normal_force;
     out[col::kShearForce] = (r.force2 - r.force2.dot(nrm) * nrm).norm();
+    const bool i_lower = atom->tag[i] < atom->tag[j];
+    out[col::kType1] = atom->type[i_lower ? i : j];
+    out[col::kType2] = atom->type[i_lower ? j : i];
   });
 }
 

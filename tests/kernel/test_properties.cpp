@@ -119,3 +119,23 @@ TEST_CASE("-h lists every property of the table", "[properties]") {
   const std::string help = properties_help("  ");
   for (const PropertySpec& p : properties()) CHECK(help.find(p.name) != std::string::npos);
 }
+
+#include "bond_columns.h"
+
+TEST_CASE("bond-table columns: docs/compute_flatjoint.md lists every column by its number and name", "[columns]") {
+  std::ifstream in(FJ_DOCS_DIR "/compute_flatjoint.md");
+  REQUIRE(in.good());
+  std::map<int, std::string> documented;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> c = cells(line);
+    if (c.size() < 2 || c[0].empty() || c[0].find_first_not_of("0123456789") != std::string::npos) continue;
+    if (c[1].size() > 2 && c[1].front() == '`') documented[std::stoi(c[0])] = unquote(c[1]);
+  }
+  REQUIRE(documented.size() == static_cast<size_t>(fj::columns::kCount));
+  for (int k = 0; k < fj::columns::kCount; ++k) {
+    INFO("column " << k + 1);
+    CHECK(documented[k + 1] == fj::columns::kNames[k]);
+  }
+  CHECK(fj::columns::dump_name("fjl", fj::columns::kCentreX) == "c_fjl[3]");
+}
