@@ -20,7 +20,7 @@ void add_options(CLI::App& app, PostOptions& o) {
   using cli::finite;
   app.add_option("inputs", o.inputs, "series tables (fix print) and bond dumps (dump local)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o.out, "output directory (default: <first input>.fjpost); must be new or made by fjpost");
-  app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst", "probe"}));
+  app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst", "probe", "thermal"}));
   app.add_flag("--json", o.json, "print JSON instead of the table");
   app.add_flag("--no-png", o.no_png, "skip the plots");
   app.add_option("--strain", o.strain, "strain measure: gauge (extensometer) or grip")->check(CLI::IsMember({"gauge", "grip"}))->capture_default_str();
@@ -33,6 +33,8 @@ void add_options(CLI::App& app, PostOptions& o) {
   app.add_option("--lever", o.wst.lever, "WST lever y of F_H to the ligament centroid [m]")->check(finite(0, 1e3, false, false, "m"));
   app.add_option("--E", o.wst.youngs_modulus, "Young's modulus for l_ch and B [Pa]")->check(finite(0, 1e15, true, false, "Pa"));
   app.add_option("--cutoff", o.wst.cutoff, "G_f cut-off: fraction of F_max after the peak")->check(finite(0, 1))->capture_default_str();
+  app.add_option("--alpha-window", o.alpha_window, "dilatometry: alpha(T) from the rows within +- this [K]")
+      ->check(finite(0, 1e4, true, false, "K"))->capture_default_str();
   app.add_option("--crack-axis", o.crack_axis, "axis normal to the crack plane")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
   app.add_option("--crack-plane", o.plane, "crack plane position along the axis [m] (default: median of the failed bonds)")
       ->check(finite(-1e30, 1e30, false, false, "m"));

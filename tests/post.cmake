@@ -61,6 +61,9 @@ fjpost_case("option beats file metadata" "sigma_NT_Pa +250000" "${FJ_POST_DATA}/
 fjpost_case("two inputs, one output name" "two inputs would both write .*stress_strain.csv"
             "${FJ_POST_DATA}/bilinear_series.txt" "${FJ_POST_DATA}/bilinear_series.txt")
 # six unit probes of the isotropic glass of seed Table 2: E 78 GPa, nu 0.206, A^U 0
+# heating at alpha 8e-6 and cooling at 6e-6 from 1300 K: loop area 1 K, residual strain 2e-3
+fjpost_case("dilatometry values" "branch1_heating_alpha_per_K +8e-06\n.*branch2_cooling_alpha_per_K +6e-06\n +loop_area_K +1\n +residual_strain +0.002"
+            "${FJ_POST_DATA}/dilatometry_series.txt")
 fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy_AU +[0-9.e+-]+e-1[0-9]\n" "${FJ_POST_DATA}/isotropic_probes.txt")
 # B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
 fjpost_case("wst with E from tension" "brittleness_B +0.0101833"

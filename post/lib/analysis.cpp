@@ -230,4 +230,60 @@ ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, con
   return r;
 }
 
+// ---- dilatometry
+
+namespace {
+
+// Splits the rows into runs where the temperature rises or falls (rows of equal T join the run).
+std::vector<ThermalBranch> monotonic_branches(const std::vector<double>& t) {
+  std::vector<ThermalBranch> out;
+  size_t start = 0;
+  int dir = 0;
+  for (size_t i = 1; i < t.size(); ++i) {
+    const int d = t[i] > t[i - 1] ? 1 : (t[i] < t[i - 1] ? -1 : 0);
+    if (d == 0) continue;
+    if (dir != 0 && d != dir) {
+      out.push_back({dir > 0, start, i - 1, t[start], t[i - 1], {}});
+      start = i - 1;
+    }
+    dir = d;
+  }
+  if (dir != 0) out.push_back({dir > 0, start, t.size() - 1, t[start], t.back(), {}});
+  return out;
+}
+
+}  // namespace
+
+DilatometryResult analyse_dilatometry(const std::vector<double>& temperature, const std::vector<double>& strain,
+                                      double window) {
+  if (temperature.size() != strain.size()) throw std::invalid_argument("dilatometry: columns of different lengths");
+  DilatometryResult r;
+  const size_t n = temperature.size();
+  if (n < 2) return r;
+  r.t_min = *std::min_element(temperature.begin(), temperature.end());
+  r.t_max = *std::max_element(temperature.begin(), temperature.end());
+  r.residual_strain = strain.back() - strain.front();
+  // loop area: the path integral of strain dT (trapezoids), closed by the segment back to the start
+  double area = 0;
+  for (size_t i = 1; i <= n; ++i) {
+    const size_t a = i - 1, b = i % n;
+    area += 0.5 * (strain[a] + strain[b]) * (temperature[b] - temperature[a]);
+  }
+  r.loop_area = std::fabs(area);
+  r.branches = monotonic_branches(temperature);
+  r.alpha.assign(n, std::nan(""));
+  for (ThermalBranch& br : r.branches) {
+    std::vector<size_t> all;
+    for (size_t i = br.first; i <= br.last; ++i) all.push_back(i);
+    br.fit = fit_line(temperature, strain, all);
+    for (size_t i = br.first; i <= br.last; ++i) {  // local slope: rows of this branch within +-window
+      std::vector<size_t> near;
+      for (size_t j = br.first; j <= br.last; ++j)
+        if (std::fabs(temperature[j] - temperature[i]) <= window) near.push_back(j);
+      if (near.size() >= 2) r.alpha[i] = fit_line(temperature, strain, near).slope;
+    }
+  }
+  return r;
+}
+
 }  // namespace fj::post

@@ -105,4 +105,22 @@ struct ProbeResult {
 };
 ProbeResult analyse_probes(const std::vector<std::array<double, 6>>& strain, const std::vector<std::array<double, 6>>& stress);
 
+// ---- dilatometry: thermal strain against temperature over heating and cooling branches
+// (a temperature program of fix flatjoint/temperature; docs/formulas.md "Dilatometry")
+struct ThermalBranch {
+  bool heating = true;
+  size_t first = 0, last = 0;  // rows of the branch (inclusive)
+  double t_from = 0, t_to = 0;
+  LineFit fit;                 // mean expansion coefficient alpha = d strain / dT over the branch
+};
+struct DilatometryResult {
+  std::vector<ThermalBranch> branches;   // monotonic runs of the temperature (holds skipped)
+  std::vector<double> alpha;             // alpha(T) per row: slope of strain over +-window K about it
+  double loop_area = 0;                  // |closed integral of strain dT| over the rows [K]
+  double residual_strain = 0;            // strain at the last row - at the first
+  double t_min = 0, t_max = 0;
+};
+DilatometryResult analyse_dilatometry(const std::vector<double>& temperature, const std::vector<double>& strain,
+                                      double window);
+
 }  // namespace fj::post

@@ -210,6 +210,47 @@ Report wst(const Series& s, const PostOptions& o, Outputs& out) {
   return r;
 }
 
+// Dilatometry (kind "thermal"): temperature [K] and thermal strain per row, from a temperature
+// program (fix flatjoint/temperature); optional column failed_elements (damage against T).
+Report thermal(const Series& s, const PostOptions& o, Outputs& out) {
+  Report r{s.path, "thermal", {}, {}};
+  const auto& t = s.column("temperature");
+  const auto& e = s.column("strain");
+  const DilatometryResult d = analyse_dilatometry(t, e, o.alpha_window);
+  r.add("T_min_K", d.t_min);
+  r.add("T_max_K", d.t_max);
+  int k = 0;
+  for (const ThermalBranch& b : d.branches) {
+    const std::string p = "branch" + std::to_string(++k) + (b.heating ? "_heating_" : "_cooling_");
+    r.add(p + "from_K", b.t_from);
+    r.add(p + "to_K", b.t_to);
+    r.add(p + "alpha_per_K", b.fit.slope);
+  }
+  r.add("loop_area_K", d.loop_area);
+  r.add("residual_strain", d.residual_strain);
+  r.notes.push_back("alpha per branch: least-squares slope of strain against T over the branch; alpha(T): over +-" +
+                    num(o.alpha_window) + " K of each row (--alpha-window); loop area: |closed integral of strain dT|");
+  std::vector<const std::vector<double>*> cols = {&t, &e, &d.alpha};
+  std::vector<std::string> names = {"temperature_K", "strain", "alpha_per_K"};
+  const bool damage = s.has("failed_elements");
+  if (damage) {
+    cols.push_back(&s.column("failed_elements"));
+    names.push_back("failed_elements");
+  }
+  out.text("dilatometry.csv", csv(names, cols));
+  if (!o.no_png) {
+    out.png("strain_T.png", {{t, e, "", true, false}}, "temperature [K]", "thermal strain", "dilatometry");
+    std::vector<double> ta, a;  // rows where alpha(T) is defined, in 1e-6/K
+    for (size_t i = 0; i < t.size(); ++i)
+      if (std::isfinite(d.alpha[i])) ta.push_back(t[i]), a.push_back(d.alpha[i] * 1e6);
+    out.png("alpha_T.png", {{ta, a, "", true, false}}, "temperature [K]", "alpha [1e-6/K]", "expansion coefficient");
+    if (damage)
+      out.png("damage_T.png", {{t, s.column("failed_elements"), "", true, false}}, "temperature [K]",
+              "failed elements", "damage against temperature");
+  }
+  return r;
+}
+
 // Periodic homogenisation probes (kind "probe"): one row per relaxed probe, strains e_xx .. e_xy
 // (engineering shear) and stresses s_xx .. s_xy [Pa] in Voigt order.
 Report probe(const Series& s, Outputs& out) {
@@ -392,7 +433,8 @@ Report analyse(const std::string& in, PostOptions& o, Outputs& out) {
   else if (kind == "cyclic") r = cyclic(s, o, out);
   else if (kind == "wst") r = wst(s, o, out);
   else if (kind == "probe") r = probe(s, out);
-  else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe (or give --kind)");
+  else if (kind == "thermal") r = thermal(s, o, out);
+  else throw ParseError(in + ": a series of kind '" + s.kind + "'; fjpost knows tension, cyclic, wst, probe, thermal (or give --kind)");
   for (const auto& w : s.warnings) r.notes.push_back("warning: " + w);
   return r;
 }

@@ -1,5 +1,5 @@
 // fjpost's analyses, one per kind of input (docs/fjpost.md; formulas in analysis.h and
-// docs/formulas.md): a series table (tension, cyclic, wst, probe) or a dump (bonds of
+// docs/formulas.md): a series table (tension, cyclic, wst, probe, thermal) or a dump (bonds of
 // `compute flatjoint/local`, atoms) -> a Report and its files in an Outputs directory.
 #pragma once
 
@@ -22,6 +22,7 @@ struct PostOptions {
   std::set<std::string> given;  // options given on the command line
   double tension_e = 0;         // E_ap of a tension series analysed in this run (for B)
   double lo = 0.1, hi = 0.5, plane = 0;
+  double alpha_window = 50;     // dilatometry: alpha(T) from the rows within +-this [K]
   WstGeometry wst;
 };
 
@@ -29,6 +30,7 @@ Report tension(const Series& s, PostOptions& o, Outputs& out);
 Report cyclic(const Series& s, const PostOptions& o, Outputs& out);
 Report wst(const Series& s, const PostOptions& o, Outputs& out);
 Report probe(const Series& s, Outputs& out);
+Report thermal(const Series& s, const PostOptions& o, Outputs& out);
 Report bonds(const std::string& path, const PostOptions& o, Outputs& out);
 Report atoms(const std::string& path, Outputs& out);
 

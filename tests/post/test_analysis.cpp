@@ -166,3 +166,26 @@ TEST_CASE("probes: normal probes only give the normal block; anisotropy is measu
   CHECK(r.e_spread > 0.05);
   CHECK_THROWS_WITH(analyse_probes({e[0], e[0]}, {s[0], s[0]}), Catch::Contains("not independent"));
 }
+
+TEST_CASE("dilatometry: branch slopes, alpha(T), loop area and residual strain of a known cycle", "[dilatometry]") {
+  // heating 300 -> 1300 K at alpha 8e-6, cooling back at 6e-6 from the same top: the loop
+  // closes with a residual 2e-3; closed integral of strain dT = 4 - 5 = -1 K (trapezoids exact)
+  std::vector<double> t, e;
+  for (int k = 0; k <= 100; ++k) t.push_back(300 + 10 * k), e.push_back(8e-6 * (t.back() - 300));
+  for (int k = 1; k <= 100; ++k) t.push_back(1300 - 10 * k), e.push_back(6e-6 * (t.back() - 1300) + 8e-3);
+  const fj::post::DilatometryResult d = fj::post::analyse_dilatometry(t, e, 50);
+  REQUIRE(d.branches.size() == 2);
+  CHECK(d.branches[0].heating);
+  CHECK_FALSE(d.branches[1].heating);
+  CHECK(d.branches[0].fit.slope == Approx(8e-6).epsilon(1e-10));
+  CHECK(d.branches[1].fit.slope == Approx(6e-6).epsilon(1e-10));
+  CHECK(d.loop_area == Approx(1.0).epsilon(1e-10));
+  CHECK(d.residual_strain == Approx(2e-3).epsilon(1e-12));
+  CHECK(d.t_min == 300);
+  CHECK(d.t_max == 1300);
+  CHECK(d.alpha[50] == Approx(8e-6).epsilon(1e-9));
+  CHECK(d.alpha[150] == Approx(6e-6).epsilon(1e-9));
+  // a hold (equal temperatures) joins the branch it interrupts; no turn, no extra branch
+  std::vector<double> th = {300, 400, 400, 500}, eh = {0, 1e-3, 1e-3, 2e-3};
+  CHECK(fj::post::analyse_dilatometry(th, eh, 50).branches.size() == 1);
+}

@@ -1,0 +1,11 @@
+# ---- thermal expansion of a bonded glass / alumina composite (issue 15, checks 3 and 4;
+# tests/thermal_composite.sh, tests/decks/thermal_cell.in, docs/thermal_validation.md): a 2,500-sphere
+# periodic cell; alpha* of single-phase cells = alpha, alpha* of a 0.248-inclusion cell against Levin's
+# relation with its K* (2 %) and the HS-derived interval, the mean pressure of one inclusion against
+# Selsing (12 %) and its finite-fraction form (5 %). About 35 s on 2 cores (two single-rank runs at once).
+# Included from tests/CMakeLists.txt: include(thermal.cmake OPTIONAL)
+add_test(NAME "thermal: composite expansion against Levin, HS bounds and Selsing"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/thermal_composite.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/thermal_composite")
+set_tests_properties("thermal: composite expansion against Levin, HS bounds and Selsing" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
