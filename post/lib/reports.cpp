@@ -226,7 +226,8 @@ Report thermal(const Series& s, const PostOptions& o, Outputs& out) {
     r.add(p + "to_K", b.t_to);
     r.add(p + "alpha_per_K", b.fit.slope);
   }
-  r.add("loop_area_K", d.loop_area);
+  const bool cycle = d.branches.size() >= 2;  // a loop needs a heating and a cooling branch
+  if (cycle) r.add("loop_area_K", d.loop_area);
   r.add("residual_strain", d.residual_strain);
   r.notes.push_back("alpha per branch: least-squares slope of strain against T over the branch; alpha(T): over +-" +
                     num(o.alpha_window) + " K of each row (--alpha-window); loop area: |closed integral of strain dT|");
@@ -239,13 +240,13 @@ Report thermal(const Series& s, const PostOptions& o, Outputs& out) {
   }
   out.text("dilatometry.csv", csv(names, cols));
   if (!o.no_png) {
-    out.png("strain_T.png", {{t, e, "", true, false}}, "temperature [K]", "thermal strain", "dilatometry");
+    out.png("strain_T.png", {{t, e, "", false, false}}, "temperature [K]", "thermal strain", "dilatometry");
     std::vector<double> ta, a;  // rows where alpha(T) is defined, in 1e-6/K
     for (size_t i = 0; i < t.size(); ++i)
       if (std::isfinite(d.alpha[i])) ta.push_back(t[i]), a.push_back(d.alpha[i] * 1e6);
-    out.png("alpha_T.png", {{ta, a, "", true, false}}, "temperature [K]", "alpha [1e-6/K]", "expansion coefficient");
+    out.png("alpha_T.png", {{ta, a, "", false, false}}, "temperature [K]", "alpha [1e-6/K]", "expansion coefficient");
     if (damage)
-      out.png("damage_T.png", {{t, s.column("failed_elements"), "", true, false}}, "temperature [K]",
+      out.png("damage_T.png", {{t, s.column("failed_elements"), "", false, false}}, "temperature [K]",
               "failed elements", "damage against temperature");
   }
   return r;
