@@ -104,7 +104,8 @@ void FixFlatJointTemperature::apply() {
       if (mask[i] & groupbit) temp[i] = t;
     return;
   }
-  std::vector<double> values(nlocal > 0 ? nlocal : 1, 0.0);
+  values_.resize(nlocal > 0 ? nlocal : 1);
+  std::vector<double>& values = values_;
   input->variable->compute_atom(input->variable->find(const_cast<char*>(variable_.c_str())), igroup, values.data(), 1, 0);
   double local[2] = {0, 0}, all[2];
   for (int i = 0; i < nlocal; ++i)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "fix.h"
 
@@ -38,6 +39,7 @@ private:
   std::string variable_;
   double elapsed_ = 0;  // simulated time since the ramp started [s]
   double field_mean_ = 0;
+  std::vector<double> values_;  // field: the variable's values, per owned atom
 };
 
 }  // namespace fjl

@@ -38,12 +38,11 @@ void FixFlatJointThermal::configure(const std::vector<double>& alpha, double ref
   t_ref_ = reference_temperature;
 }
 
-const double* FixFlatJointThermal::temperatures() const {
-  Fix* f = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
-  return f ? f->vector_atom : nullptr;
-}
+const double* FixFlatJointThermal::temperatures() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
 
 void FixFlatJointThermal::init() {
+  // found once per run; its array is read each step (the fix may reallocate it when atoms grow)
+  temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
   if (!temperatures())
     refuse(lmp, "pair_style gran ... cohesion flatjoint: flatjointThermalExpansion needs a temperature per atom: "
                 "fix flatjoint/temperature, fix heat/gran, or 'fix Temp all property/atom Temp scalar yes yes no T0'");

@@ -47,6 +47,7 @@ private:
   void expand();
   const double* temperatures() const;
 
+  LAMMPS_NS::Fix* temp_fix_ = nullptr;  // the per-atom property Temp (found at init)
   std::vector<double> alpha_;
   double t_ref_ = 0;
   double* r_ref_ = nullptr;   // per owned atom: radius at T_ref (0: not seen yet)

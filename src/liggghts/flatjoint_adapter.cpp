@@ -39,6 +39,16 @@ constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
 // Bonds may move at most this fraction of the bond range in one step (a blow-up otherwise).
 constexpr double kBlowUpFraction = 0.5;
 
+// The internal fix of this ID, created with the given style when the deck has none (restart files
+// restore its state into the new one).
+Fix* internal_fix(LAMMPS* lmp, const char* id, const char* style) {
+  if (lmp->modify->find_fix(id) < 0) {
+    const char* args[3] = {id, "all", style};
+    lmp->modify->add_fix(3, const_cast<char**>(args));
+  }
+  return lmp->modify->fix[lmp->modify->find_fix(id)];
+}
+
 std::map<LAMMPS*, FlatJointBond*>& instances() {
   static std::map<LAMMPS*, FlatJointBond*> m;
   return m;
@@ -100,15 +110,8 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
 
 void FlatJointBond::attach_ledger() {
   // the ledger (restart-safe installation flag and totals): created once, restored by read_restart
-  if (modify->find_fix(kLedgerId) < 0) {
-    const char* args[3] = {kLedgerId, "all", "flatjoint/ledger"};
-    modify->add_fix(3, const_cast<char**>(args));
-  }
-  ledger_ = static_cast<FixFlatJointLedger*>(modify->fix[modify->find_fix(kLedgerId)]);
-  if (deck_.settings.exact_sums && modify->find_fix(kContinuationId) < 0) {  // exact continuation of runs
-    const char* args[3] = {kContinuationId, "all", "flatjoint/continuation"};
-    modify->add_fix(3, const_cast<char**>(args));
-  }
+  ledger_ = static_cast<FixFlatJointLedger*>(internal_fix(lmp, kLedgerId, "flatjoint/ledger"));
+  if (deck_.settings.exact_sums) internal_fix(lmp, kContinuationId, "flatjoint/continuation");  // exact continuation
   if (ledger_->installed() &&
       (ledger_->rings() != layout_.rings() || ledger_->sectors() != layout_.sectors()))
     refuse(lmp, std::string(kCaller) + ": flatjointElements " + std::to_string(layout_.rings()) + " " +
@@ -120,11 +123,7 @@ void FlatJointBond::attach_thermal() {
   thermal_ = nullptr;
   const std::vector<double>* alpha = deck_.expansion();
   if (!alpha) return;  // no thermal expansion: no fix, no cost
-  if (modify->find_fix(kThermalId) < 0) {
-    const char* args[3] = {kThermalId, "all", "flatjoint/thermal"};
-    modify->add_fix(3, const_cast<char**>(args));
-  }
-  thermal_ = static_cast<FixFlatJointThermal*>(modify->fix[modify->find_fix(kThermalId)]);
+  thermal_ = static_cast<FixFlatJointThermal*>(internal_fix(lmp, kThermalId, "flatjoint/thermal"));
   thermal_->configure(*alpha, deck_.settings.reference_temperature);
 }
 
