@@ -50,6 +50,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/fix_flatjoint_thermal.cpp
   src/liggghts/fix_flatjoint_temperature.cpp
   src/liggghts/fix_flatjoint_conduction.cpp
+  src/liggghts/heat_gran_contacts.cpp
   src/liggghts/fix_damping_local.cpp
   src/liggghts/compute_flatjoint.cpp
   src/liggghts/compute_flatjoint_local.cpp

@@ -23,14 +23,15 @@ inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* comm
   return b;
 }
 
-// f(i, j, bond) for every neighbour-list entry of a bonded pair on this rank: i owned, j owned
-// or ghost. With newton off a pair of two owned atoms is listed once and a pair with a ghost
-// partner once per owned end (on its rank, or twice on one rank across a periodic boundary), so
-// an owned atom meets each of its bonds once as i, or as an owned j. Bonds whose surfaces are
-// farther apart than the bond range are left out: they are fully broken, carry no force, and
-// LIGGGHTS drops their history at the next neighbour-list build.
+// f(i, j, jj, bonded, bond) for every entry jj of owned atom i's neighbour list (j owned or ghost),
+// with the entry's history; bonded: a flat joint that still counts as one. With newton off a pair
+// of two owned atoms is listed once and a pair with a ghost partner once per owned end (on its
+// rank, or twice on one rank across a periodic boundary), so an owned atom meets each of its bonds
+// once as i, or as an owned j. Bonds whose surfaces are farther apart than the bond range are not
+// bonded here: they are fully broken, carry no force, and LIGGGHTS drops their history at the next
+// neighbour-list build.
 template <typename F>
-void for_each_bond_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
+void for_each_neighbour_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(lmp->force->pair);
   if (!pg->list || !pg->listgranhistory) return;
   const int dnum = pg->dnum();
@@ -43,14 +44,24 @@ void for_each_bond_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f)
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       const fj::ConstBondView b(hist + dnum * jj + off);
-      if (!b.bonded()) continue;
-      double** x = lmp->atom->x;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - lmp->atom->radius[i] - lmp->atom->radius[j];
-      if (gap > bond.range_gap()) continue;
-      f(i, j, b);
+      bool bonded = b.bonded();
+      if (bonded) {
+        double** x = lmp->atom->x;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - lmp->atom->radius[i] - lmp->atom->radius[j];
+        bonded = gap <= bond.range_gap();
+      }
+      f(i, j, jj, bonded, b);
     }
   }
+}
+
+// f(i, j, bond) for every neighbour-list entry of a bonded pair on this rank (for_each_neighbour_entry).
+template <typename F>
+void for_each_bond_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
+  for_each_neighbour_entry(lmp, bond, [&](int i, int j, int, bool bonded, const fj::ConstBondView& b) {
+    if (bonded) f(i, j, b);
+  });
 }
 
 // f(i, j, bond): every bond of this rank once (the owner copy of each pair), i owned, j owned

@@ -19,6 +19,8 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_gran.h"
+#include "force.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -108,10 +110,12 @@ void FixFlatJointConduction::parse(int narg, char** arg) {
   if (!have_dt) refuse(lmp, std::string(kMe) + "missing timestep DT (physical time per increment, s)" + kUsage);
 }
 
-int FixFlatJointConduction::setmask() { return FixConst::END_OF_STEP | FixConst::POST_INTEGRATE; }
+int FixFlatJointConduction::setmask() {
+  return FixConst::END_OF_STEP | FixConst::POST_INTEGRATE | FixConst::POST_FORCE;
+}
 
 void FixFlatJointConduction::post_integrate() {
-  if (!ramp_ || last_increment_ < 0) return;
+  if (contacts_ || !ramp_ || last_increment_ < 0) return;
   const long k = update->ntimestep - last_increment_;  // 1..N after the increment
   if (k < 1 || k > nevery) return;
   const double f = static_cast<double>(k) / nevery;
@@ -158,6 +162,8 @@ void FixFlatJointConduction::init() {
     refuse(lmp, std::string(kMe) + "needs a temperature per atom: fix flatjoint/temperature, or "
                                    "'fix Temp all property/atom Temp scalar yes yes no T0' before it");
   read_capacities();
+  Fix* contact_fix = HeatGranContacts::find(lmp);
+  contacts_.reset(contact_fix ? new HeatGranContacts(lmp, contact_fix) : nullptr);
   if (with_gradient_)
     for (int c = 0; c < 3; ++c)
       if (gradient_[c] != 0 && !domain->periodicity[c])
@@ -179,8 +185,20 @@ double FixFlatJointConduction::convective_area(int i) const {
   return area_scale_ * kPi * atom->radius[i] * atom->radius[i];
 }
 
+void FixFlatJointConduction::check_one_clock() const {
+  if (!contacts_) return;
+  const double dt = update->dt;
+  if (nevery != 1 || std::fabs(dt_ - dt) > 1e-9 * dt)
+    refuse(lmp, std::string(kMe) + "timestep " + num(dt_) + " every " + std::to_string(nevery) + ": with fix " +
+                    contacts_->id() + " heat/gran/conduction in the deck LIGGGHTS integrates the temperatures every step "
+                    "with the deck's time step, so the bonds must too: use timestep " + num(dt) +
+                    " every 1 (one clock for contacts and bonds), or leave fix heat/gran/conduction out for "
+                    "increments of DT every N through the bonds alone");
+}
+
 void FixFlatJointConduction::setup(int) {
   check_conductivity();  // the pair style's properties are read by now
+  check_one_clock();
   stable_ = stable_increment();
   if (stable_ > 0 && dt_ > stable_)
     refuse(lmp, std::string(kMe) + "timestep " + num(dt_) + " s is above the stable increment " + num(stable_) +
@@ -237,6 +255,7 @@ double FixFlatJointConduction::stable_increment() {
     if (i < nlocal) g[i] += gij;
     if (j < nlocal) g[j] += gij;
   });
+  add_contact_conductances(g);
   double local = 0;  // 0: no sphere limits the increment
   for (int i = 0; i < nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
@@ -282,9 +301,82 @@ void FixFlatJointConduction::advance() {
   last_increment_ = update->ntimestep;
 }
 
+void FixFlatJointConduction::add_contact_conductances(std::vector<double>& g) const {
+  if (!contacts_) return;  // LIGGGHTS' unbonded contacts, as it conducts them now
+  const int nlocal = atom->nlocal;
+  int** touch = static_cast<PairGran*>(force->pair)->listgranhistory->firstneigh;
+  for_each_neighbour_entry(lmp, *bond_, [&](int i, int j, int jj, bool bonded, const fj::ConstBondView&) {
+    if (bonded || !touch[i][jj]) return;
+    const double gij = contacts_->conductance(i, j);
+    if (i < nlocal) g[i] += gij;
+    if (j < nlocal) g[j] += gij;
+  });
+}
+
+void FixFlatJointConduction::take_bonded_pairs_out_of_contacts(double* q, double** qd) const {
+  // what fix heat/gran/conduction added for a touching bonded pair this step, taken back: a bond
+  // conducts through its elements alone (newton off: j's share only when j is owned)
+  const double* temp = temperatures();
+  const int nlocal = atom->nlocal;
+  int** touch = static_cast<PairGran*>(force->pair)->listgranhistory->firstneigh;
+  double** x = atom->x;
+  for_each_neighbour_entry(lmp, *bond_, [&](int i, int j, int jj, bool bonded, const fj::ConstBondView&) {
+    if (!bonded || !touch[i][jj]) return;
+    const double hc = contacts_->conductance(i, j);
+    if (hc == 0) return;
+    const double flow = (temp[j] - temp[i]) * hc;
+    q[i] -= flow;
+    if (j < nlocal) q[j] += flow;
+    for (int m = 0; m < 3; ++m) {
+      const double d = 0.5 * flow * (x[i][m] - x[j][m]);
+      qd[i][m] -= d;
+      if (j < nlocal) qd[j][m] -= d;
+    }
+  });
+}
+
+void FixFlatJointConduction::add_to_contact_flow() {
+  static_cast<FixPropertyAtom*>(temp_fix_)->do_forward_comm();  // ghosts' temperatures now
+  double flux_sum[3] = {0, 0, 0};
+  collect_flows(flows_, flux_sum);
+  double* q = contacts_->heat_flow();
+  const double* temp = temperatures();
+  const int nlocal = atom->nlocal;
+  std::vector<double> heat(nlocal, 0.0);
+  for (const Flow& f : flows_) heat[f.atom] += f.watts;
+  double convected = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double qc = h_ * convective_area(i) * (fluid_ - temp[i]);  // Newton's law of cooling
+    convected += qc * dt_;
+    q[i] += heat[i] + qc;  // LIGGGHTS integrates C dT/dt = q after the forces
+  }
+  take_bonded_pairs_out_of_contacts(q, contacts_->directional_flow());
+  double local[4] = {flux_sum[0], flux_sum[1], flux_sum[2], convected}, global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  const double volume = domain->xprd * domain->yprd * domain->zprd;
+  for (int m = 0; m < 3; ++m) flux_[m] = -global[m] / volume;
+  convected_ += global[3];
+}
+
+void FixFlatJointConduction::post_force(int) {
+  if (contacts_) add_to_contact_flow();
+}
+
 void FixFlatJointConduction::end_of_step() {
-  if (ramp_ && last_increment_ >= 0 && update->ntimestep - last_increment_ < nevery) return;  // (a new run's first steps)
-  advance();
+  if (contacts_) {  // LIGGGHTS has integrated this step's temperatures
+    const double* temp = temperatures();
+    double local[2] = {0, 0}, global[2];
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & groupbit) local[0] += temp[i], local[1] += 1;
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+    mean_ = global[1] > 0 ? global[0] / global[1] : 0;
+    time_ += dt_;
+    ++increments_;
+  } else {
+    if (ramp_ && last_increment_ >= 0 && update->ntimestep - last_increment_ < nevery) return;  // (a new run's first steps)
+    advance();
+  }
   // radii follow the new temperatures now, not at the next force computation: the next step's
   // integration (moments of inertia) then sees what a restart written here would give it
   const int t = modify->find_fix(kThermalId);

@@ -14,13 +14,19 @@
 // temperature gradient across its faces (apparent conductivity). compute_vector: 1 physical
 // time [s], 2 increments, 3 stable increment [s], 4-6 mean heat flux over the box [W/m^2],
 // 7 heat the convective surface took in [J], 8 mean temperature of the group [K].
+// With LIGGGHTS' fix heat/gran/conduction in the deck (unbonded contacts) the two share LIGGGHTS'
+// clock: `timestep` must be the deck's time step and `every 1`; the bonds' and the surface's heat
+// then join that fix's per-atom heat flow, a bonded pair is taken out of its contact sum, and
+// LIGGGHTS integrates the temperatures (HeatGranContacts).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "atom_columns.h"
 #include "flatjoint.h"
+#include "heat_gran_contacts.h"
 
 namespace fjl {
 
@@ -33,6 +39,7 @@ public:
   void init() override;
   void setup(int) override;
   void post_integrate() override;  // the last increment's temperatures, ramped over its N steps
+  void post_force(int) override;  // with fix heat/gran/conduction: the bonds' heat into its sum
   void end_of_step() override;
   double compute_vector(int n) override;
   void write_restart(FILE* fp) override;
@@ -59,6 +66,10 @@ private:
   double convective_area(int i) const;
   double stable_increment();
   void advance();
+  void check_one_clock() const;
+  void add_to_contact_flow();
+  void take_bonded_pairs_out_of_contacts(double* q, double** qd) const;
+  void add_contact_conductances(std::vector<double>& g) const;
 
   double dt_ = 0;          // physical time per increment [s]
   double crack_ = 0;       // conductance factor of failed, closed elements
@@ -78,6 +89,7 @@ private:
   double convected_ = 0;          // heat into the spheres through the surface so far [J]
   double mean_ = 0;               // mean temperature of the group at the last increment [K]
   std::vector<Flow> flows_;
+  std::unique_ptr<HeatGranContacts> contacts_;  // the deck's fix heat/gran/conduction, if any
   bool ramp_ = true;          // `ramp yes`: each increment's change spread over its N steps
   long last_increment_ = -1;  // step of the last increment (-1: none yet)
   // columns_ per owned atom: the temperature at the last increment's start and the one it reaches
