@@ -15,6 +15,9 @@
 #     conducting, 3 increments: each layer's in-plane stress is -C11 (1 + e) e for its own
 #     temperature, e = alpha (T - T_ref), C11 = pi E*/4 (simple cubic: nu = 0), to 1e-9; at the
 #     quenched surface that is E alpha dT / (1 - nu) (1 - alpha dT), Biot -> infinity;
+#  6. a random-packing plate (1,500 spheres, periodic in x, y, box held) with its outer 30 % at each
+#     face cooled by 200 K: the skins' in-plane stress equals M_b alpha dT (biaxial modulus from the
+#     exact static stiffness of a periodic cell of the same packing) to 3 %, the warm core none;
 #  5. a bi-phase block with expansion, convection (h 5000 W/(m^2 K)) and conduction: byte-identical
 #     on 1 and 2 ranks and continued from a restart written on 2 ranks halfway, a quarter into the
 #     ramp of an increment (ramp yes: the increment's change reaches the spheres over its N steps).
@@ -80,6 +83,32 @@ worst=$(awk -v p=$pi 'NR > 9 { l = int($2 / 0.002 + 0.5); T[l] += $3; s[l] += $4
         if (layers != 6) print "missing"; else printf "%.3e %.8g", w, surf }' slab/slab.txt)
 check "4. quenched slab: layer stresses against -C11 (1 + e) e of their temperatures $(cut -d' ' -f1 <<< "$worst") (< 1e-9); surface $(cut -d' ' -f2 <<< "$worst") Pa = E alpha dT / (1 - nu) (1 - alpha dT) = $(awk -v p=$pi 'BEGIN { printf "%.8g", p * 78e9 / 4 * 8e-6 * 200 * (1 - 8e-6 * 200) }') Pa" \
   "$(cut -d' ' -f1 <<< "$worst") < 1e-9"
+
+# 6. quenched plate of a random packing (1,500 spheres, periodic in x, y, box held, free in z): the
+# outer 30 % of the thickness at each face cooled by 200 K (Biot -> infinity, before any
+# conduction). The cooled skins' in-plane stress (away from the free faces and the cold/warm
+# boundary by 1.5 sphere diameters) against the biaxial modulus of the packing times alpha dT:
+# M_b = (C11 + 2 C12 + C22) / 2 - (C13 + C23)^2 / (2 C33) from the exact static stiffness of a
+# periodic cell of the same packing statistics (flatjoint/stiffness), i.e. E alpha dT / (1 - nu)
+# for an isotropic solid; the warm core carries nothing
+"$build/fj_pack" slab.data --count 1500 --aspect 1 1 2 --periodic xy --seed 5 --gap 1e-4 > /dev/null &&
+  "$build/fj_pack" pcell.data --count 1500 --periodic xyz --seed 5 --gap 1e-4 > /dev/null &&
+  sed -i 's/^1 atom types/2 atom types/' slab.data pcell.data || { echo "FAIL: fj_pack"; exit 1; }
+mkdir -p pstatic && (cd pstatic && "$build/liggghts-fj" -log none -echo none -var data ../pcell.data -var E2 78e9 \
+  -in "$decks/static_cell.in" > screen 2>&1) || { echo "FAIL: static stiffness of the plate's cell"; tail -n 5 pstatic/screen; }
+cv() { awk -v k="\"$1\":" '$1 == k { v = $2; sub(/,$/, "", v); print v; exit }' pstatic/stiffness.json; }
+r=$(run plate 1 -var case 6 -var data ../slab.data -var alpha 8e-6 -var dT 200 -var igap 1e-4)
+read -r sq sc mb nq nc < <(awk -v lx="$(field "$r" lx)" -v ly="$(field "$r" ly)" -v z0="$(field "$r" zlo)" -v z1="$(field "$r" zhi)" \
+  -v skin=0.3 -v d=0.00133 -v e=1.6e-3 -v C11="$(cv C11)" -v C22="$(cv C22)" -v C33="$(cv C33)" -v C12="$(cv C12)" \
+  -v C13="$(cv C13)" -v C23="$(cv C23)" '
+  BEGIN { Mb = (C11 + 2 * C12 + C22) / 2 - (C13 + C23) ^ 2 / (2 * C33); c1 = z0 + skin * (z1 - z0); c2 = z1 - skin * (z1 - z0); m = 1.5 * d }
+  NR > 9 { s = ($4 + $5) / 2
+    if (($2 > z0 + m && $2 < c1 - m) || ($2 > c2 + m && $2 < z1 - m)) { q += s; nq++ }
+    if ($2 > c1 + m && $2 < c2 - m) { cc += s; nc++ } }
+  END { if (nq < 100 || nc < 100 || Mb <= 0) print "0 0 0 0 0"
+        else printf "%.6g %.6g %.6g %d %d\n", q / (lx * ly * 2 * (c1 - z0 - 2 * m)), cc / (lx * ly * (c2 - c1 - 2 * m)), Mb * e, nq, nc }' plate/plate.txt)
+check "6. quenched plate, random packing: skins' stress $sq Pa ($nq spheres) = M_b alpha dT $mb Pa to $(awk -v a="$sq" -v b="$mb" 'BEGIN { printf "%.4f", a / b - 1 }') (< 0.03); warm core $sc Pa ($nc spheres, < 0.01 of it); no failure" \
+  "$mb > 0 && ($sq / $mb - 1)^2 < 0.03^2 && ($sc / $sq)^2 < 0.01^2 && $(field "$r" failures) == 0"
 
 # 5. 1 vs 2 ranks, restart
 args=(-var case 5 -var alpha 8e-6 -var frac2 0.3 -var k2 30 -var k12 2 -var h 5000 -var T1 1000 -var dtth 0.002 -var tend 0.02 -var every 200)
