@@ -60,6 +60,7 @@ fj_bad_input("weibull pair type not an integer" "fix flatjoint/weibull: pair 1.7
 fj_bad_input("weibull pair type beyond the box" "fix flatjoint/weibull: pair 1 2: atom types must be integers in 1..1" -var weibull 10)
 fj_bad_input("weibull seed beyond 2^63-1" "fix flatjoint/weibull: seed 9223372036854775808: must be an integer in 1..9223372036854775807" -var weibull 9)
 fj_bad_input("exact sums not 0 or 1" "flatjointExactSums 2: allowed 0 or 1" -var exact 2)
+fj_bad_input("units other than si" "pair_style gran ... cohesion flatjoint: units cgs: allowed si only \\(the flat-joint properties are in Pa, m, degrees and K\\)" -var units cgs)
 fj_bad_input("no atom map" "needs an atom map to find bond partners: add 'atom_modify map array'" -var map 0)
 # the message of a stop on one rank reaches the screen before the abort (no mpirun, no log)
 fj_bad_input("non-finite force reported before the abort" "ERROR on proc 0: flatjoint: non-finite force or torque .*in the contact between atoms 1 and 2 at step 0" -var same 1)

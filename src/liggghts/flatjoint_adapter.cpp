@@ -96,6 +96,7 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   if (atom->map_style == 0)
     refuse(lmp, std::string(kCaller) + ": needs an atom map to find bond partners: "
                 "add 'atom_modify map array' (or hash) before the box is created");
+  refuse_units_other_than_si();
   deck_ = read_properties(lmp);
   layout_ = fj::Layout(deck_.settings.rings, deck_.settings.sectors);
   law_signature_ = property_signature(lmp, deck_);
@@ -106,6 +107,16 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   find_weibull();
   set_contact_range();
   fit_history_pages();
+}
+
+// The properties (Pa, m, deg, K), the time-step check and the post tools are in SI: a deck in
+// `units cgs` (or any other) would read 78e9 "Pa" as barye, so it is refused, not converted.
+void FlatJointBond::refuse_units_other_than_si() {
+  const char* style = update->unit_style ? update->unit_style : "(none)";
+  if (strcmp(style, "si") != 0)
+    refuse(lmp, std::string(kCaller) + ": units " + style +
+                    ": allowed si only (the flat-joint properties are in Pa, m, degrees and K); "
+                    "put 'units si' before the box is created");
 }
 
 void FlatJointBond::attach_ledger() {

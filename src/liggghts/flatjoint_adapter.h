@@ -81,6 +81,7 @@ public:
   static FlatJointBond* of(LAMMPS_NS::LAMMPS* lmp);
 
 private:
+  void refuse_units_other_than_si();
   void attach_ledger();
   void attach_thermal();
   void claim_ledger();
