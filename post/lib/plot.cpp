@@ -40,9 +40,9 @@ void limits(double lo, double hi, double& a, double& b, const char* axis) {
   a = lo - pad, b = hi + pad;
 }
 
-void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol) {
+void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol, const std::vector<PLINT>& lsty) {
   const PLINT n = static_cast<PLINT>(labels.size());
-  std::vector<PLINT> opt(n, PL_LEGEND_LINE), tcol(n, 15), lsty(n, 1), zero(n, 0);
+  std::vector<PLINT> opt(n, PL_LEGEND_LINE), tcol(n, 15), zero(n, 0);
   std::vector<PLFLT> lwid(n, 2), fzero(n, 0);
   std::vector<const char*> text(n), sym(n, "");
   for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
@@ -54,11 +54,31 @@ void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lc
            zero.data(), sym.data());
 }
 
+// The spans of the current plot's axes, for the label function (one plot at a time).
+double g_span[2] = {1, 1};
+
+void plain_label(PLINT axis, PLFLT value, PLCHAR_NC_VECTOR text, PLINT length, PLPointer) {
+  const std::string t = axis_number(value, g_span[axis == PL_Y_AXIS ? 1 : 0]);
+  std::snprintf(text, static_cast<size_t>(length), "%s", t.c_str());
+}
+
+// Markers on at most kMarkers points of a curve, evenly spread (the first and last included).
+void draw_markers(const Curve& cv) {
+  const size_t n = cv.x.size();
+  const size_t stride = n <= kMarkers ? 1 : (n + kMarkers - 1) / kMarkers;
+  std::vector<PLFLT> mx, my;
+  for (size_t i = 0; i < n; i += stride) mx.push_back(cv.x[i]), my.push_back(cv.y[i]);
+  if (n > 0 && (n - 1) % stride != 0) mx.push_back(cv.x.back()), my.push_back(cv.y.back());
+  plssym(0, 0.6);
+  plpoin(static_cast<PLINT>(mx.size()), mx.data(), my.data(), 17);
+  plssym(0, 1);
+}
+
 void draw_curves(const std::vector<Curve>& curves) {
   const PLINT colours[] = {9, 1, 3, 8, 12, 13};
   plwidth(2);
   std::vector<std::string> labels;
-  std::vector<PLINT> lcol;
+  std::vector<PLINT> lcol, lsty;
   for (size_t c = 0; c < curves.size(); ++c) {
     const Curve& cv = curves[c];
     const PLINT n = static_cast<PLINT>(cv.x.size());
@@ -69,14 +89,51 @@ void draw_curves(const std::vector<Curve>& curves) {
       plfill(static_cast<PLINT>(px.size()), px.data(), py.data());
     }
     plcol0(colours[c % 6]);
-    if (cv.points) plpoin(n, cv.x.data(), cv.y.data(), 17);
-    else plline(n, cv.x.data(), cv.y.data());
-    if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colours[c % 6]);
+    if (cv.points) {
+      plpoin(n, cv.x.data(), cv.y.data(), 17);
+    } else if (!cv.markers) {
+      pllsty(2);  // a model line (fit, law): dashed, no markers
+      plline(n, cv.x.data(), cv.y.data());
+      pllsty(1);
+    } else {
+      plline(n, cv.x.data(), cv.y.data());
+      draw_markers(cv);
+    }
+    if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colours[c % 6]), lsty.push_back(cv.markers ? 1 : 2);
   }
-  if (!labels.empty()) legend(labels, lcol);
+  if (!labels.empty()) legend(labels, lcol, lsty);
 }
 
 }  // namespace
+
+std::string axis_number(double value, double span) {
+  if (std::abs(value) <= 1e-9 * std::abs(span)) return "0";
+  // fixed-point with two decimals more than the span needs (ticks are a tenth of it or more),
+  // trailing zeros dropped: 5e-05 over a span of 2.5e-4 prints "0.00005"
+  const double s = std::abs(span) > 0 ? std::abs(span) : std::abs(value);
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(s))) + 2, 0, 15);
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, value);
+  std::string t = b;
+  if (t.find('.') != std::string::npos) {
+    t.erase(t.find_last_not_of('0') + 1);
+    if (t.back() == '.') t.pop_back();
+  }
+  return t == "-0" ? "0" : t;
+}
+
+void plot_frame(double x0, double x1, double y0, double y1) {
+  pladv(0);
+  plvsta();
+  plot_axes(x0, x1, y0, y1);
+}
+
+void plot_axes(double x0, double x1, double y0, double y1) {
+  g_span[0] = x1 - x0, g_span[1] = y1 - y0;
+  plwind(x0, x1, y0, y1);
+  plslabelfunc(plain_label, nullptr);
+  plbox("bcnsto", 0, 0, "bcnstvo", 0, 0);
+}
 
 std::string png_problem(const std::string& path) {
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -134,9 +191,40 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
   limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
   limits(lo[1], hi[1], y0, y1, (out + ": y").c_str());
   render_png(out, [&] {
-    plenv(x0, x1, y0, y1, 0, 0);
+    plot_frame(x0, x1, y0, y1);
     pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
     draw_curves(curves);
+  });
+}
+
+void plot_histogram_png(const std::string& out, const std::vector<double>& low, const std::vector<double>& high,
+                        const std::vector<double>& height, const std::vector<Curve>& over, const std::string& xlabel,
+                        const std::string& ylabel, const std::string& title) {
+  if (low.empty() || low.size() != high.size() || low.size() != height.size())
+    throw std::runtime_error(out + ": a histogram needs as many bin edges as heights, at least one");
+  double lo[2] = {low.front(), 0}, hi[2] = {high.back(), 0};
+  for (double h : height) hi[1] = std::max(hi[1], h);
+  for (const Curve& c : over)
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]))
+        throw std::runtime_error(out + ": point " + std::to_string(i + 1) + " of a curve is not finite");
+      lo[0] = std::min(lo[0], c.x[i]), hi[0] = std::max(hi[0], c.x[i]), hi[1] = std::max(hi[1], c.y[i]);
+    }
+  double x0, x1, y0, y1;
+  limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
+  limits(0, hi[1], y0, y1, (out + ": y").c_str());
+  render_png(out, [&] {
+    plot_frame(x0, x1, 0, y1);
+    pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
+    for (size_t b = 0; b < low.size(); ++b) {
+      PLFLT bx[4] = {low[b], low[b], high[b], high[b]}, by[4] = {0, height[b], height[b], 0};
+      plcol0(7);
+      plfill(4, bx, by);
+      plcol0(15);
+      plwidth(1);
+      plline(4, bx, by);
+    }
+    draw_curves(over);
   });
 }
 
