@@ -1,5 +1,6 @@
 // fj_bonds: a bond table from `dump local` of compute flatjoint/local -> a VTK point cloud
-// (one point per bond at its interface centre, every dumped column as a point array) and a
+// (one point per bond at its interface centre with a vertex cell, every dumped column as a point
+// array named as the compute names it: tensile_strength, state, ...; the normal as a vector) and a
 // histogram of one column. Reads with post/lib's dump reader (one snapshot in memory; a truncated
 // last snapshot is skipped with a warning); writes each output whole or not at all (output.h).
 //
@@ -9,6 +10,7 @@
 //   compute ID: the histogram of the tensile strength c_fjl[15], the centre c_fjl[3..5].
 #include <CLI/CLI.hpp>
 
+#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -43,17 +45,42 @@ int column(const Snapshot& s, const std::string& name, const std::string& file) 
   return i;
 }
 
-void write_vtk(const Snapshot& s, const std::string& out, int cx, int cy, int cz) {
+// The .vtp name of a dump column: the compute's column name (src/common/bond_columns.h:
+// "tensile_strength", "state", ...) for c_<ID>[k], else the header's own name; the interface
+// radius as "radius_m", as in fjpost's files.
+std::string array_name(const std::string& column, const std::string& id) {
+  using namespace fj::columns;
+  for (int c = 0; c < kCount; ++c)
+    if (column == dump_name(id, c)) return c == kRadius ? "radius_m" : kNames[c];
+  return column;
+}
+
+// One point per bond at its centre, one vertex cell per point (ParaView's default view shows
+// them), every column as a named array; the three normal columns, when dumped, as the vector
+// `normal` (with `radius_m` ParaView's Glyph filter draws each bond as a disc).
+void write_vtk(const Snapshot& s, const std::string& out, int cx, int cy, int cz, const std::string& id) {
+  using namespace fj::columns;
+  const int nx = s.index(dump_name(id, kNormalX)), ny = s.index(dump_name(id, kNormalY)), nz = s.index(dump_name(id, kNormalZ));
+  const bool normal = nx >= 0 && ny >= 0 && nz >= 0;
   vtkNew<vtkPoints> points;
   vtkNew<vtkPolyData> poly;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("normal"), normals->SetNumberOfComponents(3);
   std::vector<vtkNew<vtkDoubleArray>> arrays(s.columns.size());
-  for (size_t c = 0; c < s.columns.size(); ++c) arrays[c]->SetName(s.columns[c].c_str());
+  for (size_t c = 0; c < s.columns.size(); ++c) arrays[c]->SetName(array_name(s.columns[c], id).c_str());
   for (size_t r = 0; r < s.rows; ++r) {
-    points->InsertNextPoint(s.at(r, cx), s.at(r, cy), s.at(r, cz));
+    const vtkIdType p = points->InsertNextPoint(s.at(r, cx), s.at(r, cy), s.at(r, cz));
+    verts->InsertNextCell(1, &p);
     for (size_t c = 0; c < s.columns.size(); ++c) arrays[c]->InsertNextValue(s.at(r, c));
+    if (normal) normals->InsertNextTuple3(s.at(r, nx), s.at(r, ny), s.at(r, nz));
   }
   poly->SetPoints(points);
-  for (auto& a : arrays) poly->GetPointData()->AddArray(a);
+  poly->SetVerts(verts);
+  for (size_t c = 0; c < s.columns.size(); ++c)
+    if (!normal || (static_cast<int>(c) != nx && static_cast<int>(c) != ny && static_cast<int>(c) != nz))
+      poly->GetPointData()->AddArray(arrays[c]);
+  if (normal) poly->GetPointData()->AddArray(normals);
   fj::post::write_polydata(out, poly);
 }
 
@@ -130,7 +157,7 @@ int main(int argc, char** argv) {
     const int ch = hist.empty() ? -1 : column(s, col, dump);  // every column found before anything is written
     const int cx = vtk.empty() ? -1 : column(s, xyz[0], dump), cy = vtk.empty() ? -1 : column(s, xyz[1], dump),
               cz = vtk.empty() ? -1 : column(s, xyz[2], dump);
-    if (!vtk.empty()) write_vtk(s, vtk, cx, cy, cz);
+    if (!vtk.empty()) write_vtk(s, vtk, cx, cy, cz, compute_id);
     if (!hist.empty()) write_histogram(s, hist, ch, bins);
     std::printf("fj_bonds: step %ld, %zu bonds%s%s\n", s.step, s.rows, vtk.empty() ? "" : (", " + vtk).c_str(),
                 hist.empty() ? "" : (", " + hist).c_str());

@@ -14,6 +14,17 @@ snap() {  # snap STEP N: header of a snapshot with N entries
 got=$(awk -F, 'NR > 2 { printf "%s ", $3 }' h.csv)
 [ "$got" = "1 2 1 " ] || { echo "FAIL histogram counts '$got'"; exit 1; }
 grep -q 'NumberOfPoints="4"' b.vtp || { echo "FAIL vtk points"; exit 1; }
+# ParaView-ready: one vertex cell per point, arrays named as the compute names its columns
+grep -qE 'NumberOfPoints="4" +NumberOfVerts="4"' b.vtp || { echo "FAIL vtk: no vertex cell per point"; exit 1; }
+grep -q 'Name="tensile_strength"' b.vtp && grep -q 'Name="centre_x"' b.vtp && ! grep -q 'Name="c_fjl' b.vtp ||
+  { echo "FAIL vtk array names: $(grep -o 'Name="[^"]*"' b.vtp | tr '\n' ' ')"; exit 1; }
+# with the normal (columns 6-8) and the radius (17): the vector `normal` and `radius_m`, the disc of each bond
+{ printf "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+  echo "ITEM: ENTRIES c_fjl[1] c_fjl[2] c_fjl[3] c_fjl[4] c_fjl[5] c_fjl[6] c_fjl[7] c_fjl[8] c_fjl[12] c_fjl[15] c_fjl[17]"
+  echo "1 2 0 0 0 1 0 0 2 6e6 1e-4"; echo "1 3 0 0 1 0 0 1 0 7e6 2e-4"; } > disc.dump
+"$bin" disc.dump --vtk disc.vtp > /dev/null
+grep -q 'Name="normal" NumberOfComponents="3"' disc.vtp && grep -q 'Name="radius_m"' disc.vtp && grep -q 'Name="state"' disc.vtp &&
+  ! grep -q 'Name="normal_x"' disc.vtp || { echo "FAIL vtk discs: $(grep -o 'Name="[^"]*"' disc.vtp | tr '\n' ' ')"; exit 1; }
 "$bin" good.dump --step 0 --histogram h0.csv --bins 1 > /dev/null
 [ "$(awk -F, 'NR == 3 { print $3 }' h0.csv)" = 2 ] || { echo "FAIL --step 0"; exit 1; }
 expect_error() {  # expect_error REGEX ARGS...
