@@ -23,7 +23,7 @@ set_tests_properties("fj_lattice (post tools): cells not a whole number" PROPERT
 # ---- fjpost: formulas against known curves, readers against malformed files, the command line
 find_package(nlohmann_json 3 REQUIRED)  # the JSON cases parse fjpost's output
 add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp
-               post/test_calibrate_run.cpp post/test_report.cpp)
+               post/test_calibrate_run.cpp post/test_report.cpp post/test_plots.cpp)
 target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(fjpost_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/kernel)  # fnv1a.h
 target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}" FJ_POST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/post/data")
@@ -80,6 +80,21 @@ fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy
 # B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
 fjpost_case("wst with E from tension" "brittleness_B +0.0101833"
             "${FJ_POST_DATA}/triangle_wst_no_e.txt" "${FJ_POST_DATA}/bilinear_series.txt" --no-png)
+# ---- the pictures of issue 19: crack map (counts, pixels, outline), the drawn strengths against the Weibull law
+add_test(NAME "fjpost cli: crack map counts, pixels and WST outline"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/crack_map.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/crack_map")
+set_tests_properties("fjpost cli: crack map counts, pixels and WST outline" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# the 705 strengths fix flatjoint/weibull (m 3, sigma0 6 MPa) drew on a stored 4 x 4 x 4 FCC lattice
+# (tests/post/data/README.md): KS distance 0.0550, above the 5 % critical value 0.0509, below the 1 %
+# one 0.0611 (p 0.027): the test asserts p >= 0.01
+fjpost_case("Weibull strengths" "ks_distance +0\\.055[0-9]*\n +ks_critical_5pct +0\\.0509[0-9]*\n +ks_critical_1pct +0\\.061[0-9]*\n +ks_p_value +0\\.(0[1-9]|[1-9])"
+            "${FJ_POST_DATA}/weibull_bonds.dump" --weibull-m 3 --weibull-sigma0 6e6)
+fjpost_case("Weibull law needs both parameters" "--weibull-m and --weibull-sigma0: give both"
+            "${FJ_POST_DATA}/weibull_bonds.dump" --weibull-m 3)
+fjpost_case("WST outline out of order" "--wst-outline 0.012,0.024,0.008,0.01,0.002,0.015: allowed 0 < NOTCH_W <= GROOVE_W and NOTCH_TIP < GROOVE_BOTTOM < TOP"
+            "${FJ_POST_DATA}/wst_map.dump" --wst-outline 0.012,0.024,0.008,0.01,0.002,0.015)
+fjpost_case("WST outline needs six numbers" "--wst-outline: .*6"
+            "${FJ_POST_DATA}/wst_map.dump" --wst-outline 0.012,0.024)
 # ---- fjcalibrate: round trip, resume after interruption, unreachable target
 add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate")

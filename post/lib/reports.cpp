@@ -8,6 +8,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +18,7 @@
 
 #include "bond_columns.h"
 #include "bounds.h"
+#include "weibull_fit.h"
 
 namespace fs = std::filesystem;
 
@@ -84,6 +86,88 @@ void add_companion_series(std::vector<std::string>& inputs, const std::function<
   }
 }
 
+// The groove and notch of a WST series (`# @notch_tip_x` = the centre, `@notch_tip_y`,
+// `@notch_width`, `@groove_width`, `@groove_bottom_y`, `@top_y`) for the crack map of a bond dump
+// of the same run, unless --wst-outline gave them.
+void take_wst_outline(const Series& s, PostOptions& o) {
+  if (o.given.count("--wst-outline")) return;
+  for (const char* k : {"notch_tip_x", "notch_tip_y", "notch_width", "groove_width", "groove_bottom_y", "top_y"})
+    if (!s.meta.count(k)) return;
+  WstOutline& w = o.outline;
+  w.set = true;
+  w.centre = s.meta.at("notch_tip_x"), w.notch_tip = s.meta.at("notch_tip_y"), w.notch_width = s.meta.at("notch_width");
+  w.groove_width = s.meta.at("groove_width"), w.groove_bottom = s.meta.at("groove_bottom_y"), w.top = s.meta.at("top_y");
+}
+
+// The crack map of the failed bonds (crack_map.h): counts by state and mode in the report, the
+// PNG and, per drawn bond, its map position and pixel (crack_map.csv).
+void add_crack_map(const std::vector<BondRow>& rows, const PostOptions& o, Report& r, Outputs& out) {
+  const int normal = o.map_normal == "auto" ? thinnest_axis(rows) : o.map_normal[0] - 'x';
+  const CrackMap map = crack_map(rows, normal);
+  r.count("map_normal_axis", normal);
+  for (int broken : {1, 0})
+    for (int m = 0; m < 3; ++m)
+      r.count(std::string("map_") + (broken ? "broken_" : "damaged_") + mode_name(static_cast<FailureMode>(m)),
+              map.count[broken][m]);
+  r.notes.push_back(std::string("crack map: failed bonds projected along ") + "xyz"[normal] +
+                    (o.map_normal == "auto" ? " (the thinnest axis of the bonds' extent)" : " (--map-normal)") +
+                    (o.outline.set ? "; WST groove and notch outlined" : ""));
+  std::vector<double> u, v, col, row, mode, state;
+  for (const MapPoint& p : map.points)
+    u.push_back(p.u), v.push_back(p.v), col.push_back(p.column), row.push_back(p.row),
+        mode.push_back(static_cast<int>(p.mode)), state.push_back(p.broken ? 2 : 1);
+  out.text("crack_map.csv", csv({"u_m", "v_m", "pixel_column", "pixel_row", "mode_tension0_shear1_mixed2", "state"},
+                                {&u, &v, &col, &row, &mode, &state}));
+  const std::string png = out.path("crack_map.png");
+  crack_map_png(png, map, o.outline, "crack map: " + std::to_string(map.points.size()) + " failed bonds projected along " + "xyz"[normal]);
+  out.written.push_back(png);
+}
+
+// The drawn tensile strengths against the Weibull law (seed Fig. 11 top): the law given by
+// --weibull-m / --weibull-sigma0, else the maximum-likelihood one; the KS distance beside its 5 %
+// critical value; strength_histogram.csv and strengths.png.
+void add_strength_histogram(const std::vector<double>& strength, const PostOptions& o, Report& r, Outputs& out) {
+  const auto [lo, hi] = std::minmax_element(strength.begin(), strength.end());
+  if (strength.size() < 2 || *hi - *lo <= 1e-12 * std::abs(*hi)) {
+    r.notes.push_back("strengths: one value for every bond (uniform strength): no Weibull histogram");
+    return;
+  }
+  const bool given = o.weibull_m > 0;
+  const WeibullLaw fit = fit_weibull(strength);
+  const WeibullLaw law = given ? WeibullLaw{o.weibull_m, o.weibull_sigma0} : fit;
+  const double d = ks_distance(strength, law);
+  r.count("strengths", static_cast<long>(strength.size()));
+  r.add("weibull_m_fit", fit.m);
+  r.add("weibull_sigma0_fit_Pa", fit.sigma0);
+  r.add("ks_distance", d);
+  r.add("ks_critical_5pct", ks_critical(strength.size(), 0.05));
+  r.add("ks_critical_1pct", ks_critical(strength.size(), 0.01));
+  r.add("ks_p_value", ks_p_value(strength.size(), d));
+  r.notes.push_back(std::string("strengths: Kolmogorov-Smirnov distance from the ") +
+                    (given ? "given law (m " + num(law.m) + ", sigma0 " + num(law.sigma0) + " Pa)"
+                           : "maximum-likelihood law (the critical value is that of a known law: conservative for a fitted one)") +
+                    "; critical values c / (sqrt(n) + 0.12 + 0.11 / sqrt(n)), c = 1.3581 at 5 %, 1.6276 at 1 %; p from Kolmogorov's Q");
+  const Histogram h = density_histogram(strength, o.bins);
+  std::vector<double> cnt(h.count.begin(), h.count.end()), law_density;
+  for (double x : h.centre) law_density.push_back(law.density(x));
+  out.text("strength_histogram.csv", csv({"bin_low_Pa", "bin_high_Pa", "count", "density_per_Pa", "law_density_per_Pa"},
+                                         {&h.low, &h.high, &cnt, &h.density, &law_density}));
+  if (o.no_png) return;
+  std::vector<double> lo_mpa, hi_mpa, dens_mpa;  // MPa and 1/MPa (one unit for stress across the plots)
+  for (size_t b = 0; b < h.low.size(); ++b)
+    lo_mpa.push_back(h.low[b] * 1e-6), hi_mpa.push_back(h.high[b] * 1e-6), dens_mpa.push_back(h.density[b] * 1e6);
+  Curve curve{{}, {}, std::string(given ? "law" : "fitted law") + ": m " + num(law.m) + ", sigma0 " + num(law.sigma0 * 1e-6) + " MPa",
+              false, false, false};
+  for (int k = 0; k <= 200; ++k) {
+    const double x = h.low.front() + (h.high.back() - h.low.front()) * k / 200.0;
+    curve.x.push_back(x * 1e-6), curve.y.push_back(law.density(x) * 1e6);
+  }
+  const std::string png = out.path("strengths.png");
+  plot_histogram_png(png, lo_mpa, hi_mpa, dens_mpa, {curve}, "bond tensile strength t [MPa]",
+                     "probability density [1/MPa]", "drawn strengths (" + std::to_string(strength.size()) + " bonds), KS distance " + num(d));
+  out.written.push_back(png);
+}
+
 }  // namespace
 
 Report tension(const Series& s, PostOptions& o, Outputs& out) {
@@ -117,8 +201,10 @@ Report tension(const Series& s, PostOptions& o, Outputs& out) {
     for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
     Curve c{e, mpa, "", false, false};
     Curve fit{{0, t.peak_strain}, {t.fit.intercept * 1e-6, (t.fit.intercept + t.fit.slope * t.peak_strain) * 1e-6},
-              "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false};
-    out.png("stress_strain.png", {c, fit}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
+              "E_ap " + num(t.fit.slope * 1e-9) + " GPa", false, false, false};
+    // the secant E_s from the origin to the peak: E_s / E_ap is the seed's non-linearity measure
+    Curve secant{{0, t.peak_strain}, {0, t.peak_stress * 1e-6}, "E_s " + num(t.secant * 1e-9) + " GPa", false, false, false};
+    out.png("stress_strain.png", {c, fit, secant}, o.strain + " strain", "stress [MPa]", "uniaxial tension");
   }
   return r;
 }
@@ -150,7 +236,7 @@ Report cyclic(const Series& s, const PostOptions& o, Outputs& out) {
     std::vector<double> mpa(sg.size());
     for (size_t i = 0; i < sg.size(); ++i) mpa[i] = sg[i] * 1e-6;
     out.png("stress_strain.png", {{e, mpa, "", false, false}}, o.strain + " strain", "stress [MPa]", "cyclic tension");
-    out.png("damage.png", {{k, d, "", false, true}, {k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
+    out.png("damage.png", {{k, d, "", false, false}}, "cycle", "damage 1 - E / E_ap", "damage per cycle");
   }
   return r;
 }
@@ -204,12 +290,14 @@ Report wst(const Series& s, const PostOptions& o, Outputs& out) {
                     (w.reached_cutoff ? "" : " (not reached: G_f is a lower bound)"));
   out.text("fh_opening.csv", csv({"opening_m", "F_H_N"}, {&d, &fh}));
   if (!o.no_png) {
-    Curve area{{}, {}, "G_f area", true, false};
-    for (size_t i = 0; i < d.size() && d[i] <= w.cutoff_opening; ++i) area.x.push_back(d[i]), area.y.push_back(fh[i]);
+    Curve area{{}, {}, "G_f area", true, false, false};  // openings in um (one unit across the plots)
+    for (size_t i = 0; i < d.size() && d[i] <= w.cutoff_opening; ++i) area.x.push_back(d[i] * 1e6), area.y.push_back(fh[i]);
+    std::vector<double> um(d.size());
+    for (size_t i = 0; i < d.size(); ++i) um[i] = d[i] * 1e6;
     std::vector<Curve> cs;
     if (area.x.size() > 1) cs.push_back(area);
-    cs.push_back({d, fh, "F_H", false, false});
-    out.png("fh_opening.png", cs, "load-line opening [m]", "F_H [N]", "wedge splitting test");
+    cs.push_back({um, fh, "F_H", false, false});
+    out.png("fh_opening.png", cs, "load-line opening [um]", "F_H [N]", "wedge splitting test");
   }
   return r;
 }
@@ -386,6 +474,13 @@ Report bonds(const std::string& path, const PostOptions& o, Outputs& out) {
   }
   if (discs) write_vtp(out, "bonds.vtp", all, {all_state}, {all_strength, all_normal, all_radius});
   else write_vtp(out, "bonds.vtp", all, {all_state}, {all_strength});
+  // the pictures: the crack map and the drawn strengths against the Weibull law
+  if (!o.no_png && !rows.empty()) add_crack_map(rows, o, r, out);
+  if (cstr >= 0) {
+    std::vector<double> strengths(last.rows);
+    for (size_t i = 0; i < last.rows; ++i) strengths[i] = last.at(i, cstr);
+    add_strength_histogram(strengths, o, r, out);
+  }
   return r;
 }
 
@@ -595,7 +690,7 @@ Report retained(const Series& s, const PostOptions& o, Outputs& out) {
                     "retained fraction between neighbouring dT (one large drop: brittle; several small: gradual)");
   out.text("retained.csv", csv({"dT_K", "retained_fraction"}, {&dt, &ratio}));
   if (!o.no_png)
-    out.png("retained.png", {{dt, ratio, "", false, false}, {dt, ratio, "", false, true}}, "quench temperature difference dT [K]",
+    out.png("retained.png", {{dt, ratio, "", false, false}}, "quench temperature difference dT [K]",
             "retained strength / undamaged", "thermal shock: retained strength");
   return r;
 }
@@ -611,6 +706,7 @@ Report analyse(const std::string& in, PostOptions& o, Outputs& out) {
     const int a = static_cast<int>(s.meta.at("crack_axis"));
     if (a >= 0 && a <= 2) o.crack_axis = std::string(1, "xyz"[a]);
   }
+  take_wst_outline(s, o);
   const std::string kind = s.kind;
   if (kind.empty()) throw ParseError(in + ": a fix ave/time table does not say which test it is: give --kind tension|cyclic|wst");
   Report r;
@@ -634,8 +730,10 @@ std::vector<Report> analyse_inputs(PostOptions& o, Outputs& out, const std::func
   std::vector<Report> reps;
   // tension series first: their E_ap serves a WST series of the same run
   std::vector<std::string> order;
+  // then the other series (a WST series carries the groove and notch of the crack map), then dumps
   for (const auto& in : o.inputs) if (sniff(in) == "tension") order.push_back(in);
-  for (const auto& in : o.inputs) if (sniff(in) != "tension") order.push_back(in);
+  for (const auto& in : o.inputs) if (sniff(in) != "tension" && sniff(in) != "dump") order.push_back(in);
+  for (const auto& in : o.inputs) if (sniff(in) == "dump") order.push_back(in);
   for (const auto& in : order) reps.push_back(analyse(in, o, out));
   return reps;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis.h"
+#include "crack_map.h"
 #include "readers.h"
 #include "report.h"
 
@@ -24,6 +25,10 @@ struct PostOptions {
   double lo = 0.1, hi = 0.5, plane = 0;
   double alpha_window = 50;     // dilatometry: alpha(T) from the rows within +-this [K]
   WstGeometry wst;
+  std::string map_normal = "auto";  // crack map: the axis projected along (auto: the thinnest)
+  WstOutline outline;               // WST groove and notch for the crack map (--wst-outline or the series)
+  double weibull_m = 0, weibull_sigma0 = 0;  // the law the strengths are tested against (0: fitted)
+  int bins = 30;                    // strength histogram bins
 };
 
 Report tension(const Series& s, PostOptions& o, Outputs& out);
@@ -39,7 +44,7 @@ Report retained(const Series& s, const PostOptions& o, Outputs& out);
 // One input, by what it is (sniff): a dump of bonds or atoms, or a series of its kind.
 Report analyse(const std::string& in, PostOptions& o, Outputs& out);
 
-// Every input of o, tension series first (their E_ap serves a WST series of the same run); a bond
+// Every input of o, tension series first, then the other series, then dumps (their E_ap serves a WST series of the same run); a bond
 // dump X.dump brings its series X_series.txt along (each such pairing passed to `say`). Inputs
 // inside the output directory are refused.
 std::vector<Report> analyse_inputs(PostOptions& o, Outputs& out, const std::function<void(const std::string&)>& say);
