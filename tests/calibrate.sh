@@ -30,6 +30,9 @@ logged=$(grep -c " | " cal/calibration.log)
 echo "interrupted after $logged simulations (status $st)"
 "$build/fjcalibrate" "${args[@]}" > second.txt 2>&1 || { cat second.txt; echo "FAIL: calibration did not reach the targets"; exit 1; }
 grep "^simulations:" second.txt
+# the achieved-vs-target curve: a whole PNG, announced (its traces: tests/post/test_plots.cpp)
+grep -q "fjcalibrate: wrote .*/cal/calibration.png (achieved / target per simulation)" second.txt &&
+  python3 "$here/lib/png_pixel.py" cal/calibration.png 0 0 > /dev/null || { echo "FAIL: no whole cal/calibration.png"; exit 1; }
 a=$(grep -o '[0-9]* answered by the log' second.txt | cut -d' ' -f1)
 [ "$a" -ge "$logged" ] || { echo "FAIL: the rerun did not use the logged simulations"; exit 1; }
 grep " | " cal/calibration.log | cut -d'|' -f1 | sort | uniq -d | grep . && { echo "FAIL: a simulation ran twice"; exit 1; }

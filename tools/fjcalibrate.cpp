@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "calibrate.h"
+#include "calibrate_plot.h"
 #include "calibrate_run.h"
 #include "cli.h"
 #include "output.h"
@@ -90,6 +91,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--jobs", s.jobs, "simulations side by side [cores / np]")->check(cli::whole(1, most));
   app.add_option("--max-simulations", s.max_new, "stop after this many new simulations (resume by rerunning)")
       ->check(cli::whole(0, most));
+  app.add_option("--progress", s.progress_every, "seconds between progress lines of the running simulations (0: none)")
+      ->capture_default_str()->check(finite(0, 86400, false, false, "s"));
   app.add_option("--decks", s.decks, "source tree with examples/ (the decks)")->capture_default_str()->check(CLI::ExistingDirectory);
 }
 
@@ -140,14 +143,26 @@ int calibrate_and_report(const Options& o) {
   try {
     fs::create_directories(s.work);
     fs::remove(s.work + "/calibration.md");  // a result of an earlier run must not look current
+    fs::remove(s.work + "/calibration.png");
     Simulations sims(s, setup_text(s));
     std::printf("fjcalibrate: %zu simulations in the log %s/calibration.log\n", sims.logged(), s.work.c_str());
-    const Calibration cal = calibrate(o.targets, o.start, [&](const std::vector<Job>& j) { return sims(j); }, o.limits);
+    History history;  // every simulation asked, in order: the achieved-vs-target curve
+    const auto record = [&](const std::vector<Job>& j) {
+      const std::vector<Measured> r = sims(j);
+      for (size_t k = 0; k < j.size(); ++k) history.push_back({j[k], r[k]});
+      return r;
+    };
+    const Calibration cal = calibrate(o.targets, o.start, record, o.limits);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string t = calibration_table(o.targets, cal, sims, wall, s);
     const std::string out = s.work + "/calibration.md";
     write_file(out, t);
     std::printf("\n%s\nfjcalibrate: wrote %s\n", t.c_str(), out.c_str());
+    const std::vector<TargetTrace> traces = target_traces(o.targets, history);
+    if (!traces.empty()) {
+      calibration_png(s.work + "/calibration.png", traces);
+      std::printf("fjcalibrate: wrote %s/calibration.png (achieved / target per simulation)\n", s.work.c_str());
+    }
     return finish("fjcalibrate", cal.all_reached ? 0 : 1);
   } catch (const Interrupted& e) {
     std::fprintf(stderr, "fjcalibrate: %s; rerun the same command to resume from %s/calibration.log\n", e.what(), s.work.c_str());

@@ -1,5 +1,6 @@
 #include "calibrate_plot.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "plot.h"
@@ -44,18 +45,21 @@ std::vector<TargetTrace> target_traces(const Targets& tg, const History& history
 void calibration_png(const std::string& out, const std::vector<TargetTrace>& traces) {
   std::vector<Curve> curves;
   double last = 1;
-  for (const TargetTrace& t : traces) {
+  for (const TargetTrace& t : traces) last = std::max(last, t.simulation.empty() ? 1.0 : t.simulation.back());
+  for (size_t k = 0; k < traces.size(); ++k) {
+    const TargetTrace& t = traces[k];
     if (t.achieved.empty()) continue;
-    Curve c{t.simulation, {}, target_text(t) + " (band +-" + number_text(100 * t.band(), 3) + " %)", false, false};
+    const int colour = kColours[k % 6];
+    Curve c{t.simulation, {}, target_text(t) + " (band +-" + number_text(100 * t.band(), 3) + " %)", false, false, true, colour};
     for (double a : t.achieved) c.y.push_back(a / t.target);
-    last = std::max(last, t.simulation.back());
     curves.push_back(c);
+    for (double side : {-1.0, 1.0})  // its accepted band, dashed in its colour
+      curves.push_back({{1, last}, {1 + side * t.band(), 1 + side * t.band()}, "", false, false, false, colour});
   }
   if (curves.empty()) throw std::runtime_error(out + ": no simulation measured a target: nothing to plot");
-  curves.push_back({{1, last}, {1, 1}, "target", false, false, false});
-  for (const TargetTrace& t : traces)
-    for (double side : {-1.0, 1.0}) curves.push_back({{1, last}, {1 + side * t.band(), 1 + side * t.band()}, "", false, false, false});
-  plot_png(out, curves, "simulation (in the order asked)", "achieved / target", "calibration: achieved against target");
+  curves.push_back({{1, last}, {1, 1}, "target", false, false, false, 15});
+  plot_png(out, curves, "simulation (in the order asked)", "achieved / target", "calibration: achieved against target",
+           LegendAt::bottom_right);
 }
 
 }  // namespace fj::post

@@ -5,6 +5,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -219,6 +223,67 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
   return c.str();
 }
 
+namespace {
+
+std::string duration_text(double s) {
+  const long t = std::lround(std::max(0.0, s));
+  return t < 60 ? std::to_string(t) + " s" : std::to_string(t / 60) + " min " + std::to_string(t % 60) + " s";
+}
+
+// Calls `tick` every `every` seconds on its own thread until destroyed (none for every <= 0).
+class Ticker {
+ public:
+  Ticker(double every, std::function<void()> tick) {
+    if (every > 0)
+      thread_ = std::thread([this, every, tick] {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (!wake_.wait_for(lock, std::chrono::duration<double>(every), [this] { return stop_; })) tick();
+      });
+  }
+  ~Ticker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  Ticker(const Ticker&) = delete;
+  Ticker& operator=(const Ticker&) = delete;
+
+ private:
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+};
+
+}  // namespace
+
+std::string progress_text(const Job& j, const std::string& dir, double seconds) {
+  const std::string base = std::string(test_name(j.test)) + " (" + dir.substr(dir.find_last_of('/') + 1) + ")";
+  try {
+    if (j.test == Test::tension) {
+      if (!fs::exists(dir + "/tension_series.txt")) return "";
+      const Series s = read_series(dir + "/tension_series.txt");
+      const auto& e = s.column("grip_strain");
+      const auto& sg = s.column("stress_Pa");
+      if (e.empty()) return "";
+      const double limit = 1e-3, peak = *std::max_element(sg.begin(), sg.end());
+      const double left = e.back() > 0 ? seconds * (limit - e.back()) / e.back() : kNaN;
+      return base + ": grip strain " + number_text(e.back(), 3) + " = " + number_text(100 * e.back() / limit, 3) +
+             " % of the " + number_text(limit) + " limit, stress " + number_text(sg.back() * 1e-6, 4) + " MPa (peak " +
+             number_text(peak * 1e-6, 4) + " MPa), " + duration_text(seconds) +
+             (std::isfinite(left) ? ", at most " + duration_text(left) + " left (it stops after the peak)" : "");
+    }
+    if (!fs::exists(dir + "/probe_series.txt")) return base + ": " + duration_text(seconds);
+    const Series s = read_series(dir + "/probe_series.txt");
+    return base + ": " + std::to_string(s.rows()) + " probe rows written, " + duration_text(seconds);
+  } catch (const std::exception&) {
+    return "";  // a file being written: the next tick reads it whole
+  }
+}
+
 Measured read_result(const Job& j, const std::string& dir) {
   Measured m;
   if (j.test == Test::tension) {
@@ -305,8 +370,26 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
     running.push_back({i, pid, d, std::chrono::steady_clock::now()});
   }
   std::string failed;
-  for (auto& r : running) {
+  std::vector<char> finished(running.size(), 0);
+  std::mutex finished_mutex;
+  const Ticker progress(s_.progress_every, [&] {  // a line per running simulation while they run
+    for (size_t k = 0; k < running.size(); ++k) {
+      {
+        std::lock_guard<std::mutex> lock(finished_mutex);
+        if (finished[k]) continue;
+      }
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].t0).count();
+      const std::string line = progress_text(jobs[running[k].i], running[k].dir, sec);
+      if (!line.empty()) std::printf("fjcalibrate: progress: %s\n", line.c_str()), std::fflush(stdout);
+    }
+  });
+  for (size_t k = 0; k < running.size(); ++k) {
+    Running& r = running[k];
     const int status = wait_group(r.pid);
+    {
+      std::lock_guard<std::mutex> lock(finished_mutex);
+      finished[k] = 1;
+    }
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";

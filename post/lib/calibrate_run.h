@@ -21,6 +21,7 @@ struct RunSetup {
   std::string cell, specimen, work, decks, liggghts;  // decks: a source tree with examples/
   int np = 1, jobs = 1, max_new = -1;                 // MPI ranks, side-by-side runs, new runs allowed (-1: any)
   double erate = 0.1, cohesion = 30e6, probe_strain = 1e-5;
+  double progress_every = 30;  // seconds between progress lines of running simulations (0: none)
   bool static_probes = false;  // E and nu of the cell by flatjoint/stiffness (exact, linear) instead of dynamic probes
   long seed = 15485863;
 };
@@ -62,6 +63,13 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
 
 // The result of a finished job from the series its deck wrote in `dir` (ok = false with the reason).
 Measured read_result(const Job& j, const std::string& dir);
+
+// A progress line of a running simulation from what its deck has written so far in `dir`, after
+// `seconds`: for the tension test the grip strain as a percent of the deck's limit (in.tension
+// maxstrain, 1e-3), the stress and its peak, and the time left at most (the grip strain grows
+// linearly in time; the run stops earlier, after the peak); for the probes the rows written.
+// "" when nothing is written yet (or the file is being written: a torn read is skipped).
+std::string progress_text(const Job& j, const std::string& dir, double seconds);
 
 // ---- simulations in process groups that die with fjcalibrate
 // Installs the handlers of SIGINT, SIGTERM and SIGHUP: forwarded to every running group (SIGKILL),

@@ -40,7 +40,8 @@ void limits(double lo, double hi, double& a, double& b, const char* axis) {
   a = lo - pad, b = hi + pad;
 }
 
-void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol, const std::vector<PLINT>& lsty) {
+void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol, const std::vector<PLINT>& lsty,
+            LegendAt where) {
   const PLINT n = static_cast<PLINT>(labels.size());
   std::vector<PLINT> opt(n, PL_LEGEND_LINE), tcol(n, 15), zero(n, 0);
   std::vector<PLFLT> lwid(n, 2), fzero(n, 0);
@@ -48,7 +49,7 @@ void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lc
   for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
   PLFLT w, h;
   plcol0(15);
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_TOP, 0.02, 0.02,
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | (where == LegendAt::top_right ? PL_POSITION_TOP : PL_POSITION_BOTTOM), 0.02, 0.02,
            0.1, 0, 15, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 1.0, tcol.data(), text.data(), zero.data(),
            zero.data(), fzero.data(), fzero.data(), lcol.data(), lsty.data(), lwid.data(), zero.data(), fzero.data(),
            zero.data(), sym.data());
@@ -69,13 +70,12 @@ void draw_markers(const Curve& cv) {
   std::vector<PLFLT> mx, my;
   for (size_t i = 0; i < n; i += stride) mx.push_back(cv.x[i]), my.push_back(cv.y[i]);
   if (n > 0 && (n - 1) % stride != 0) mx.push_back(cv.x.back()), my.push_back(cv.y.back());
-  plssym(0, 0.6);
+  plssym(0, mx.size() <= 30 ? 1.2 : 0.7);  // visible on a few points, not a blob on many
   plpoin(static_cast<PLINT>(mx.size()), mx.data(), my.data(), 17);
   plssym(0, 1);
 }
 
-void draw_curves(const std::vector<Curve>& curves) {
-  const PLINT colours[] = {9, 1, 3, 8, 12, 13};
+void draw_curves(const std::vector<Curve>& curves, LegendAt where = LegendAt::top_right) {
   plwidth(2);
   std::vector<std::string> labels;
   std::vector<PLINT> lcol, lsty;
@@ -88,7 +88,8 @@ void draw_curves(const std::vector<Curve>& curves) {
       plcol0(7);
       plfill(static_cast<PLINT>(px.size()), px.data(), py.data());
     }
-    plcol0(colours[c % 6]);
+    const PLINT colour = cv.colour >= 0 ? cv.colour : kColours[c % 6];
+    plcol0(colour);
     if (cv.points) {
       plpoin(n, cv.x.data(), cv.y.data(), 17);
     } else if (!cv.markers) {
@@ -99,9 +100,9 @@ void draw_curves(const std::vector<Curve>& curves) {
       plline(n, cv.x.data(), cv.y.data());
       draw_markers(cv);
     }
-    if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colours[c % 6]), lsty.push_back(cv.markers ? 1 : 2);
+    if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colour), lsty.push_back(cv.markers ? 1 : 2);
   }
-  if (!labels.empty()) legend(labels, lcol, lsty);
+  if (!labels.empty()) legend(labels, lcol, lsty, where);
 }
 
 }  // namespace
@@ -174,7 +175,7 @@ void render_png(const std::string& out, const std::function<void()>& draw) {
 }
 
 void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title) {
+              const std::string& ylabel, const std::string& title, LegendAt where) {
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   bool any = false;
   for (const Curve& c : curves)
@@ -193,7 +194,7 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
   render_png(out, [&] {
     plot_frame(x0, x1, y0, y1);
     pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
-    draw_curves(curves);
+    draw_curves(curves, where);
   });
 }
 

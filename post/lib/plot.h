@@ -13,8 +13,12 @@ struct Curve {
   bool shade = false;    // fill the area between the curve and y = 0
   bool points = false;   // draw markers instead of a line
   bool markers = true;   // a line with a marker on its points (at most kMarkers of them); false: a model
-                         // line (a fit, a law), drawn plain
+                         // line (a fit, a law), drawn dashed
+  int colour = -1;       // PLplot colour map 0 index; -1: the next of kColours
 };
+
+inline constexpr int kColours[6] = {9, 1, 3, 8, 12, 13};  // blue, red, green, brown, pink, grey-blue
+enum class LegendAt { top_right, bottom_right };
 
 inline constexpr size_t kMarkers = 80;  // markers per curve: every point up to this, else evenly spread
 
@@ -32,7 +36,7 @@ void plot_axes(double x0, double x1, double y0, double y1);
 // or when the file is not whole (a PNG ending in its IEND chunk). Constant data is drawn with a
 // padded range.
 void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title);
+              const std::string& ylabel, const std::string& title, LegendAt legend = LegendAt::top_right);
 
 // A histogram as filled bars [low_i, high_i] x [0, height_i] (light blue, outlined) under the
 // curves of `over` (e.g. a law's density); written like plot_png.
