@@ -14,7 +14,7 @@
 #   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "$here/../../build" && pwd)
+build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6}
 out=$(realpath -m "${FJ_OUT:-$here/out}")
 cases=${*:-mgo spinel}
@@ -32,8 +32,13 @@ for c in $cases; do
     *) echo "calibration: unknown case $c (allowed mgo, spinel)" >&2; exit 2 ;;
   esac
   echo "calibration: $c"
-  "$build/fjcalibrate" --work "$c" --gap "$gap" "${args[@]}" > "$c.txt" 2>&1 || {
-    st=$?; tail -n 30 "$c.txt"; [ "$st" -eq 1 ] && grep -q "NOT all targets" "$c.txt" || exit "$st"; }
+  "$build/fjcalibrate" --work "$c" --gap "$gap" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!
+  # its run / done / progress lines (every 30 s) on stderr while it runs; tail ends with it
+  tail --pid="$fjc" -n +1 -F "$c.txt" 2> /dev/null | grep --line-buffered "^fjcalibrate: \(run\|done\|progress\)" |
+    sed -u "s/^fjcalibrate: /calibration $c: /" >&2 & shown=$!
+  wait "$fjc" || {
+    st=$?; wait "$shown" || true; tail -n 30 "$c.txt"; [ "$st" -eq 1 ] && grep -q "NOT all targets" "$c.txt" || exit "$st"; }
+  wait "$shown" || true
   sed -n '/^| target/,$p' "$c.txt"
 done
 echo "calibration: results in $out (<case>.txt, <case>/calibration.md, <case>/calibration.log, <case>/sims/)"

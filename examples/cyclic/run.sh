@@ -9,17 +9,20 @@
 #   FJ_OUT    output directory (replaced whole at the end of the run) [examples/cyclic/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "$here/../../build" && pwd)
+build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} m=${FJ_M:-2} eref=${FJ_EREF:-5.5e-5} seed=${FJ_SEED:-7}
 out=${FJ_OUT:-$here/out}
 name=cyclic
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
+source "$here/../common/progress.sh" # progress lines on stderr while it runs (FJ_PROGRESS seconds)
+progress_start "cyclic m = $m" cyclic_series.txt cycle 6 stress_Pa 1e-6 MPa "cycles started of six; later ones are longer"
 start=$(date +%s.%N)
 mpirun -np "$np" "$build/liggghts-fj" -log log.cyclic -echo none -var common "$here/../common" -var data specimen.data \
   -var erate "$erate" -var m "$m" -var gap "$gap" -var eref "$eref" -in "$here/in.cyclic" > screen.cyclic 2>&1 || {
   tail -n 15 screen.cyclic >&2; echo "cyclic: LIGGGHTS stopped; see $work/log.cyclic" >&2; exit 1; }
 end=$(date +%s.%N)
+progress_stop
 grep -a "^SPECIMEN:\|^CYCLIC:" screen.cyclic
 # fjpost: E_ap, unloading modulus, damage and residual strain per cycle, plots (docs/fjpost.md)
 "$build/fjpost" cyclic_series.txt cyclic_bonds.dump --out fjpost > fjpost.txt

@@ -40,8 +40,14 @@ if [ "$(cat "$out/settings.txt" 2> /dev/null)" = "$settings" ]; then
 fi
 echo "$settings" > settings.txt
 calib() {  # name E nu [start options]
-  "$build/fjcalibrate" --work "cal_$1" --cell cell.data --E "$2" --nu "$3" --gap "$gap" --np "$np" --jobs 1 "${@:4}" > "cal_$1.txt" 2>&1 ||
-    { tail -n 20 "cal_$1.txt" >&2; echo "homogenisation: calibration of $1 failed" >&2; return 1; }
+  local fjc shown
+  "$build/fjcalibrate" --work "cal_$1" --cell cell.data --E "$2" --nu "$3" --gap "$gap" --np "$np" --jobs 1 "${@:4}" > "cal_$1.txt" 2>&1 &
+  fjc=$!
+  # its run / done / progress lines on stderr while it runs; tail ends with it
+  tail --pid="$fjc" -n +1 -F "cal_$1.txt" 2> /dev/null | grep --line-buffered "^fjcalibrate: \(run\|done\|progress\)" |
+    sed -u "s/^fjcalibrate: /homogenisation: calibration of $1: /" >&2 & shown=$!
+  wait "$fjc" || { wait "$shown" || true; tail -n 20 "cal_$1.txt" >&2; echo "homogenisation: calibration of $1 failed" >&2; return 1; }
+  wait "$shown" || true
 }
 pids=()
 trap 'kill "${pids[@]}" 2> /dev/null || true' EXIT   # a failed calibration or probe stops the others

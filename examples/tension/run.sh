@@ -9,24 +9,30 @@
 #   FJ_CASES   Weibull moduli to run                                          ["inf 5 3"]
 #   FJ_SEED    packing seed                                                   [7]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
+#   FJ_BUILD   build directory                                                [build]
+#   FJ_PROGRESS  seconds between progress lines on stderr (0: none)           [20]
 #   FJ_OUT     output directory (replaced whole at the end of the run)        [examples/tension/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "$here/../../build" && pwd)
+build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7}
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}
 name=tension
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
+source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   mkdir -p "m_$1" && cd "m_$1"
   local start end
   start=$(date +%s.%N)
+  # the grip strain grows linearly to at most in.tension's maxstrain 1e-3; the run stops after the peak
+  progress_start "tension m = $1" tension_series.txt grip_strain 1e-3 stress_Pa 1e-6 MPa "it stops after the peak, at 0.3 of it" 0.3
   mpirun -np "$np" "$build/liggghts-fj" -log log.tension -echo none -var common "$here/../common" \
     -var data ../specimen.data -var erate "$erate" -var m "$1" -var gap "$gap" -in "$here/in.tension" > screen.tension 2>&1 || {
     tail -n 15 screen.tension >&2; echo "tension: LIGGGHTS stopped (m = $1); see $work/m_$1/log.tension" >&2; return 1; }
   end=$(date +%s.%N)
+  progress_stop
   grep -a "^TENSION:\|^SPECIMEN:" screen.tension > summary.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
 }
@@ -36,8 +42,11 @@ printf "| case | E_ap [GPa] | fit R^2 | strength [MPa] | peak gauge strain | E_s
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
 plots=() labels=()
 for m in $cases; do
-  # fjpost: E_ap, strength, E_s, crack measures, CSV and cracks.vtp (docs/fjpost.md)
-  "$build/fjpost" "m_$m/tension_series.txt" "m_$m/tension_bonds.dump" --out "m_$m/fjpost" --no-png > "m_$m/fjpost.txt"
+  # fjpost: E_ap, strength, E_s, crack measures, CSV, PNG (stress-strain, crack map, strengths against
+  # the deck's Weibull law) and cracks.vtp (docs/fjpost.md)
+  law=()
+  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 6e6)
+  "$build/fjpost" "m_$m/tension_series.txt" "m_$m/tension_bonds.dump" --out "m_$m/fjpost" "${law[@]}" > "m_$m/fjpost.txt"
   awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" '{ v[$1] = $2 } END {
       printf "| m = %s | %.2f | %.4f | %.3f | %.3g | %.2f | %.3f | %.3f | %s |\n", m, v["E_ap_Pa"] / 1e9, v["E_ap_fit_R2"],
              v["strength_Pa"] / 1e6, v["peak_strain"], v["E_s_Pa"] / 1e9, v["E_s_over_E_ap"], v["grip_imbalance_before_peak"], t }' "m_$m/fjpost.txt"
@@ -49,4 +58,4 @@ for p in "${plots[@]:1}"; do also+=(--also "$p"); done
   --title "uniaxial tension, $count spheres, strain rate $erate /s" "${also[@]}" "${labels[@]}" > /dev/null
 finish_run
 echo "tension: E_ap from the gauge strain (fit 10-50 % of the peak), E_s = peak / gauge strain at the peak (fjpost)"
-echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/fjpost/: CSV, cracks.vtp)"
+echo "tension: results in $out (stress_strain.png, m_*/tension_series.txt, m_*/tension_bonds.dump, m_*/fjpost/: CSV, crack_map.png, strengths.png, cracks.vtp)"

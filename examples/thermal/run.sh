@@ -32,6 +32,7 @@ tref=${FJ_TREF:-1500} tlow=${FJ_TLOW:-300} extra=${FJ_VARS:-} tension=${FJ_TENSI
 out=${FJ_OUT:-$here/out} name=thermal
 jobs=$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))
 source "$here/../common/workdir.sh"   # work directory, Open MPI settings, finish_run, run_cases
+source "$here/../common/progress.sh"  # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 start=$(date +%s)
 "$build/fj_pack" cell.data --count "$count" --phi 0.63 --periodic xyz --seed "$seed" --gap 1e-4 \
   --inclusions "$fraction" | grep -v wrote | tee pack.txt | sed 's/^/  /'
@@ -101,12 +102,14 @@ one() {  # case
   read -r a1 a2 < <(alphas "$c")
   mkdir -p "case_$c" && cd "case_$c"
   t0=$(date +%s.%N)
+  progress_start "thermal case $c" cool_raw.txt temperature "$tref:$tlow" failed_tension 1 "elements" "cooling; then the cycle or tension"
   # shellcheck disable=SC2086
   mpirun -np "$np" "$build/liggghts-fj" -log log -echo none -var data ../cell.data -var E1 "$E1" -var K1 "$K1" \
     -var E2 "$E2" -var K2 "$K2" -var E12 "$E12" -var K12 "$K12" -var alpha1 "$a1" -var alpha2 "$a2" \
     -var alpha0 "$(awk -v a="$a1" -v b="$a2" -v f="$fs" 'BEGIN { print (1 - f) * a + f * b }')" \
     -var tref "$tref" -var tlow "$tlow" -var dTstep "$dtstep" -var ramp "$ramp" -var cycle "$cycle" -var tension "$tension" $(casevars "$c") $extra \
     -in "$here/in.cool" > screen 2>&1 || { tail -n 15 screen >&2; echo "thermal: case $c failed" >&2; return 1; }
+  progress_stop
   awk -v s="$t0" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
   local nst n i
   rm -f screen && gzip -9f log   # screen = log; the log kept compressed

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Weibull strengths for m = inf, 5, 3 (sigma_0 = 6 MPa) on a 16,384-sphere specimen: the log
 # line of each (count, mean, CoV, min, max beside the law's), a histogram CSV and a VTK file of
-# the bond strengths (open strengths_m*.vtp in ParaView, colour by c_fjl[15]).
+# the bond strengths (open strengths_m*.vtp in ParaView, colour by tensile_strength); for m = 5
+# and 3 fjpost's histogram against the law (fjpost_m*/strengths.png) and its KS distance.
 # usage: examples/weibull/run.sh [mpi ranks]    (after scripts/setup.sh)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$here/../../build
+build=${FJ_BUILD:-$here/../../build}
 np=${1:-1}
 out=${FJ_OUT:-$here/out}
 mkdir -p "$out" && cd "$out"
@@ -17,4 +18,10 @@ for m in inf 5 3; do
   grep -a "^flatjoint/weibull:" "screen.m$m"
   "$build/fj_bonds" "bonds_m$m.dump" --vtk "strengths_m$m.vtp" --histogram "histogram_m$m.csv" --column "c_fjl[15]" \
     --centre "c_fjl[3],c_fjl[4],c_fjl[5]" --bins 30
+  [ "$m" = inf ] && continue
+  # the drawn strengths against the law (seed Fig. 11 top): fjpost_m$m/strengths.png, KS distance and p
+  rm -rf "fjpost_m$m"
+  "$build/fjpost" "bonds_m$m.dump" --out "fjpost_m$m" --weibull-m "$m" --weibull-sigma0 6e6 > "fjpost_m$m.txt"
+  awk -v m="$m" '{ v[$1] = $2 } END { printf "weibull m = %s: %d strengths, KS distance %.4g from the law (5 %% critical %.4g), p %.3g; maximum-likelihood m %.4g, sigma0 %.4g MPa\n",
+    m, v["strengths"], v["ks_distance"], v["ks_critical_5pct"], v["ks_p_value"], v["weibull_m_fit"], v["weibull_sigma0_fit_Pa"] / 1e6 }' "fjpost_m$m.txt"
 done

@@ -31,26 +31,33 @@ awk -v x="$emod" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_E $emod: all
 [[ $wseed =~ ^[1-9][0-9]*$ ]] || bad "FJ_WSEED '$wseed': allowed an integer > 0"
 source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
 read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data 2> pack.txt)
+source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   mkdir -p "m_$1" && cd "m_$1"
   local start end
   start=$(date +%s.%N)
+  # the opening grows linearly to at most in.wst's maxopen 1e-4 m; the run stops after the peak
+  progress_start "wst m = $1" wst_series.txt opening 1e-4 fh 1 N "it stops after the peak, at 0.15 of it" 0.15
   mpirun -np "$np" "$build/liggghts-fj" -log log.wst -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
     -var gap "$gap" -var rate "$rate" -var E "$emod" -in "$here/in.wst" > screen.wst 2>&1 || {
     tail -n 15 screen.wst >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/log.wst" >&2; return 1; }
   end=$(date +%s.%N)
+  progress_stop
   grep -a "^WST:\|^SPECIMEN:" screen.wst > summary.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
 }
 run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
-sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time"
+sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time\|WST: wave"
 printf "| case | F_H,max [N] | opening at peak [um] | G_f [J/m^2] | sigma_NT [MPa] | l_ch [mm] | B | crack spread [mm] | spread / R_b | imbalance to peak | KE / U max | steps | run [s] |\n"
 printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
 plots=() labels=()
 for m in $cases; do
   # fjpost: F_H-opening, G_f, sigma_NT, l_ch, B from the series; crack plane and spread from the bonds (docs/fjpost.md)
   # (wst.dump brings its wst_series.txt; the series names the crack axis; quasi-static indicators up to the peak)
-  "$build/fjpost" "m_$m/wst.dump" --out "m_$m/fjpost" > "m_$m/fjpost.txt"
+  # (the series carries the groove and notch: crack_map.png outlines them; strengths.png against the deck's Weibull law)
+  law=()
+  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 6e6)
+  "$build/fjpost" "m_$m/wst.dump" --out "m_$m/fjpost" "${law[@]}" > "m_$m/fjpost.txt"
   steps=$(awk '/^WST: stopped at step/ { print $5 }' "m_$m/summary.txt" | tr -d ,)
   awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" -v n="$steps" '{ v[$1] = $2 } END {
       printf "| m = %s | %.2f | %.2f | %.3g | %.3f | %.1f | %.3f | %.2f | %.2f | %s | %s | %s | %s |\n", m, v["F_H_max_N"], v["opening_at_F_H_max_m"] * 1e6,
@@ -65,4 +72,4 @@ for p in "${plots[@]:1}"; do also+=(--also "$p"); done
   --title "wedge splitting test, $count spheres, opening rate $rate m/s" "${also[@]}" "${labels[@]}" > /dev/null
 finish_run
 echo "wst: G_f up to F_H = 0.15 F_H,max after the peak; B = sigma_NT^2 h / (G_f E), E = $emod Pa; imbalance = |F_left - F_right| / mean, mean over F_H > 0.1 peak before the peak (fjpost, docs/wst.md)"
-echo "wst: results in $out (fh_opening.png, m_*/wst_series.txt, m_*/wst.dump, m_*/fjpost/: fh_opening.png, CSV, cracks.vtp, bonds.vtp)"
+echo "wst: results in $out (fh_opening.png, m_*/wst_series.txt, m_*/wst.dump, m_*/fjpost/: fh_opening.png, crack_map.png, strengths.png, CSV, cracks.vtp, bonds.vtp)"

@@ -1,0 +1,68 @@
+# Sourced by the example drivers: a progress line on the terminal (stderr, so the results on
+# stdout stay as they were) every FJ_PROGRESS seconds (default 20; 0: none) while a case runs,
+# read from the series its deck is writing (fix print: a title line "# <kind> <column> ...").
+#
+#   progress_start LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
+#       XCOL    the column that moves linearly in time to at most XLIMIT (grip strain, opening,
+#               cycle, ...), or along FROM:TO (a temperature from 1500:300): percent of the load
+#               path = XCOL / XLIMIT or (XCOL - FROM) / (TO - FROM), time left at this rate
+#               elapsed x (XLIMIT - x) / x (an upper bound for a run that stops before XLIMIT)
+#       YCOL    the column shown with its peak (stress_Pa, fh, ...), times YSCALE in YUNIT
+#       NOTE    appended (e.g. "stops after the peak")
+#       STOP    the run stops when YCOL falls below STOP x its peak after the peak: once falling,
+#               the time left is also estimated from its fall over the last 10 rows (the series'
+#               `time` column scaled to the elapsed wall time), the smaller of the two shown
+#   progress_stop    ends the watcher started last in this shell
+# A SERIES path with * is resolved to the newest match at each tick (fjcalibrate's sims/*/).
+#   e.g. tension m = 3: grip_strain 0.00021 = 21 % of 0.001, stress_Pa 5.12 MPa (peak 6.01 MPa), 1 min 40 s, 6 min 16 s left at this rate (stops after the peak)
+progress_every=${FJ_PROGRESS:-20}
+progress_pid=
+
+progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP]
+  awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" '
+    function dur(s) { s = int(s + 0.5); return s < 60 ? s " s" : int(s / 60) " min " s % 60 " s" }
+    /^# [a-z]+ step / { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
+    /^#/ { next }
+    n && NF == n { x = $(col[xc]); y = $(col[yc]) * ys; if (y > peak || !seen) { peak = y; ipk = rows + 1 }
+                   seen = 1; rows++; ty[rows] = y; tt[rows] = ("time" in col) ? $(col["time"]) : rows }
+    END {
+      if (!seen || !(xc in col) || !(yc in col)) exit
+      if (split(xl, r, ":") == 2) { x0 = r[1] + 0; x1 = r[2] + 0; path = "the path " r[1] " -> " r[2] } else { x0 = 0; x1 = xl + 0; path = xl }
+      done = (x - x0) / (x1 - x0)
+      left = done > 0 ? t * (1 - done) / done : -1
+      # after the peak, with STOP: the time until y falls to STOP x peak at its fall rate over the last rows
+      k = rows - 10 > ipk ? rows - 10 : ipk
+      if (stop != "" && k < rows && tt[rows] > tt[k] && ty[k] > y && y > stop * peak) {
+        fall = (ty[k] - y) / (tt[rows] - tt[k]); soon = (y - stop * peak) / fall * t / tt[rows]
+        if (left < 0 || soon < left) left = soon
+      }
+      printf "%s: %s %.4g = %.0f %% of %s, %s %.4g %s (peak %.4g %s), %s%s%s\n", label, xc, x, 100 * done, path, yc, y, yu,
+             peak, yu, dur(t), (left >= 0 ? ", " dur(left) " left at this rate" : ""), (note == "" ? "" : " (" note ")")
+    }' "$2"
+}
+
+progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
+  [ "$progress_every" != 0 ] || return 0
+  local t0 owner=$BASHPID
+  t0=$(date +%s)
+  (
+    sp=
+    trap 'kill $sp 2> /dev/null; exit 0' TERM
+    while kill -0 "$owner" 2> /dev/null; do  # ends with the shell that started it, however it ends
+      sleep "$progress_every" & sp=$!
+      wait "$sp" || true
+      # shellcheck disable=SC2086  # a pattern is meant to expand here
+      f=$(ls -t $2 2> /dev/null | head -n 1)
+      [ -n "$f" ] && [ -s "$f" ] || continue
+      progress_line "$1" "$f" "$3" "$4" "$5" "$6" "$7" "${8:-}" $(( $(date +%s) - t0 )) "${9:-}" >&2 || true
+    done
+  ) &
+  progress_pid=$!
+}
+
+progress_stop() {
+  [ -n "$progress_pid" ] || return 0
+  kill "$progress_pid" 2> /dev/null || true
+  wait "$progress_pid" 2> /dev/null || true
+  progress_pid=
+}
