@@ -109,3 +109,9 @@ set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES P
 add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
 set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
 include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)
+# ---- the example drivers' progress line (examples/common/progress.sh) on a known series: the bilinear
+# curve ends at grip strain 2.5e-4 (25 % of 1e-3) and 3 MPa after an 8 MPa peak; 10 s in, 30 s left at that rate
+add_test(NAME "examples: progress line of a known series"
+         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'tension m = 3' '${FJ_POST_DATA}/bilinear_series.txt' grip_strain 1e-3 stress_Pa 1e-6 MPa 'note' 10 0.3")
+set_tests_properties("examples: progress line of a known series" PROPERTIES PASS_REGULAR_EXPRESSION
+  "^tension m = 3: grip_strain 0.00025 = 25 % of 1e-3, stress_Pa 3 MPa \\(peak 8 MPa\\), 10 s, 30 s left at this rate \\(note\\)\n$")
