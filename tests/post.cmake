@@ -23,7 +23,7 @@ set_tests_properties("fj_lattice (post tools): cells not a whole number" PROPERT
 # ---- fjpost: formulas against known curves, readers against malformed files, the command line
 find_package(nlohmann_json 3 REQUIRED)  # the JSON cases parse fjpost's output
 add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp
-               post/test_calibrate_run.cpp post/test_report.cpp)
+               post/test_calibrate_run.cpp post/test_report.cpp post/test_plots.cpp)
 target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(fjpost_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/kernel)  # fnv1a.h
 target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}" FJ_POST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/post/data")
@@ -62,7 +62,7 @@ fjpost_case("atom displacements" "atoms_matched +2\n +max_displacement_m +0.005\
 fjpost_case("temperature and damage per sphere" "temperature_mean_K +310\n +spheres_damaged +2\n +damage_mean +0.125\n"
             "${FJ_POST_DATA}/shock_atoms.dump" "${FJ_POST_DATA}/shock_bonds.dump" --no-png)
 add_test(NAME "fjpost cli: every .vtp has one vertex cell per point, bonds their disc normal and radius" COMMAND ${CMAKE_COMMAND} -E env bash -c
-         "rm -rf '${FJ_POST_OUT}/verts' && '$<TARGET_FILE:fjpost>' '${FJ_POST_DATA}/shock_atoms.dump' '${FJ_POST_DATA}/shock_bonds.dump' --no-png --out '${FJ_POST_OUT}/verts' > /dev/null && grep -cE 'NumberOfPoints=\"3\" +NumberOfVerts=\"3\"' '${FJ_POST_OUT}/verts/spheres.vtp' && grep -cE 'NumberOfPoints=\"2\" +NumberOfVerts=\"2\"' '${FJ_POST_OUT}/verts/bonds.vtp' && grep -c 'Name=\"normal\" NumberOfComponents=\"3\"' '${FJ_POST_OUT}/verts/bonds.vtp' && grep -c 'Name=\"radius_m\"' '${FJ_POST_OUT}/verts/cracks.vtp' && echo VERTS_OK")
+         "rm -rf '${FJ_POST_OUT}/verts' && '$<TARGET_FILE:fjpost>' '${FJ_POST_DATA}/shock_atoms.dump' '${FJ_POST_DATA}/shock_bonds.dump' --no-png --out '${FJ_POST_OUT}/verts' > /dev/null && grep -cE 'NumberOfPoints=\"3\" +NumberOfVerts=\"3\"' '${FJ_POST_OUT}/verts/spheres.vtp' && grep -cE 'NumberOfPoints=\"2\" +NumberOfVerts=\"2\"' '${FJ_POST_OUT}/verts/bonds.vtp' && grep -c 'Name=\"normal\" NumberOfComponents=\"3\"' '${FJ_POST_OUT}/verts/bonds.vtp' && grep -c 'Name=\"radius_m\"' '${FJ_POST_OUT}/verts/cracks.vtp' && grep -c 'Name=\"tensile_strength_Pa\"' '${FJ_POST_OUT}/verts/bonds.vtp' && ! grep -h 'Name=\"c_' '${FJ_POST_OUT}'/verts/*.vtp && echo VERTS_OK")
 set_tests_properties("fjpost cli: every .vtp has one vertex cell per point, bonds their disc normal and radius" PROPERTIES PASS_REGULAR_EXPRESSION "VERTS_OK")
 fjpost_case("shock series" "element_failures +40\n +half_failures_at_s +0.3\n +fastest_cracking_per_s +200\n +fastest_cracking_at_s +0.3"
             "${FJ_POST_DATA}/shock_series.txt" --no-png)
@@ -80,6 +80,21 @@ fjpost_case("probe values" "E_hill_Pa +7.8e\\+10\n +nu_hill +0.206\n +anisotropy
 # B with E = E_ap of a tension series of the same run (50 GPa): 0.0101833
 fjpost_case("wst with E from tension" "brittleness_B +0.0101833"
             "${FJ_POST_DATA}/triangle_wst_no_e.txt" "${FJ_POST_DATA}/bilinear_series.txt" --no-png)
+# ---- the pictures of issue 19: crack map (counts, pixels, outline), the drawn strengths against the Weibull law
+add_test(NAME "fjpost cli: crack map counts, pixels and WST outline"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/crack_map.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/crack_map")
+set_tests_properties("fjpost cli: crack map counts, pixels and WST outline" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# the 705 strengths fix flatjoint/weibull (m 3, sigma0 6 MPa) drew on a stored 4 x 4 x 4 FCC lattice
+# (tests/post/data/README.md): KS distance 0.0550, above the 5 % critical value 0.0509, below the 1 %
+# one 0.0611 (p 0.027): the test asserts p >= 0.01
+fjpost_case("Weibull strengths" "ks_distance +0\\.055[0-9]*\n +ks_critical_5pct +0\\.0509[0-9]*\n +ks_critical_1pct +0\\.061[0-9]*\n +ks_p_value +0\\.(0[1-9]|[1-9])"
+            "${FJ_POST_DATA}/weibull_bonds.dump" --weibull-m 3 --weibull-sigma0 6e6)
+fjpost_case("Weibull law needs both parameters" "--weibull-m and --weibull-sigma0: give both"
+            "${FJ_POST_DATA}/weibull_bonds.dump" --weibull-m 3)
+fjpost_case("WST outline out of order" "--wst-outline 0.012,0.024,0.008,0.01,0.002,0.015: allowed 0 < NOTCH_W <= GROOVE_W and NOTCH_TIP < GROOVE_BOTTOM < TOP"
+            "${FJ_POST_DATA}/wst_map.dump" --wst-outline 0.012,0.024,0.008,0.01,0.002,0.015)
+fjpost_case("WST outline needs six numbers" "--wst-outline: .*6"
+            "${FJ_POST_DATA}/wst_map.dump" --wst-outline 0.012,0.024)
 # ---- fjcalibrate: round trip, resume after interruption, unreachable target
 add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate")
@@ -94,3 +109,9 @@ set_tests_properties("fjcalibrate: E_s / E_ap out of range refused" PROPERTIES P
 add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)
 set_tests_properties("fj_bounds: glass / 30 % alumina HS bounds" PROPERTIES PASS_REGULAR_EXPRESSION "0.3 1.1412111e\\+11 1.3258533e\\+11")
 include(post_faults.cmake OPTIONAL)   # post tools under faults: full disk, bad numbers, long lines (issue 14)
+# ---- the example drivers' progress line (examples/common/progress.sh) on a known series: the bilinear
+# curve ends at grip strain 2.5e-4 (25 % of 1e-3) and 3 MPa after an 8 MPa peak; 10 s in, 30 s left at that rate
+add_test(NAME "examples: progress line of a known series"
+         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'tension m = 3' '${FJ_POST_DATA}/bilinear_series.txt' grip_strain 1e-3 stress_Pa 1e-6 MPa 'note' 10 0.3")
+set_tests_properties("examples: progress line of a known series" PROPERTIES PASS_REGULAR_EXPRESSION
+  "^tension m = 3: grip_strain 0.00025 = 25 % of 1e-3, stress_Pa 3 MPa \\(peak 8 MPa\\), 10 s, 30 s left at this rate \\(note\\)\n$")
