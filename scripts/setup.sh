@@ -6,8 +6,9 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ make liggghts libliggghts-dev libopenmpi-dev openmpi-bin
           libeigen3-dev libsuitesparse-dev catch2 libcli11-dev libvtk9-dev libplplot-dev
           plplot-driver-cairo pkg-config time nlohmann-json3-dev
-          liggghts-doc)  # liggghts-doc: its packing tutorial is a test deck; cairo: PNG plots;
-                         # time: peak memory in bench/fjpost_read.sh
+          liggghts-doc python3)  # liggghts-doc: its packing tutorial is a test deck; cairo: PNG plots;
+                         # time: peak memory in bench/fjpost_read.sh; python3: the tests' PNG pixel
+                         # reader (tests/lib/png_pixel.py, standard library only)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
