@@ -80,6 +80,10 @@ endif()
 
 add_executable(fj_kernel_bench bench/kernel_bench.cpp)
 target_link_libraries(fj_kernel_bench PRIVATE fj_kernel)
+# the Weibull draws against their law: p-values over seeds and tag patterns (bench/README.md)
+add_executable(fj_weibull_stats bench/weibull_stats.cpp)
+target_include_directories(fj_weibull_stats PRIVATE tests/kernel)
+target_link_libraries(fj_weibull_stats PRIVATE fj_kernel)
 
 # ---------------------------------------------------------------- post-processing tools, specimen generation, calibration
 include(post/post.cmake)
