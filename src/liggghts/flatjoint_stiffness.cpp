@@ -29,7 +29,7 @@ const std::map<std::string, fjs::Method> kSolvers = {
     {"auto", fjs::Method::kAuto},       {"direct", fjs::Method::kCholmod},  {"cholmod", fjs::Method::kCholmod},
     {"simplicial", fjs::Method::kSimplicial}, {"iterative", fjs::Method::kCgBlockJacobi}, {"cg", fjs::Method::kCgBlockJacobi},
     {"cg-diagonal", fjs::Method::kCgDiagonal},
-    {"cg-ic", fjs::Method::kCgIncompleteCholesky}};
+    {"cg-ic", fjs::Method::kCgIncompleteCholesky}, {"cg-twolevel", fjs::Method::kCgTwoLevel}};
 
 struct Options {
   std::string file;  // "" = no file
@@ -60,7 +60,7 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       ++k;
     } else if (key == "solver") {
       const std::string v = value(1);
-      if (!kSolvers.count(v)) bad(lmp, "solver " + v + ": allowed auto, direct, iterative, cholmod, simplicial, cg, cg-diagonal, cg-ic");
+      if (!kSolvers.count(v)) bad(lmp, "solver " + v + ": allowed auto, direct, iterative, cholmod, simplicial, cg, cg-diagonal, cg-ic, cg-twolevel");
       o.solver.method = kSolvers.at(v);
       ++k;
     } else if (key == "tol") {
@@ -69,6 +69,13 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       const double t = std::strtod(v, &end);
       if (end == v || *end || !(t > 0 && t < 1)) bad(lmp, std::string("tol ") + v + ": must be a number in (0, 1)");
       o.solver.tolerance = t;
+      ++k;
+    } else if (key == "aggregate") {
+      const char* v = value(1);
+      char* end = nullptr;
+      const double a = std::strtod(v, &end);
+      if (end == v || *end || !(a >= 1 && a <= 1e6)) bad(lmp, std::string("aggregate ") + v + ": must be a number of spheres in [1, 1e6]");
+      o.solver.aggregate = a;
       ++k;
     } else if (key == "thermal") {
       const std::string v = value(1);
@@ -85,7 +92,7 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       o.axis = ax[0] - 'x';
       k += 3;
     } else {
-      bad(lmp, "unknown keyword " + key + " (allowed: file, solver, tol, thermal, tension)");
+      bad(lmp, "unknown keyword " + key + " (allowed: file, solver, tol, aggregate, thermal, tension)");
     }
   }
   return o;

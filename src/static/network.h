@@ -47,3 +47,15 @@ SparseMatrix assemble(const Cell& cell, const Network& net, const Dofs& dofs);
 std::array<int, 12> bond_dofs(const Cell& cell, const Network& net, const Dofs& dofs, int b);
 
 }  // namespace fjs
+
+namespace fjs {
+
+// The coarse space of the two-level preconditioner (two_level.h): the loaded spheres binned into
+// aggregates of about `per_aggregate` spheres (a regular grid over the box, periodic bins by
+// minimum image), each aggregate's six rigid-body motions (translations t; rotations w: u = w x r
+// about its centroid, theta = w) as the columns of P (free unknowns x 6 per aggregate; columns
+// that touch no free unknown are dropped). *aggregates: how many were made.
+SparseMatrix rigid_aggregates(const Cell& cell, const Network& net, const Dofs& dofs, double per_aggregate,
+                              int* aggregates = nullptr);
+
+}  // namespace fjs

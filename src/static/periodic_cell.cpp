@@ -1,14 +1,12 @@
 #include "periodic_cell.h"
+#include "stopwatch.h"
 
-#include <chrono>
 #include <sstream>
 
 namespace fjs {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Symmetric strain tensor of unit Voigt strain J (engineering shear: eps_23 = gamma_4 / 2).
 Eigen::Matrix3d unit_strain(int J) {
@@ -64,14 +62,19 @@ CellStiffness homogenise(const Cell& cell, const CellOptions& options) {
   if (!cell.box.fully_periodic())
     throw StaticError("periodic moduli need a box periodic in x, y and z");
   if (cell.bonds.empty()) throw StaticError("the cell has no bonds");
-  const auto t0 = Clock::now();
+  Stopwatch t0;
   const Network net = linearise(cell);
+  const double tangents = t0.seconds();
   if (net.nodes == 0) throw StaticError("no bond of the cell carries load (every face failed and open)");
   check_connected(cell, net);
   std::vector<bool> fixed(net.nodes, false);
   fixed[0] = true;  // rigid translations: one sphere's periodic fluctuation held at zero
   const Dofs dofs = number_dofs(net.nodes, fixed);
   const SparseMatrix K = assemble(cell, net, dofs);
+  const SolveOptions& so = options.solver;
+  SparseMatrix coarse;
+  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate);
+  const SparseMatrix* coarse_ptr = resolve(so.method, dofs.free) == Method::kCgTwoLevel ? &coarse : nullptr;
 
   // right-hand sides: -sum P^T K_b a_b(E_J) for the six unit strains, sum P^T g_b for dT = 1
   const int nrhs = options.thermal ? 7 : 6, nb = static_cast<int>(cell.bonds.size());
@@ -88,8 +91,9 @@ CellStiffness homogenise(const Cell& cell, const CellOptions& options) {
     }
   }
   CellStiffness out;
-  out.assembly_seconds = since(t0);
-  const Eigen::MatrixXd U = solve(K, F, options.solver, &out.solve, block_starts(dofs));
+  out.assembly_seconds = t0.seconds();
+  out.tangent_seconds = tangents;
+  const Eigen::MatrixXd U = solve(K, F, options.solver, &out.solve, block_starts(dofs), coarse_ptr);
 
   // stresses: bond forces F_b = -K_b (a_b + P u) (+ g_b for the thermal case)
   std::vector<Vector12> forces(nb, Vector12::Zero());

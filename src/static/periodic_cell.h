@@ -30,7 +30,8 @@ struct CellStiffness {
   int spheres = 0, loaded_spheres = 0, bonds = 0, stiff_bonds = 0, unknowns = 0;
   std::vector<long> unbonded_tags;  // left out: no bond carries anything
   double bond_asymmetry = 0;        // largest bond |K - K^T| / |K| (prestress, friction)
-  double assembly_seconds = 0;
+  double assembly_seconds = 0;  // CPU: bond tangents, K, P and the right-hand sides
+  double tangent_seconds = 0;   // CPU: the bond tangents alone (24 kernel steps a bond)
   SolveReport solve;
 };
 

@@ -23,7 +23,8 @@ json matrix(const Eigen::MatrixXd& m) {
 json solver(const SolveReport& r, double assembly) {
   return {{"method", method_name(r.used)}, {"assembly_s", assembly}, {"factor_s", r.factor_seconds},
           {"solve_s", r.solve_seconds}, {"iterations", r.iterations}, {"relative_residual", r.residual},
-          {"matrix_nonzeros", r.matrix_nonzeros}, {"factor_nonzeros", r.factor_nonzeros}, {"peak_bytes", r.peak_bytes}};
+          {"matrix_nonzeros", r.matrix_nonzeros}, {"factor_nonzeros", r.factor_nonzeros}, {"peak_bytes", r.peak_bytes},
+          {"coarse_unknowns", r.coarse_unknowns}, {"coarse_nonzeros", r.coarse_nonzeros}, {"coarse_peak_bytes", r.coarse_peak_bytes}};
 }
 
 }  // namespace
@@ -71,6 +72,7 @@ std::string to_json(const CellStiffness& s) {
   j["unknowns"] = s.unknowns;
   j["bond_asymmetry_max"] = s.bond_asymmetry;
   j["solver"] = solver(s.solve, s.assembly_seconds);
+  j["solver"]["tangent_s"] = s.tangent_seconds;
   return j.dump(2) + "\n";
 }
 

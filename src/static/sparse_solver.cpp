@@ -1,11 +1,12 @@
 #include "sparse_solver.h"
+#include "stopwatch.h"
 
 #include "block_jacobi.h"
+#include "two_level.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
-#include <chrono>
 #ifdef FJS_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
@@ -14,8 +15,6 @@ namespace fjs {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 const char* kNotPositive =
     "the network's stiffness is not positive definite: a mechanism (a sphere or cluster held by "
@@ -23,13 +22,13 @@ const char* kNotPositive =
 
 template <class Factor>
 Eigen::MatrixXd direct(Factor& f, const SparseMatrix& K, const Eigen::MatrixXd& F, SolveReport* r) {
-  auto t0 = Clock::now();
+  Stopwatch t0;
   f.compute(K);
-  r->factor_seconds = since(t0);
+  r->factor_seconds = t0.seconds();
   if (f.info() != Eigen::Success) throw StaticError(kNotPositive);
-  t0 = Clock::now();
+  t0.reset();
   Eigen::MatrixXd U = f.solve(F);
-  r->solve_seconds = since(t0);
+  r->solve_seconds = t0.seconds();
   if (f.info() != Eigen::Success || !U.allFinite()) throw StaticError(kNotPositive);
   return U;
 }
@@ -37,13 +36,13 @@ Eigen::MatrixXd direct(Factor& f, const SparseMatrix& K, const Eigen::MatrixXd& 
 template <class Cg>
 Eigen::MatrixXd iterative(Cg& cg, const SparseMatrix& K, const Eigen::MatrixXd& F, const SolveOptions& o,
                           SolveReport* r) {
-  auto t0 = Clock::now();
+  Stopwatch t0;
   cg.setTolerance(o.tolerance);
   cg.setMaxIterations(o.max_iterations > 0 ? o.max_iterations : 10 * static_cast<int>(K.rows()));
   cg.compute(K);
-  r->factor_seconds = since(t0);
+  r->factor_seconds = t0.seconds();
   if (cg.info() != Eigen::Success) throw StaticError(kNotPositive);
-  t0 = Clock::now();
+  t0.reset();
   Eigen::MatrixXd U(F.rows(), F.cols());
   for (int c = 0; c < F.cols(); ++c) {
     if (F.col(c).squaredNorm() == 0) {
@@ -57,7 +56,7 @@ Eigen::MatrixXd iterative(Cg& cg, const SparseMatrix& K, const Eigen::MatrixXd& 
                         " after " + std::to_string(cg.iterations()) + " iterations (tolerance " +
                         std::to_string(o.tolerance) + ")");
   }
-  r->solve_seconds = since(t0);
+  r->solve_seconds = t0.seconds();
   return U;
 }
 
@@ -71,6 +70,7 @@ const char* method_name(Method m) {
     case Method::kCgDiagonal: return "cg-diagonal";
     case Method::kCgBlockJacobi: return "cg";
     case Method::kCgIncompleteCholesky: return "cg-ic";
+    case Method::kCgTwoLevel: return "cg-twolevel";
   }
   return "?";
 }
@@ -91,7 +91,7 @@ Method resolve(Method m, int unknowns) {
 }
 
 Eigen::MatrixXd solve(const SparseMatrix& K, const Eigen::MatrixXd& F, const SolveOptions& options,
-                      SolveReport* report, const std::vector<int>& blocks) {
+                      SolveReport* report, const std::vector<int>& blocks, const SparseMatrix* coarse) {
   SolveReport r;
   r.used = resolve(options.method, static_cast<int>(K.rows()));
   Eigen::MatrixXd U;
@@ -115,6 +115,16 @@ Eigen::MatrixXd solve(const SparseMatrix& K, const Eigen::MatrixXd& F, const Sol
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, BlockJacobiPreconditioner> cg;
     cg.preconditioner().set_blocks(blocks);
     U = iterative(cg, K, F, options, &r);
+  } else if (r.used == Method::kCgTwoLevel) {
+    if (!coarse) throw StaticError("the two-level solver needs its coarse space");
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, TwoLevelPreconditioner> cg;
+    cg.preconditioner().set_blocks(blocks);
+    cg.preconditioner().set_prolongation(coarse);
+    cg.preconditioner().set_matrix(&K);
+    U = iterative(cg, K, F, options, &r);
+    r.coarse_unknowns = static_cast<int>(coarse->cols());
+    r.coarse_nonzeros = cg.preconditioner().coarse_nonzeros();
+    r.coarse_peak_bytes = cg.preconditioner().coarse_peak_bytes();
   } else {
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
     U = iterative(cg, K, F, options, &r);

@@ -12,7 +12,7 @@
 
 namespace fjs {
 
-enum class Method { kAuto, kCholmod, kSimplicial, kCgDiagonal, kCgBlockJacobi, kCgIncompleteCholesky };
+enum class Method { kAuto, kCholmod, kSimplicial, kCgDiagonal, kCgBlockJacobi, kCgIncompleteCholesky, kCgTwoLevel };
 
 // "auto", "cholmod", "simplicial", "cg-diagonal", "cg" (block Jacobi), "cg-ic"; kAuto for "direct" picks the best direct one.
 const char* method_name(Method m);
@@ -25,6 +25,7 @@ struct SolveOptions {
   Method method = Method::kAuto;
   double tolerance = 1e-8;   // iterative: relative residual |K u - f| / |f| (C to ~1e-10, bench/README.md)
   int max_iterations = 0;    // iterative: 0 = 10 x unknowns
+  double aggregate = 64;     // two-level: spheres per aggregate of the coarse space
 };
 
 struct SolveReport {
@@ -35,14 +36,18 @@ struct SolveReport {
   double matrix_nonzeros = 0;  // stored entries of K (both triangles)
   double factor_nonzeros = 0;  // entries of the Cholesky factor L (direct) or the preconditioner (cg-ic)
   double peak_bytes = 0;       // CHOLMOD's peak memory (cholmod_common.memory_usage); 0 otherwise
+  int coarse_unknowns = 0;     // two-level: columns of the coarse space (6 per aggregate)
+  double coarse_nonzeros = 0;  // two-level: entries of P^T K P
+  double coarse_peak_bytes = 0;  // two-level: CHOLMOD's peak memory for the coarse factor
 };
 
 // Solves K U = F for every column of F. Throws StaticError when K is not positive definite
 // (a mechanism the cluster check cannot see, or a prestress that buckles the network) or the
 // iterative solver does not reach the tolerance.
 // blocks: first unknown of each sphere's block, then K.rows() (the block-Jacobi preconditioner).
+// coarse: the prolongation of the two-level preconditioner (rigid_aggregates), needed by kCgTwoLevel.
 Eigen::MatrixXd solve(const SparseMatrix& K, const Eigen::MatrixXd& F, const SolveOptions& options,
-                      SolveReport* report, const std::vector<int>& blocks = {});
+                      SolveReport* report, const std::vector<int>& blocks = {}, const SparseMatrix* coarse = nullptr);
 
 Method resolve(Method m, int unknowns);
 

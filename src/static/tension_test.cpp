@@ -1,14 +1,12 @@
 #include "tension_test.h"
+#include "stopwatch.h"
 
-#include <chrono>
 #include <limits>
 #include <sstream>
 
 namespace fjs {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // every cluster must contain a gripped sphere, else it floats
 void check_held(const Cell& cell, const Network& net, const std::vector<bool>& gripped) {
@@ -46,7 +44,7 @@ TensionResult tension_test(const Cell& cell, const TensionOptions& o) {
     n_moved += o.moved[s];
   }
   if (n_held == 0 || n_moved == 0) throw StaticError("both grip groups need at least one sphere");
-  const auto t0 = Clock::now();
+  Stopwatch t0;
   const Network net = linearise(cell);
   if (net.nodes == 0) throw StaticError("no bond of the specimen carries load");
   std::vector<bool> gripped(ns);
@@ -63,6 +61,10 @@ TensionResult tension_test(const Cell& cell, const TensionOptions& o) {
   }
   const Dofs dofs = number_dofs(net.nodes, fixed);
   const SparseMatrix K = assemble(cell, net, dofs);
+  const SolveOptions& so = o.solver;
+  SparseMatrix coarse;
+  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate);
+  const SparseMatrix* coarse_ptr = resolve(so.method, dofs.free) == Method::kCgTwoLevel ? &coarse : nullptr;
   const int nb = static_cast<int>(cell.bonds.size());
   auto bond_motion = [&](int b, const Eigen::VectorXd* u) {
     Vector12 q;
@@ -82,8 +84,8 @@ TensionResult tension_test(const Cell& cell, const TensionOptions& o) {
       if (g[r] >= 0) F(g[r], 0) += load[r];
   }
   TensionResult out;
-  out.assembly_seconds = since(t0);
-  const Eigen::VectorXd u = solve(K, F, o.solver, &out.solve, block_starts(dofs)).col(0);
+  out.assembly_seconds = t0.seconds();
+  const Eigen::VectorXd u = solve(K, F, o.solver, &out.solve, block_starts(dofs), coarse_ptr).col(0);
 
   // reaction: minus the bond forces on the moved spheres, along the axis
   for (int b = 0; b < nb; ++b) {

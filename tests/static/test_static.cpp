@@ -267,3 +267,30 @@ TEST_CASE("tension test of a simple cubic bar gives E = pi E* / 4", "[static]") 
   CHECK(rel(t.stiffness, nx * nx * knA / (nz - 1)) < 1e-8);
   CHECK(rel(t.apparent_E, M_PI * m.emod / 4) < 1e-8);
 }
+
+TEST_CASE("two-level CG (rigid-body aggregates) agrees with the closed forms and CHOLMOD", "[static]") {
+  const double R = 1e-3;
+  const fj::Material m = material(78e9, 2.5);
+  CellOptions o;
+  o.solver.method = Method::kCgTwoLevel;
+  o.solver.tolerance = 1e-12;
+  for (double per : {1.0, 8.0, 64.0}) {  // aggregates of one sphere, a few, the default size
+    o.solver.aggregate = per;
+    // FCC closed forms
+    const CellStiffness s = homogenise(fjs::test::fcc(3, R, m), o);
+    const fj::Layout l(2, 8);
+    const double kn = m.emod / (2 * R) * l.area() * R * R, ks = kn / m.kratio, s2 = std::sqrt(2.0);
+    CHECK(rel(s.C(0, 0), (kn + ks) / (s2 * R)) < 1e-8);
+    CHECK(rel(s.C(0, 1), (kn - ks) / (2 * s2 * R)) < 1e-8);
+    CHECK(rel(s.C(3, 3), (kn + ks) / (2 * s2 * R)) < 1e-8);
+    CHECK(s.solve.used == Method::kCgTwoLevel);
+    CHECK(s.solve.coarse_unknowns > 0);
+    // a disordered cell against the direct solve
+    Cell c = fjs::test::disordered(3, R, 0.15, 5, material());
+    CellOptions d;
+    d.solver.method = cholmod_available() ? Method::kCholmod : Method::kSimplicial;
+    const Matrix6 a = homogenise(c, d).C;
+    INFO("spheres per aggregate " << per);
+    CHECK((homogenise(c, o).C - a).norm() / a.norm() < 1e-9);
+  }
+}
