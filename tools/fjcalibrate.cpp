@@ -34,7 +34,7 @@ struct Options {
   Targets targets;
   LocalParams start;
   Limits limits;
-  std::string elastic, start_m = "inf", probes = "dynamic";
+  std::string elastic, start_m = "inf", probes;  // probes: "" = static, dynamic with --match-gap
 };
 
 // "inf" or a finite number > 0: the Weibull modulus to start from.
@@ -71,7 +71,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--tol-es", tg.es_ratio.tol, "absolute tolerance on E_s / E_ap")->default_val(0.02)->check(positive);
   app.add_option("--elastic", o.elastic, "where E is measured: probe (periodic cell) or tension [probe with --cell]")
       ->check(cli::one_of({"probe", "tension"}));
-  app.add_option("--probes", o.probes, "periodic-cell E and nu: static (flatjoint/stiffness, exact, seconds) or dynamic (relaxed probes) [dynamic]")
+  app.add_option("--probes", o.probes, "periodic-cell E and nu: static (flatjoint/stiffness, exact, seconds) or dynamic (relaxed probes) [static; dynamic with --match-gap]")
       ->check(cli::one_of({"static", "dynamic"}));
   app.add_flag("--match-gap", tg.match_gap, "first raise the gap until compression and tension probes agree");
   app.add_option("--gap-tol", tg.gap_tol, "accepted |E_c / E_t - 1|")->capture_default_str()->check(positive);
@@ -130,7 +130,10 @@ void complete(const CLI::App& app, Options& o) {
   o.start.m = o.start_m == "inf" ? kInf : std::strtod(o.start_m.c_str(), nullptr);
   if (o.elastic.empty()) o.elastic = s.cell.empty() ? "tension" : "probe";
   tg.elastic = o.elastic == "probe" ? Test::probe : Test::tension;
-  s.static_probes = o.probes == "static";
+  // the gap stage compares compression and tension probes, which only the dynamic (non-linear)
+  // probes tell apart; E and nu alone: the static solve, the same answer to 1e-5 in seconds
+  if (o.probes.empty()) o.probes = tg.match_gap ? "dynamic" : "static";
+  s.static_probes = o.probes == "static" && !s.cell.empty();  // no cell: no probes (the setup text unchanged)
 }
 
 // The calibration: simulations (from the log where it can), calibration.md, the table on stdout.
