@@ -24,7 +24,7 @@ fj_static_bad("floating cluster" "falls into 2 clusters that nothing holds toget
 fj_static_bad("not periodic" "flatjoint/stiffness: periodic moduli need 'boundary p p p'" -var bc "f f f")
 fj_static_bad("unknown keyword" "flatjoint/stiffness: unknown keyword frobnicate \\(allowed: file, solver, tol, aggregate, thermal, tension\\)" -var opts "frobnicate 1")
 fj_static_bad("bad solver" "flatjoint/stiffness: solver magic: allowed auto, direct, iterative" -var opts "solver magic")
-fj_static_bad("aggregate out of range" "flatjoint/stiffness: aggregate 0.5: must be a number of spheres in \\[1, 1e6\\]" -var opts "aggregate 0.5")
+fj_static_bad("aggregate out of range" "flatjoint/stiffness: aggregate 0.5: allowed auto or a number of spheres in \\[1, 1e6\\]" -var opts "aggregate 0.5")
 fj_static_bad("tol out of range" "flatjoint/stiffness: tol 2: must be a number in \\(0, 1\\)" -var opts "tol 2")
 fj_static_bad("missing value" "flatjoint/stiffness: keyword file needs 1 value" -var opts "file")
 fj_static_bad("thermal without expansion" "flatjoint/stiffness: thermal yes needs thermal expansion" -var opts "thermal yes")

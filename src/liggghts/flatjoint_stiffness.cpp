@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kCommand = "flatjoint/stiffness";
 const std::map<std::string, fjs::Method> kSolvers = {
     {"auto", fjs::Method::kAuto},       {"direct", fjs::Method::kCholmod},  {"cholmod", fjs::Method::kCholmod},
-    {"simplicial", fjs::Method::kSimplicial}, {"iterative", fjs::Method::kCgBlockJacobi}, {"cg", fjs::Method::kCgBlockJacobi},
+    {"simplicial", fjs::Method::kSimplicial}, {"iterative", fjs::Method::kCgTwoLevel}, {"cg", fjs::Method::kCgBlockJacobi},
     {"cg-diagonal", fjs::Method::kCgDiagonal},
     {"cg-ic", fjs::Method::kCgIncompleteCholesky}, {"cg-twolevel", fjs::Method::kCgTwoLevel}};
 
@@ -73,8 +73,10 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
     } else if (key == "aggregate") {
       const char* v = value(1);
       char* end = nullptr;
-      const double a = std::strtod(v, &end);
-      if (end == v || *end || !(a >= 1 && a <= 1e6)) bad(lmp, std::string("aggregate ") + v + ": must be a number of spheres in [1, 1e6]");
+      const double a = std::string(v) == "auto" ? 0.0 : std::strtod(v, &end);
+      if (a != 0.0 || std::string(v) != "auto")
+        if (end == v || *end || !(a >= 1 && a <= 1e6))
+          bad(lmp, std::string("aggregate ") + v + ": allowed auto or a number of spheres in [1, 1e6]");
       o.solver.aggregate = a;
       ++k;
     } else if (key == "thermal") {
@@ -227,13 +229,15 @@ void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, lmp->world);
   if (total == 0) bad(lmp, "no bonds: the bonds are installed by a run (give 'run 0' or a longer run first)");
 
-  const std::vector<double> spheres = gather_rows(lmp, sphere_rows(lmp, *bond, o));
-  const std::vector<double> bonds = gather_rows(lmp, bond_rows(lmp, *bond, hs));
+  std::vector<double> spheres = gather_rows(lmp, sphere_rows(lmp, *bond, o));
+  std::vector<double> bonds = gather_rows(lmp, bond_rows(lmp, *bond, hs));
   std::string verdict;
   if (lmp->comm->me == 0) {
     try {
       std::vector<bool> held, moved;
       const fjs::Cell cell = build_cell(lmp, *bond, spheres, bonds, hs, &held, &moved);
+      std::vector<double>().swap(bonds);  // the gathered rows are in the cell now (0.5 kB a bond)
+      std::vector<double>().swap(spheres);
       std::string json, text;
       if (o.tension) {
         fjs::TensionOptions t;

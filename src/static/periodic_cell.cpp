@@ -73,7 +73,7 @@ CellStiffness homogenise(const Cell& cell, const CellOptions& options) {
   const SparseMatrix K = assemble(cell, net, dofs);
   const SolveOptions& so = options.solver;
   SparseMatrix coarse;
-  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate);
+  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate > 0 ? so.aggregate : auto_aggregate(net.nodes));
   const SparseMatrix* coarse_ptr = resolve(so.method, dofs.free) == Method::kCgTwoLevel ? &coarse : nullptr;
 
   // right-hand sides: -sum P^T K_b a_b(E_J) for the six unit strains, sum P^T g_b for dT = 1

@@ -86,7 +86,7 @@ bool cholmod_available() {
 Method resolve(Method m, int unknowns) {
   if (m == Method::kCholmod && !cholmod_available()) return Method::kSimplicial;
   if (m != Method::kAuto) return m;
-  if (unknowns > kAutoDirectLimit) return Method::kCgBlockJacobi;
+  if (unknowns > kAutoDirectLimit) return Method::kCgTwoLevel;
   return cholmod_available() ? Method::kCholmod : Method::kSimplicial;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,18 +15,18 @@ namespace fjs {
 
 enum class Method { kAuto, kCholmod, kSimplicial, kCgDiagonal, kCgBlockJacobi, kCgIncompleteCholesky, kCgTwoLevel };
 
-// "auto", "cholmod", "simplicial", "cg-diagonal", "cg" (block Jacobi), "cg-ic"; kAuto for "direct" picks the best direct one.
+// "auto", "cholmod", "simplicial", "cg-diagonal", "cg" (block Jacobi), "cg-ic", "cg-twolevel".
 const char* method_name(Method m);
 bool cholmod_available();
-// Above this many free unknowns kAuto takes the iterative solver: on periodic random cells
-// Jacobi-preconditioned CG is faster than CHOLMOD from a few hundred spheres on (bench/README.md).
+// Above this many free unknowns kAuto takes the two-level CG: on periodic random cells it is
+// faster than CHOLMOD from a few hundred spheres on (bench/README.md).
 constexpr int kAutoDirectLimit = 1000;
 
 struct SolveOptions {
   Method method = Method::kAuto;
   double tolerance = 1e-8;   // iterative: relative residual |K u - f| / |f| (C to ~1e-10, bench/README.md)
   int max_iterations = 0;    // iterative: 0 = 10 x unknowns
-  double aggregate = 64;     // two-level: spheres per aggregate of the coarse space
+  double aggregate = 0;      // two-level: spheres per aggregate of the coarse space; 0 = auto_aggregate()
 };
 
 struct SolveReport {
@@ -50,5 +51,10 @@ Eigen::MatrixXd solve(const SparseMatrix& K, const Eigen::MatrixXd& F, const Sol
                       SolveReport* report, const std::vector<int>& blocks = {}, const SparseMatrix* coarse = nullptr);
 
 Method resolve(Method m, int unknowns);
+
+// The default size of the two-level solver's aggregates: 64 spheres, more above 102,400 spheres so
+// that the coarse problem stays at about 9,600 unknowns (its CHOLMOD factor costs as its size
+// squared; bench/README.md).
+inline double auto_aggregate(int spheres) { return std::max(64.0, spheres / 1600.0); }
 
 }  // namespace fjs

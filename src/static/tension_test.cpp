@@ -63,7 +63,7 @@ TensionResult tension_test(const Cell& cell, const TensionOptions& o) {
   const SparseMatrix K = assemble(cell, net, dofs);
   const SolveOptions& so = o.solver;
   SparseMatrix coarse;
-  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate);
+  if (resolve(so.method, dofs.free) == Method::kCgTwoLevel) coarse = rigid_aggregates(cell, net, dofs, so.aggregate > 0 ? so.aggregate : auto_aggregate(net.nodes));
   const SparseMatrix* coarse_ptr = resolve(so.method, dofs.free) == Method::kCgTwoLevel ? &coarse : nullptr;
   const int nb = static_cast<int>(cell.bonds.size());
   auto bond_motion = [&](int b, const Eigen::VectorXd* u) {
