@@ -294,3 +294,42 @@ TEST_CASE("two-level CG (rigid-body aggregates) agrees with the closed forms and
     CHECK((homogenise(c, o).C - a).norm() / a.norm() < 1e-9);
   }
 }
+
+TEST_CASE("two-level CG in a static tension test (non-periodic aggregates) gives E = pi E* / 4", "[static]") {
+  const double R = 1e-3;
+  const fj::Material m = material();
+  Cell c = fjs::test::lattice({Vec3::Zero()}, 2 * R, 1, R, m);  // replaced below
+  c.spheres.clear();
+  c.bonds.clear();
+  c.box.periodic = {false, false, false};
+  long tag = 1;
+  const int nx = 4, nz = 12;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < nx; ++y)
+      for (int x = 0; x < nx; ++x) {
+        Sphere s;
+        s.tag = tag++;
+        s.radius = R;
+        s.x = 2 * R * Vec3(x, y, z);
+        c.spheres.push_back(s);
+      }
+  fjs::test::bond_neighbours(c, 2 * R * 1.001, m);
+  TensionOptions o;
+  o.held.assign(c.spheres.size(), false);
+  o.moved.assign(c.spheres.size(), false);
+  for (size_t s = 0; s < c.spheres.size(); ++s) {
+    o.held[s] = c.spheres[s].x.z() < R;
+    o.moved[s] = c.spheres[s].x.z() > 2 * R * (nz - 1) - R;
+  }
+  o.solver.method = Method::kCgTwoLevel;
+  o.solver.tolerance = 1e-12;
+  for (double per : {1.0, 8.0, 27.0}) {
+    o.solver.aggregate = per;
+    const TensionResult t = tension_test(c, o);
+    const double knA = m.emod / (2 * R) * c.layout.area() * R * R;
+    INFO("spheres per aggregate " << per);
+    CHECK(t.solve.used == Method::kCgTwoLevel);
+    CHECK(rel(t.stiffness, nx * nx * knA / (nz - 1)) < 1e-8);
+    CHECK(rel(t.apparent_E, M_PI * m.emod / 4) < 1e-8);
+  }
+}
