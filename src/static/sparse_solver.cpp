@@ -117,11 +117,13 @@ Eigen::MatrixXd solve(const SparseMatrix& K, const Eigen::MatrixXd& F, const Sol
     U = iterative(cg, K, F, options, &r);
   } else if (r.used == Method::kCgTwoLevel) {
     if (!coarse) throw StaticError("the two-level solver needs its coarse space");
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, TwoLevelPreconditioner> cg;
+    // CG's products with the lower triangle alone (selfadjoint view): half the memory traffic
+    const SparseMatrix L = K.triangularView<Eigen::Lower>();
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower, TwoLevelPreconditioner> cg;
     cg.preconditioner().set_blocks(blocks);
     cg.preconditioner().set_prolongation(coarse);
-    cg.preconditioner().set_matrix(&K);
-    U = iterative(cg, K, F, options, &r);
+    cg.preconditioner().set_matrix(&K, &L);
+    U = iterative(cg, L, F, options, &r);
     r.coarse_unknowns = static_cast<int>(coarse->cols());
     r.coarse_nonzeros = cg.preconditioner().coarse_nonzeros();
     r.coarse_peak_bytes = cg.preconditioner().coarse_peak_bytes();

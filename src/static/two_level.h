@@ -29,8 +29,9 @@ public:
 
   void set_blocks(std::vector<int> starts) { smoother_.set_blocks(std::move(starts)); }
   void set_prolongation(const SparseMatrix* P) { P_ = P; }
-  // the matrix itself (Eigen's CG hands compute() a Ref to it, which may be a temporary)
-  void set_matrix(const SparseMatrix* K) { K_ = K; }
+  // the matrix itself (Eigen's CG hands compute() a Ref to it, which may be a temporary), whole,
+  // and its lower triangle, with which the cycle's products are taken (half the memory traffic)
+  void set_matrix(const SparseMatrix* K, const SparseMatrix* lower) { K_ = K, L_ = lower; }
 
   Eigen::Index rows() const { return K_ ? K_->rows() : 0; }
   Eigen::Index cols() const { return K_ ? K_->cols() : 0; }
@@ -59,7 +60,7 @@ public:
   template <typename Rhs, typename Dest>
   void _solve_impl(const Rhs& b, Dest& x) const {
     Eigen::VectorXd z = damping_ * smoother_.solve(b);  // pre-smooth
-    Eigen::VectorXd r = b - (*K_) * z;
+    Eigen::VectorXd r = b - L_->selfadjointView<Eigen::Lower>() * z;
     if (P_ && P_->cols() > 0) {  // coarse correction; its residual from K P, stored (a third of K)
       const Eigen::VectorXd ec = coarse_.solve(Eigen::VectorXd(P_->transpose() * r));
       z += (*P_) * ec;
@@ -107,6 +108,7 @@ private:
 #endif
   BlockJacobiPreconditioner smoother_;
   const SparseMatrix* K_ = nullptr;
+  const SparseMatrix* L_ = nullptr;
   const SparseMatrix* P_ = nullptr;
   SparseMatrix KP_;
   double damping_ = 1, coarse_nonzeros_ = 0;
