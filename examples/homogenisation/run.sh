@@ -5,7 +5,10 @@
 # seed's fractions with the interface bonds as the series combination of the two phases' halves
 # and, for comparison, as matrix bonds (the seed's choice); pores as removed spheres. Prints the
 # table against the Voigt, Reuss and Hashin-Shtrikman bounds and plots E and nu against the
-# inclusion fraction (the seed's Fig. 9) and E against porosity.
+# inclusion fraction (the seed's Fig. 9) and E against porosity. Beside each probe, the exact
+# static solve of the same installed cell (flatjoint/stiffness, docs/static_homogenisation.md)
+# gives the full stiffness: Hill E, nu, G, the shear moduli G_ij, Zener ratio and A^U (table 2
+# of table.md).
 # usage: examples/homogenisation/run.sh [ranks per simulation]     (after scripts/setup.sh)
 #   FJ_COUNT      spheres in the cell                              [20000]
 #   FJ_SEED       packing seed                                     [1]
@@ -32,7 +35,7 @@ sed 's/^/  /' pack.txt
 
 # each phase calibrated in the pure cell, the two calibrations side by side; the simulation logs
 # of a previous run in $out are reused (fjcalibrate answers from them)
-settings="count $count seed $seed gap $gap"   # the cell the logs belong to
+settings="count $count seed $seed gap $gap probes static"   # the cell and probes the logs belong to
 if [ "$(cat "$out/settings.txt" 2> /dev/null)" = "$settings" ]; then
   for c in glass alumina; do
     if [ -f "$out/cal_$c/calibration.log" ]; then mkdir -p "cal_$c" && cp "$out/cal_$c/calibration.log" "cal_$c/"; fi
@@ -71,6 +74,12 @@ probe() {  # dir data fraction E2 [vars]
     "$build/fjpost" probe_series.txt --out fjpost --no-png > fjpost.txt) ||
     { tail -n 15 "$dir/screen" >&2; echo "homogenisation: probe $dir failed" >&2; return 1; }
 }
+exact() {  # dir data [vars]: the static solve of the same installed cell (in.probe -var static 1)
+  local dir=$1 data=$2; shift 2   # (a -var given twice keeps its first value: E1, K1 come with the vars)
+  mkdir -p "$dir" && (cd "$dir" && "$build/liggghts-fj" -log log -echo none -var data "../$data" -var gap "$gap" \
+      -var static 1 "$@" -in "$here/in.probe" > screen 2>&1) ||
+    { tail -n 15 "$dir/screen" >&2; echo "homogenisation: static solve $dir failed" >&2; return 1; }
+}
 sphere_fraction() { awk '/inclusion volume fraction/ { for (i = 1; i <= NF; i++) if ($i == "fraction") print $(i + 1) }' "$1"; }
 porosity() { awk '/porosity .* of the solid/ { for (i = 1; i <= NF; i++) if ($i == "porosity") print $(i + 1) }' "$1"; }
 pids=()
@@ -81,6 +90,12 @@ for f in $fractions; do
   queue probe "matrix_$f" "inc_$f.data" "$fs" "$ea2" -var E2 "$E2" -var K2 "$K2"
 done
 for p in $pores; do queue probe "pore_$p" "pore_$p.data" "$(porosity "pack_pore_$p.txt")" 0; done
+queue exact static_glass cell.data -var E1 "$E1" -var K1 "$K1"
+queue exact static_alumina cell.data -var E1 "$E2" -var K1 "$K2"
+for f in $fractions; do
+  queue exact "static_series_$f" "inc_$f.data" -var E1 "$E1" -var K1 "$K1" -var E2 "$E2" -var K2 "$K2" -var E12 "$E12" -var K12 "$K12"
+  queue exact "static_matrix_$f" "inc_$f.data" -var E1 "$E1" -var K1 "$K1" -var E2 "$E2" -var K2 "$K2"
+done
 failed=0
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
 [ "$failed" -eq 0 ] || { echo "homogenisation: a probe failed; partial results kept in $work" >&2; exit 1; }
@@ -108,6 +123,31 @@ v() { awk -v k="$2" '$1 == k { print $2 }' "$1/fjpost.txt"; }
       "$(awk -v e="$(v $d E_HS_upper_Pa)" 'BEGIN { print e / 1e9 }')" \
       "$(awk -v e="$(v $d E_mean_Pa)" -v h="$(v $d E_HS_upper_Pa)" 'BEGIN { print e / h }')" "$(v $d nu_mean)" "$(cat $d/wall.txt)"
   done
+  echo
+  echo "Full stiffness by the static solve of the same cells (flatjoint/stiffness; Hill averages; G_ij = 1/S_44, 1/S_55, 1/S_66; Zener 2 C44 / (C11 - C12), direction means; A^U universal anisotropy index; CPU seconds of the command):"
+  echo
+  echo "| cell | inclusions | E1, E2, E3 [GPa] | nu (mean of 6) | G23, G13, G12 [GPa] | Hill E [GPa] | Hill nu | Hill G [GPa] | Zener | A^U | solve [s] |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  flat() {  # the JSON as path=value lines (nested keys joined by /, array items by index)
+    awk '{ line = $0; sub(/^ */, "", line); sub(/,$/, "", line)
+      if (line ~ /^[}\]]/) { d--; next }
+      key = ""; if (match(line, /^"[^"]*": */)) { key = substr(line, 2, index(substr(line, 2), "\"") - 1); line = substr(line, RLENGTH + 1) }
+      else if (d > 0 && arr[d]) { key = idx[d]++ }
+      if (line ~ /^[{\[]$/) { d++; name[d] = key; arr[d] = (line == "["); idx[d] = 0; next }
+      path = ""; for (k = 2; k <= d; k++) path = path name[k] "/"; print path key "=" line }' "$1"
+  }
+  row() {  # label fraction json
+    flat "$3" | awk -F= -v label="$1" -v frac="$2" '{ v[$1] = $2 } END {
+      nu = (v["nu/12"] + v["nu/13"] + v["nu/21"] + v["nu/23"] + v["nu/31"] + v["nu/32"]) / 6
+      printf "| %s | %s | %.2f, %.2f, %.2f | %.4f | %.2f, %.2f, %.2f | %.2f | %.4f | %.2f | %.4f | %.1e | %.1f |\n", label, frac,
+        v["E_Pa/0"] / 1e9, v["E_Pa/1"] / 1e9, v["E_Pa/2"] / 1e9, nu, v["G_Pa/23"] / 1e9, v["G_Pa/13"] / 1e9, v["G_Pa/12"] / 1e9,
+        v["hill/E_Pa"] / 1e9, v["hill/nu"], v["hill/G_Pa"] / 1e9, v["zener"], v["universal_anisotropy"],
+        v["solver/assembly_s"] + v["solver/factor_s"] + v["solver/solve_s"] }'
+  }
+  row glass 0 static_glass/static.json
+  for f in $fractions; do row "series interface" "$(v series_$f fraction)" "static_series_$f/static.json"; done
+  for f in $fractions; do row "matrix interface" "$(v matrix_$f fraction)" "static_matrix_$f/static.json"; done
+  row alumina 1 static_alumina/static.json
 } > table.md
 
 # plots: DEM points against the bounds (fj_bounds), seed Fig. 9
