@@ -27,9 +27,9 @@ namespace {
 constexpr const char* kCommand = "flatjoint/stiffness";
 const std::map<std::string, fjs::Method> kSolvers = {
     {"auto", fjs::Method::kAuto},       {"direct", fjs::Method::kCholmod},  {"cholmod", fjs::Method::kCholmod},
-    {"simplicial", fjs::Method::kSimplicial}, {"iterative", fjs::Method::kCgBlockJacobi}, {"cg", fjs::Method::kCgBlockJacobi},
+    {"simplicial", fjs::Method::kSimplicial}, {"iterative", fjs::Method::kCgTwoLevel}, {"cg", fjs::Method::kCgBlockJacobi},
     {"cg-diagonal", fjs::Method::kCgDiagonal},
-    {"cg-ic", fjs::Method::kCgIncompleteCholesky}};
+    {"cg-ic", fjs::Method::kCgIncompleteCholesky}, {"cg-twolevel", fjs::Method::kCgTwoLevel}};
 
 struct Options {
   std::string file;  // "" = no file
@@ -60,7 +60,7 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       ++k;
     } else if (key == "solver") {
       const std::string v = value(1);
-      if (!kSolvers.count(v)) bad(lmp, "solver " + v + ": allowed auto, direct, iterative, cholmod, simplicial, cg, cg-diagonal, cg-ic");
+      if (!kSolvers.count(v)) bad(lmp, "solver " + v + ": allowed auto, direct, iterative, cholmod, simplicial, cg, cg-diagonal, cg-ic, cg-twolevel");
       o.solver.method = kSolvers.at(v);
       ++k;
     } else if (key == "tol") {
@@ -69,6 +69,15 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       const double t = std::strtod(v, &end);
       if (end == v || *end || !(t > 0 && t < 1)) bad(lmp, std::string("tol ") + v + ": must be a number in (0, 1)");
       o.solver.tolerance = t;
+      ++k;
+    } else if (key == "aggregate") {
+      const char* v = value(1);
+      char* end = nullptr;
+      const double a = std::string(v) == "auto" ? 0.0 : std::strtod(v, &end);
+      if (a != 0.0 || std::string(v) != "auto")
+        if (end == v || *end || !(a >= 1 && a <= 1e6))
+          bad(lmp, std::string("aggregate ") + v + ": allowed auto or a number of spheres in [1, 1e6]");
+      o.solver.aggregate = a;
       ++k;
     } else if (key == "thermal") {
       const std::string v = value(1);
@@ -85,7 +94,7 @@ Options parse(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
       o.axis = ax[0] - 'x';
       k += 3;
     } else {
-      bad(lmp, "unknown keyword " + key + " (allowed: file, solver, tol, thermal, tension)");
+      bad(lmp, "unknown keyword " + key + " (allowed: file, solver, tol, aggregate, thermal, tension)");
     }
   }
   return o;
@@ -220,13 +229,15 @@ void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, lmp->world);
   if (total == 0) bad(lmp, "no bonds: the bonds are installed by a run (give 'run 0' or a longer run first)");
 
-  const std::vector<double> spheres = gather_rows(lmp, sphere_rows(lmp, *bond, o));
-  const std::vector<double> bonds = gather_rows(lmp, bond_rows(lmp, *bond, hs));
+  std::vector<double> spheres = gather_rows(lmp, sphere_rows(lmp, *bond, o));
+  std::vector<double> bonds = gather_rows(lmp, bond_rows(lmp, *bond, hs));
   std::string verdict;
   if (lmp->comm->me == 0) {
     try {
       std::vector<bool> held, moved;
       const fjs::Cell cell = build_cell(lmp, *bond, spheres, bonds, hs, &held, &moved);
+      std::vector<double>().swap(bonds);  // the gathered rows are in the cell now (0.5 kB a bond)
+      std::vector<double>().swap(spheres);
       std::string json, text;
       if (o.tension) {
         fjs::TensionOptions t;
