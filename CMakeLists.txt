@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FJ_BUILD_TESTS "Build the liggghts-fj tests" ON)
-set(FJ_MAX_ELEMENTS 16 CACHE STRING "Most flat-joint elements per bond (history reserved per contact), 1..32")
+set(FJ_MAX_ELEMENTS 32 CACHE STRING "Most flat-joint elements per bond, 1..32 (a bond stores only its layout's elements)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C)
@@ -24,7 +24,7 @@ set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 # ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
 add_library(fj_kernel STATIC src/kernel/layout.cpp src/kernel/properties.cpp src/kernel/flatjoint.cpp src/kernel/weibull.cpp
-            src/kernel/conduction.cpp)
+            src/kernel/conduction.cpp src/kernel/bond_store.cpp)
 target_include_directories(fj_kernel PUBLIC src/kernel src/common)
 target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})
 target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
@@ -46,6 +46,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_timestep.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/fix_flatjoint_continuation.cpp
+  src/liggghts/fix_flatjoint_bonds.cpp
   src/liggghts/fix_flatjoint_weibull.cpp
   src/liggghts/fix_flatjoint_thermal.cpp
   src/liggghts/fix_flatjoint_temperature.cpp

@@ -1,6 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 add_executable(fj_kernel_tests kernel/main.cpp kernel/test_flatjoint.cpp kernel/test_law.cpp kernel/test_properties.cpp kernel/test_exact_sum.cpp kernel/test_weibull.cpp kernel/test_weibull_stats.cpp kernel/test_packing.cpp kernel/test_phases.cpp
-                               kernel/test_conduction.cpp)
+                               kernel/test_conduction.cpp kernel/test_bond_store.cpp)
 target_link_libraries(fj_kernel_tests PRIVATE fj_kernel fj_pack_lib Catch2::Catch2)
 target_compile_options(fj_kernel_tests PRIVATE ${FJ_WARNINGS})
 target_compile_definitions(fj_kernel_tests PRIVATE FJ_DOCS_DIR="${CMAKE_SOURCE_DIR}/docs")
@@ -120,6 +120,8 @@ fj_deck_script("faults: refused, counted or stopped with a message" faults.sh fa
 fj_deck_script("thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp" thermal.sh thermal)
 # ---- fracture reproduced bit for bit: 1, 2, 4 ranks, a split run, a restart
 fj_deck_script("reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted" reproduce.sh reproduce)
+# ---- bond states that travel with their atoms: every atom changes rank, restart on another rank count
+fj_deck_script("migration: bond states travel with their atoms bit for bit on 1, 2, 4 ranks and a restart" migration.sh migration)
 include(reference.cmake OPTIONAL)   # the stored-reference tier (issue 13)
 include(thermal.cmake OPTIONAL)     # thermal expansion of composites: Levin, Selsing (issue 15)
 include(conduction.cmake OPTIONAL)  # heat conduction through the bonds (issue 16)

@@ -1,9 +1,14 @@
-// A bond's history: the slot table LIGGGHTS stores per contact, and BondView, the named
-// accessors every user of it goes through (kernel, adapter, computes, tests).
+// A bond's state: the slot table of one bond, and BondView, the named accessors every user of
+// it goes through (kernel, adapter, computes, tests).
+//
+// A state is two blocks: the core (slots kFlag..kDistPrev, kCore doubles, what every bond
+// needs) and the element shear forces (2 per element, what a bond needs only once an element
+// has failed: while intact they follow from the slip and the twist). Stored contiguously
+// (BondView(h): the core then the shears) or apart (BondView(core, shears): the add-on's bond
+// table, bond_store.h, gives a damaged bond a shear block and an intact one none).
 //
 // All slots are stored in the canonical orientation (body 1 = lower atom tag), so none flips
-// sign when the pair is seen from the other atom. The order is the order the adapter
-// registers the history values in (history_names()).
+// sign when the pair is seen from the other atom.
 #pragma once
 
 #include <cstdint>
@@ -31,16 +36,15 @@ enum : int {
   kCohesion = 16,     // local cohesion c of this bond [Pa]
   kSlip = 17,         // intact bond: accumulated tangential displacement U in (t1,t2) [m] (2 slots)
   kDistPrev = 19,     // centre distance at the last update [m] (with kNormal: x2 - x1 then)
-  kShear = 20,        // once an element failed: element shear forces on body 2 in (t1,t2) [N]
-                      // (2 per element); while intact they follow from kSlip and the twist
-  kSize = kShear + 2 * Layout::kMaxElements  // what the adapter reserves per contact
+  kCore = 20,         // doubles of the core block
+  kShear = 20,        // contiguous form: once an element failed, element shear forces on body 2
+                      // in (t1,t2) [N] (2 per element); while intact they follow from kSlip and the twist
+  kSize = kShear + 2 * Layout::kMaxElements  // contiguous form at the element cap
 };
 }  // namespace slot
 
-// History doubles a bond with this layout uses (<= slot::kSize when the layout fits).
+// Doubles of a contiguous state with this layout (<= slot::kSize when the layout fits).
 inline int history_size(const Layout& l) { return slot::kShear + 2 * l.size(); }
-
-std::vector<std::string> history_names();  // kSize names, "fj_flag", "fj_d0", ...
 
 // Named access to one bond's history. D = double (BondView) or const double (ConstBondView);
 // the setters exist only for the former. Views are a pointer: pass them by value.
@@ -49,11 +53,18 @@ class BasicBondView {
   static constexpr bool kWritable = !std::is_const<D>::value;
 
 public:
-  explicit BasicBondView(D* h) : h_(h) {}
+  explicit BasicBondView(D* h) : h_(h), s_(h + slot::kShear) {}  // contiguous: core, then shears
+  BasicBondView(D* core, D* shears) : h_(core), s_(shears) {}
   template <class E, class = std::enable_if_t<std::is_convertible<E*, D*>::value>>
-  BasicBondView(BasicBondView<E> other) : h_(other.data()) {}  // BondView -> ConstBondView
+  BasicBondView(BasicBondView<E> other) : h_(other.core()), s_(other.shears()) {}  // BondView -> ConstBondView
 
-  D* data() const { return h_; }
+  D* core() const { return h_; }
+  D* shears() const { return s_; }
+  // The contiguous form (history_size(l) doubles) of this state.
+  void copy_to(double* out, const Layout& l) const {
+    for (int k = 0; k < slot::kCore; ++k) out[k] = h_[k];
+    for (int k = 0; k < 2 * l.size(); ++k) out[slot::kShear + k] = s_[k];
+  }
 
   // ---- read
   bool bonded() const { return h_[slot::kFlag] == 1.0; }
@@ -70,7 +81,7 @@ public:
   bool intact() const { return (tension_mask() | shear_mask()) == 0; }
   double step_first_failure() const { return h_[slot::kStepFirst]; }  // -1: none
   double step_last_failure() const { return h_[slot::kStepLast]; }
-  const double* element_shears() const { return h_ + slot::kShear; }  // 2 per element, (t1, t2)
+  const double* element_shears() const { return s_; }  // 2 per element, (t1, t2)
   int failed_tension() const { return __builtin_popcount(tension_mask()); }
   int failed_shear() const { return __builtin_popcount(shear_mask()); }
   int bonded_elements(const Layout& l) const { return l.size() - failed_tension() - failed_shear(); }
@@ -78,7 +89,8 @@ public:
   // ---- write (BondView only)
   template <bool W = kWritable, class = std::enable_if_t<W>>
   void clear(const Layout& l) const {
-    for (int k = 0; k < history_size(l); ++k) h_[k] = 0.0;
+    for (int k = 0; k < slot::kCore; ++k) h_[k] = 0.0;
+    for (int k = 0; k < 2 * l.size(); ++k) s_[k] = 0.0;
   }
   template <bool W = kWritable, class = std::enable_if_t<W>>
   void install(double rest_length, double distance, const Vec3& t1, const Vec3& n, double tensile,
@@ -123,12 +135,12 @@ public:
   }
   template <bool W = kWritable, class = std::enable_if_t<W>>
   void set_element_shears(const double* fs, int n_elements) const {
-    for (int k = 0; k < 2 * n_elements; ++k) h_[slot::kShear + k] = fs[k];
+    for (int k = 0; k < 2 * n_elements; ++k) s_[k] = fs[k];
   }
   template <bool W = kWritable, class = std::enable_if_t<W>>
   void set_element_shear(int e, double fx, double fy) const {
-    h_[slot::kShear + 2 * e] = fx;
-    h_[slot::kShear + 2 * e + 1] = fy;
+    s_[2 * e] = fx;
+    s_[2 * e + 1] = fy;
   }
 
 private:
@@ -139,7 +151,8 @@ private:
     h_[s + 1] = v[1];
     h_[s + 2] = v[2];
   }
-  D* h_;
+  D* h_;  // core
+  D* s_;  // element shears
 };
 
 using BondView = BasicBondView<double>;

@@ -149,33 +149,6 @@ int fail_remaining_in_tension(BondView b, const Layout& layout, long step) {
 
 }  // namespace
 
-// ------------------------------------------------------------------ history names
-
-std::vector<std::string> history_names() {
-  std::vector<std::string> n(slot::kSize);
-  n[slot::kFlag] = "fj_flag";
-  n[slot::kD0] = "fj_d0";
-  for (int c = 0; c < 3; ++c) {
-    n[slot::kT1 + c] = "fj_t1_" + std::to_string(c);
-    n[slot::kNormal + c] = "fj_n_" + std::to_string(c);
-    n[slot::kTheta + c] = "fj_theta_" + std::to_string(c);
-  }
-  n[slot::kMaskTension] = "fj_mask_tension";
-  n[slot::kMaskShear] = "fj_mask_shear";
-  n[slot::kStepFirst] = "fj_step_first";
-  n[slot::kStepLast] = "fj_step_last";
-  n[slot::kTensile] = "fj_tensile";
-  n[slot::kCohesion] = "fj_cohesion";
-  n[slot::kSlip] = "fj_slip_1";
-  n[slot::kSlip + 1] = "fj_slip_2";
-  n[slot::kDistPrev] = "fj_dist_prev";
-  for (int e = 0; e < Layout::kMaxElements; ++e) {
-    n[slot::kShear + 2 * e] = "fj_fs" + std::to_string(e) + "_1";
-    n[slot::kShear + 2 * e + 1] = "fj_fs" + std::to_string(e) + "_2";
-  }
-  return n;
-}
-
 // ------------------------------------------------------------------ parameters
 
 BondParams make_params(const Material& m, double r1, double r2) {

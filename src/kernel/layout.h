@@ -23,13 +23,13 @@ struct Element {
 };
 
 #ifndef FJ_MAX_ELEMENTS
-#define FJ_MAX_ELEMENTS 16  // cmake -DFJ_MAX_ELEMENTS=32 for finer interfaces (more memory)
+#define FJ_MAX_ELEMENTS 32  // the bit masks hold 32; a bond stores only its layout's elements
 #endif
 
 class Layout {
 public:
-  // Elements a bond's history has room for: every contact of the pair style reserves
-  // 20 + 2 x kMaxElements doubles, so the cap is a build option, not a run-time one.
+  // Most elements per bond: the failure masks hold 32 bits. A bond stores shear forces for its
+  // layout's elements only, and only once one has failed (bond_store.h), so the cap costs nothing.
   static constexpr int kMaxElements = FJ_MAX_ELEMENTS;
   static_assert(kMaxElements >= 1 && kMaxElements <= 32, "FJ_MAX_ELEMENTS must be in 1..32 (bit masks)");
   static constexpr int kMaxRings = 8;

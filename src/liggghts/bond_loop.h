@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix_flatjoint_bonds.h"
 #include "flatjoint_adapter.h"
 #include "force.h"
 #include "lammps.h"
@@ -33,7 +34,9 @@ inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* comm
 template <typename F>
 void for_each_neighbour_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(lmp->force->pair);
-  if (!pg->list || !pg->listgranhistory) return;
+  if (!pg->list || !pg->listgranhistory || !bond.bonds()) return;
+  bond.ensure_rebuilt();
+  const fj::BondStore& store = bond.bonds()->store();
   const int dnum = pg->dnum();
   const int off = bond.history_offset();
   LAMMPS_NS::NeighList* list = pg->list;
@@ -43,8 +46,9 @@ void for_each_neighbour_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond,
     double* hist = pg->listgranhistory->firstdouble[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      const fj::ConstBondView b(hist + dnum * jj + off);
-      bool bonded = b.bonded();
+      const int r = static_cast<int>(hist[dnum * jj + off]) - 1;
+      bool bonded = r >= 0 && r < store.size() && store.bonded(r);
+      const fj::ConstBondView b = bonded ? store.view(r) : store.none();
       if (bonded) {
         double** x = lmp->atom->x;
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];

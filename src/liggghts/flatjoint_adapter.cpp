@@ -10,6 +10,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "fix_contact_history.h"
+#include "fix_flatjoint_bonds.h"
 #include "fix_flatjoint_continuation.h"
 #include "contact_model_constants.h"
 #include "error.h"
@@ -59,20 +60,16 @@ std::map<LAMMPS*, FlatJointBond*>& instances() {
 FlatJointBond::FlatJointBond(LAMMPS* lmp, LIGGGHTS::IContactHistorySetup* hsetup,
                              LIGGGHTS::ContactModels::ContactModelBase* cmb)
     : Pointers(lmp) {
-  // one table declares the per-bond history (fj::history_names); no slot flips sign:
-  // every value is kept in the canonical lower-tag-first orientation.
-  const std::vector<std::string> names = fj::history_names();
-  for (size_t k = 0; k < names.size(); ++k) {
-    const int off = hsetup->add_history_value(names[k], "0");
-    if (k == 0) offset_ = off;
-  }
+  // LIGGGHTS' contact history holds one value per contact: the handle of the pair's bond in the
+  // add-on's bond table (fix_flatjoint_bonds.h; 0: none), which never flips sign
+  offset_ = hsetup->add_history_value("fj_bond", "0");
   cmb->add_history_offset("flatjoint", offset_);
   instances()[lmp] = this;
   static long serials = 0;
   serial_ = ++serials;
   // read_restart unpacks contact history (pair init_style) before connectToProperties runs:
   // make its pages fit already, with room for the other models' few history values
-  const int dnum_bound = fj::slot::kSize + 32;
+  const int dnum_bound = 1 + 32;
   if (static_cast<long>(neighbor->oneatom) * dnum_bound > neighbor->pgsize) {
     neighbor->oneatom = neighbor->pgsize / dnum_bound;
     neighbor->old_oneatom = neighbor->oneatom;
@@ -102,6 +99,8 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   law_signature_ = property_signature(lmp, deck_);
   timestep_.configure(lmp, deck_.settings.timestep_fraction);
   attach_ledger();
+  bonds_ = bonds_fix(lmp);
+  bonds_->store().set_elements(layout_.size());
   attach_thermal();
   claim_ledger();
   find_weibull();
@@ -218,7 +217,12 @@ void FlatJointBond::set_force_scales(double rmax) {
 
 // ------------------------------------------------------------------ per pass
 
+void FlatJointBond::ensure_rebuilt() const {
+  if (bonds_ && bonds_->rebuilt_at() != neighbor->ncalls) bonds_->rebuild(offset_, dnum_);
+}
+
 void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
+  ensure_rebuilt();
   setup_pass_ = sidata.computeflag && update->setupflag;
   installing_ = sidata.computeflag && ledger_ && !ledger_->installed();
   installed_here_ = 0;
@@ -243,6 +247,7 @@ void FlatJointBond::endPass(SurfacesIntersectData&) {
     report_installation();
     if (weibull_) weibull_->report_installation();
     installing_ = false;
+    bonds_->update_exchange_size();
   }
   if (setup_pass_) critical_dt_ = timestep_.finish(lmp);
   setup_pass_ = false;
@@ -294,11 +299,16 @@ bool FlatJointBond::is_owner_copy(int i, int j) const {
 bool FlatJointBond::bonded_or_installed(SurfacesCloseData& d) {
   if (!d.contact_history) return false;
   double* h = d.contact_history + offset_;
-  // the next neighbour's history follows this one: fetch its hot slots early (memory bound)
-  __builtin_prefetch(h + dnum_);
-  __builtin_prefetch(h + dnum_ + 8);
-  __builtin_prefetch(h + dnum_ + 16);
-  if (fj::ConstBondView(h).bonded()) return true;
+  const int r = static_cast<int>(*h) - 1;
+  fj::BondStore& store = bonds_->store();
+  if (r >= 0 && r < store.size()) {
+    // the table is in the pair loop's order: the next bond's state follows this one
+    store.prefetch(r + 1);
+    if (store.bonded(r)) {
+      current_ = r;
+      return true;
+    }
+  }
   if (!installing_) return false;
   const Law& law = deck_.laws.at(d.itype, d.jtype);
   const fj::Pair p = canonical_pair(d.i, d.j);
@@ -313,7 +323,9 @@ void FlatJointBond::install_bond(SurfacesCloseData& d, double* h) {
   const Law& law = deck_.laws.at(d.itype, d.jtype);
   double tensile = law.m.tensile, cohesion = law.m.cohesion;
   if (weibull_) weibull_->draw(d.itype, d.jtype, atom->tag[d.i], atom->tag[d.j], tensile, cohesion);
-  fj::install(fj::BondView(h), layout_, canonical_pair(d.i, d.j), tensile, cohesion);
+  current_ = bonds_->add_bond(d.i, d.j);
+  *h = current_ + 1;
+  fj::install(bonds_->store().view(current_), layout_, canonical_pair(d.i, d.j), tensile, cohesion);
   if (!is_owner_copy(d.i, d.j)) return;
   ++installed_here_;
   if (weibull_) weibull_->record(d.itype, d.jtype, tensile, cohesion);
@@ -389,15 +401,16 @@ void FlatJointBond::flush_sums() {
 
 void FlatJointBond::retire_departed(bool in_run) {
   if (!in_run) retired_at_setup_ = 0;
-  LAMMPS_NS::FixContactHistory* hist = static_cast<PairGran*>(force->pair)->get_fix_history();
-  if (!hist || !ledger_ || !ledger_->installed() || offset_ < 0) return;
+  if (!bonds_ || !ledger_ || !ledger_->installed() || offset_ < 0) return;
+  fj::BondStore& store = bonds_->store();
   const long step = static_cast<long>(update->ntimestep);
   double** x = atom->x;
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < hist->n_partner(i); ++k) {
-      const fj::BondView bond(hist->contacthistory(i, k) + offset_);
-      if (!bond.bonded()) continue;
-      const int tag_j = hist->partner(i, k);
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i)
+    for (int rec : bonds_->records_of(i)) {
+      if (!store.bonded(rec)) continue;
+      const fj::BondView bond = store.view(rec);
+      const int tag_j = static_cast<int>(store.other_tag(rec, atom->tag[i]));
       int j = atom->map(tag_j);
       double gap = 1e300;
       if (j >= 0) {
@@ -418,13 +431,16 @@ void FlatJointBond::retire_departed(bool in_run) {
       const int jtype = j >= 0 ? atom->type[j] : atom->type[i];
       const double rj = j >= 0 ? atom->radius[j] : atom->radius[i];
       const fj::Result r = fj::retire(bond, params(atom->type[i], jtype, atom->radius[i], rj), layout_, step);
-      if (atom->tag[i] < tag_j) count_failures(r);  // each bond once: on its lower tag's owner
+      // each bond once: on its lower tag's owner, or where its one record is shared by both owners
+      if (atom->tag[i] < tag_j || (j >= 0 && j < nlocal)) count_failures(r);
       if (!in_run) ++retired_at_setup_;
     }
 }
 
 void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
-  const fj::BondView bond(d.contact_history + offset_);
+  const int rec = current_;
+  fj::BondStore& store = bonds_->store();
+  const fj::BondView bond = store.view(rec);
   const int i = d.i, j = d.j;
   const bool i_first = atom->tag[i] < atom->tag[j];
   const fj::Pair p = canonical_pair_ordered(i_first ? i : j, i_first ? j : i);
@@ -449,6 +465,7 @@ void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& f
     r.torque2 = b.torque2;
     retire = true;
   }
+  if (commit) store.keep_shears(rec);  // a bond whose first element failed gets its shear block
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
 
@@ -470,6 +487,7 @@ void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& f
     // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an
     // unbonded contact of the deck's models, and LIGGGHTS drops the history at the next build
     bond.forget();
+    d.contact_history[offset_] = 0;
     if (d.contact_flags) *d.contact_flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
   }
 }

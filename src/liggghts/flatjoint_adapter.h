@@ -28,6 +28,7 @@ namespace fjl {
 // Cohesion model id of "flatjoint" in LIGGGHTS' 6-bit style hash (unused by 3.8.0).
 constexpr int kCohesionFlatJoint = 40;
 
+class FixFlatJointBonds;
 class FixFlatJointLedger;
 class FixFlatJointThermal;
 class FixFlatJointWeibull;
@@ -58,8 +59,11 @@ public:
   // setup (the deck moved atoms between runs); within a run such a jump is a blow-up and stops.
   void retire_departed(bool in_run);
 
-  // For the computes: per-type-pair laws, layout and the history offset.
+  // For the computes: per-type-pair laws, layout and the history offset (of the bond's handle).
   int history_offset() const { return offset_; }
+  // The bond table, re-made in the neighbour list's order after each build (ensure_rebuilt).
+  FixFlatJointBonds* bonds() const { return bonds_; }
+  void ensure_rebuilt() const;
   const fj::Layout& layout() const { return layout_; }
   fj::BondParams params(int itype, int jtype, double r1, double r2) const;
   fj::Pair canonical_pair(int i, int j) const;           // lower tag first
@@ -111,11 +115,13 @@ private:
   int retired_at_setup_ = 0;
   TimeStepCheck timestep_;
   FixFlatJointLedger* ledger_ = nullptr;
+  FixFlatJointBonds* bonds_ = nullptr;  // the bond table (created with the ledger)
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation
   FixFlatJointThermal* thermal_ = nullptr;  // thermal strains (flatjointThermalExpansion), else none
 
   // per pass
   bool installing_ = false;
+  int current_ = -1;  // record of the pair bonded_or_installed() just found
   bool setup_pass_ = false;
   long installed_here_ = 0;   // bonds installed in this pass (owner copies)
   bool exact_ = false;        // order-independent force sums in this pass

@@ -142,7 +142,9 @@ std::vector<double> bond_rows(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond,
     rows.push_back(atom->tag[lo]);
     rows.push_back(atom->tag[hi]);
     rows.insert(rows.end(), {bp.kn, bp.ks, bp.rb, bp.tan_phi, bp.mu});
-    rows.insert(rows.end(), b.data(), b.data() + hs);
+    const size_t at = rows.size();
+    rows.resize(at + hs);
+    b.copy_to(rows.data() + at, bond.layout());
   });
   return rows;
 }

@@ -10,6 +10,7 @@
 #include "fix_flatjoint_conduction.h"
 #include "fix_flatjoint_continuation.h"
 #include "fix_flatjoint_ledger.h"
+#include "fix_flatjoint_bonds.h"
 #include "fix_flatjoint_temperature.h"
 #include "fix_flatjoint_thermal.h"
 #include "fix_flatjoint_weibull.h"
@@ -66,6 +67,7 @@ void add_modify_styles(LAMMPS* lmp) {
   if (!lmp->modify) return;
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag()));
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
+  fixes["flatjoint/bonds"] = &make_fix<FixFlatJointBonds>;
   fixes["flatjoint/continuation"] = &make_fix<FixFlatJointContinuation>;
   fixes["flatjoint/weibull"] = &make_fix<FixFlatJointWeibull>;
   fixes["flatjoint/thermal"] = &make_fix<FixFlatJointThermal>;
@@ -209,6 +211,7 @@ std::string styles_help() {
              "                                   Weibull local strengths, drawn at installation\n"
              "  fix ID group damping/local alpha A [rotation yes|no]   Cundall's local damping\n"
              "  fix flatjoint/ledger             internal (created by cohesion flatjoint)\n"
+             "  fix flatjoint/bonds              internal: the bond table (created by cohesion flatjoint)\n"
              "  fix ID group flatjoint/temperature ramp Ta Tb rate R | field v_name\n"
              "                                   prescribed temperatures (per-atom Temp)\n"
              "  fix ID group flatjoint/conduction timestep DT [every N] [crack F] [gradient gx gy gz]\n"

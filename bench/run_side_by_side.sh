@@ -1,0 +1,148 @@
+#!/usr/bin/env bash
+# Same-pairs comparison (issue 18) on one dense jittered-FCC specimen (bench/run.sh's lattice:
+# CELLS^3 x 4 spheres, R = 0.95-1 mm): (a) stock `hertz tangential history`, every sphere grown
+# by half the flat joints' installation gap (3e-5 m), so that exactly the pairs that get a bond
+# overlap; (b) flat joints 2 x 8, intact; (c) flat joints in progressive failure (top grip at
+# 1 m/s). The cases run interleaved, round by round, so the shared machine's drift hits all alike.
+# Prints per case the best us per particle-step (core time), the ratios to (a) (of the bests and
+# the median of the per-round ratios), the peak memory (RSS of the one-rank process) and the memory
+# per bond ((b) - (a)) / bonds; then 2 ranks against 1 (parallel efficiency = T1 / (2 T2), best
+# of each), the element-count table (1, 4, 16, 32 elements) and the cost against specimen size.
+# YADE (JCFpm) runs on the same spheres and pairs when `yade` is installed (Debian: apt-get
+# install yade; not a set-up requirement).
+#   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
+#   FJ_SIDE_PARTS="pairs ranks elements sizes yade" (default: all), FJ_SIDE_SIZES="11 17 27 37"
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "${1:-$here/../build}" && pwd)
+cells=${2:-17}
+steps=${3:-500}
+rounds=${4:-5}
+parts=${FJ_SIDE_PARTS:-pairs ranks elements sizes yade}
+sizes=${FJ_SIDE_SIZES:-11 17 27 37}
+work=${FJ_BENCH_DIR:-$here/out/side_by_side}
+mkdir -p "$work" && cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export OMPI_MCA_hwloc_base_binding_policy=none
+has() { [[ " $parts " == *" $1 "* ]]; }
+
+specimen() {  # specimen CELLS: lattice_N.data and its grown twin hertz_N.data
+  [ -f "lattice_$1.data" ] || "$build/fj_lattice" "lattice_$1.data" "$1" "$1" "$1" 0.001 > /dev/null
+  # the diameter (3rd column of an atom line) + 6e-5 m + 1e-12: a pair overlaps iff its gap < 6e-5 m
+  [ -f "hertz_$1.data" ] || awk '/^Atoms/ { atoms = 1; print; next } atoms && NF >= 7 { $3 = sprintf("%.17g", $3 + 6e-5 + 1e-12) } { print }' \
+    "lattice_$1.data" > "hertz_$1.data"
+}
+deck() {  # deck RANKS CASE CELLS [ARGS...]: one run; prints its output (with MAXRSS_KB for 1 rank)
+  local np=$1 c=$2 n=$3 data
+  shift 3
+  data=lattice_$n.data; [ "$c" = 0 ] && data=hertz_$n.data
+  if [ "$np" = 1 ]; then
+    /usr/bin/time -f "MAXRSS_KB %M" "$build/liggghts-fj" -log none -echo none -var case "$c" -var data "$data" \
+      -var steps "$steps" "$@" -in "$here/bench.in" 2>&1
+  else
+    mpirun -np "$np" "$build/liggghts-fj" -log none -echo none -var case "$c" -var data "$data" \
+      -var steps "$steps" "$@" -in "$here/bench.in" 2>&1
+  fi
+}
+field() { awk -v k="$1" '$1 == k { print $2; exit }'; }
+summary() {  # summary LOG: "loop_s atoms bonds_or_contacts failures maxrss_kb"
+  awk '/^Loop time of/ { loop = $4; match($0, /with [0-9]+ atoms/); atoms = substr($0, RSTART + 5, RLENGTH - 11) }
+       /installed [0-9]+ bonds/ { match($0, /installed [0-9]+ bonds/); pairs = substr($0, RSTART + 10, RLENGTH - 16) }
+       /^HERTZ_CONTACTS/ { pairs = $2 }
+       /^FJ_FAILURES/ { fail = $2 }
+       /^MAXRSS_KB/ { rss = $2 }
+       END { print loop, atoms, pairs, fail + 0, rss + 0 }' "$1"
+}
+median() { sort -g | awk '{ r[NR] = $1 } END { print NR % 2 ? r[(NR + 1) / 2] : 0.5 * (r[NR / 2] + r[NR / 2 + 1]) }'; }
+
+# ---- (a), (b), (c) on the same pairs, interleaved
+if has pairs; then
+  specimen "$cells"
+  : > pairs.txt
+  for r in $(seq "$rounds"); do
+    line=""
+    for c in 0 1 2; do
+      deck 1 $c "$cells" > "pairs_c$c.r$r.log"
+      line="$line $(summary "pairs_c$c.r$r.log")"
+    done
+    echo "$line" >> pairs.txt  # per case: loop atoms pairs failures rss
+  done
+  awk -v steps="$steps" -v rounds="$rounds" '
+    { for (c = 0; c < 3; c++) { t = $(1 + 5 * c); if (NR == 1 || t < best[c]) best[c] = t
+        atoms[c] = $(2 + 5 * c); pairs[c] = $(3 + 5 * c); fail[c] += $(4 + 5 * c) / rounds; if ($(5 + 5 * c) > rss[c]) rss[c] = $(5 + 5 * c) } }
+    END {
+      name[0] = "(a) hertz tangential history, same pairs"; name[1] = "(b) flatjoint 2x8, intact"; name[2] = "(c) flatjoint 2x8, failing"
+      printf "same pairs: %d spheres, %d Hertz contacts, %d bonds, %d steps, %d rounds\n", atoms[1], pairs[0], pairs[1], steps, rounds
+      printf "%-42s %13s %15s %12s %13s %11s\n", "case", "us/part-step", "x (a), bests", "peak MB", "bytes/bond", "failures"
+      for (c = 0; c < 3; c++) printf "%-42s %13.3f %15.3f %12.1f %13s %11d\n", name[c], best[c] / steps / atoms[c] * 1e6, best[c] / best[0],
+             rss[c] / 1024, c ? sprintf("%.0f", (rss[c] - rss[0]) * 1024 / pairs[c]) : "-", fail[c] }' pairs.txt | tee pairs_table.txt
+  for c in 1 2; do
+    printf "median of the per-round ratios (%s) / (a): %.3f\n" "$([ $c = 1 ] && echo b || echo c)" \
+      "$(awk -v c=$c '{ print $(1 + 5 * c) / $1 }' pairs.txt | median)"
+  done | tee -a pairs_table.txt
+fi
+
+# ---- 2 ranks against 1 (intact and failing), interleaved
+if has ranks; then
+  for n in $cells 27; do
+    specimen "$n"
+    : > ranks_$n.txt
+    for r in $(seq "$rounds"); do
+      line=""
+      for c in 1 2; do
+        for np in 1 2; do line="$line $(deck $np $c "$n" | awk '/^Loop time of/ { print $4 }')"; done
+      done
+      echo "$line" >> ranks_$n.txt   # intact np1 np2, failing np1 np2
+    done
+    awk -v n="$n" '{ for (k = 1; k <= 4; k++) if (NR == 1 || $k < b[k]) b[k] = $k }
+      END { printf "2 ranks, %d^3 cells: intact %.3f s -> %.3f s, efficiency %.3f; failing %.3f s -> %.3f s, efficiency %.3f (best of %d)\n",
+                   n, b[1], b[2], b[1] / (2 * b[2]), b[3], b[4], b[3] / (2 * b[4]), NR }' ranks_$n.txt | tee -a ranks_table.txt
+  done
+fi
+
+# ---- element count: 1, 4, 16, 32 elements (intact and failing), interleaved
+if has elements; then
+  specimen "$cells"
+  layouts="1x1 1x4 2x8 4x8"
+  : > elements.txt
+  for r in $(seq "$rounds"); do
+    line=""
+    for l in $layouts; do
+      for c in 1 2; do
+        deck 1 $c "$cells" -var er "${l%x*}" -var ea "${l#*x}" > "el_${l}_c$c.log"
+        line="$line $(summary "el_${l}_c$c.log")"
+      done
+    done
+    echo "$line" >> elements.txt
+  done
+  awk -v steps="$steps" -v layouts="$layouts" '
+    { for (k = 0; k < 8; k++) { t = $(1 + 5 * k); if (NR == 1 || t < best[k]) best[k] = t; atoms = $2; bonds = $3
+        if ($(5 + 5 * k) > rss[k]) rss[k] = $(5 + 5 * k); fail[k] = $(4 + 5 * k) } }
+    END { split(layouts, L, " "); printf "%-9s %9s %16s %14s %16s %14s %11s\n", "elements", "layout", "intact us/p-s", "intact MB", "failing us/p-s", "failing MB", "failures"
+      for (i = 1; i <= 4; i++) { split(L[i], rc, "x"); printf "%-9d %9s %16.3f %14.1f %16.3f %14.1f %11d\n", rc[1] * rc[2], L[i],
+        best[2 * i - 2] / steps / atoms * 1e6, rss[2 * i - 2] / 1024, best[2 * i - 1] / steps / atoms * 1e6, rss[2 * i - 1] / 1024, fail[2 * i - 1] } }' \
+    elements.txt | tee elements_table.txt
+fi
+
+# ---- cost per particle-step against size (hertz and intact flat joints, interleaved)
+if has sizes; then
+  : > sizes_table.txt
+  for n in $sizes; do
+    specimen "$n"
+    : > sizes_$n.txt
+    for r in $(seq "$rounds"); do echo "$(summary <(deck 1 0 "$n")) $(summary <(deck 1 1 "$n"))" >> sizes_$n.txt; done
+    awk -v steps="$steps" '{ if (NR == 1 || $1 < a) a = $1; if (NR == 1 || $6 < b) b = $6; atoms = $2; bonds = $8; ra = $5; rb = $10 }
+      END { printf "%9d spheres %9d bonds: hertz %.3f, flatjoint intact %.3f us/part-step (x %.3f), %.0f bytes/bond\n",
+                   atoms, bonds, a / steps / atoms * 1e6, b / steps / atoms * 1e6, b / a, (rb - ra) * 1024 / bonds }' sizes_$n.txt | tee -a sizes_table.txt
+  done
+fi
+
+# ---- YADE JCFpm on the same spheres and pairs (only where installed)
+if has yade; then
+  if command -v yade > /dev/null; then
+    specimen "$cells"
+    yade -n -x "$here/yade_jcfpm.py" "lattice_$cells.data" "$steps" 2>&1 | tee yade.log | grep -E "^YADE" || true
+  else
+    echo "yade: not installed (apt-get install yade), skipped"
+  fi
+fi

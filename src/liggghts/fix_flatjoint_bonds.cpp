@@ -1,0 +1,181 @@
+#include "fix_flatjoint_bonds.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_gran.h"
+
+namespace fjl {
+
+FixFlatJointBonds::FixFlatJointBonds(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (narg != 3) error->all(FLERR, "fix flatjoint/bonds is created by cohesion flatjoint; it takes no arguments");
+  restart_peratom = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+}
+
+FixFlatJointBonds::~FixFlatJointBonds() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+}
+
+FixFlatJointBonds* bonds_fix(LAMMPS_NS::LAMMPS* lmp) {
+  if (lmp->modify->find_fix(kBondsId) < 0) {
+    const char* args[3] = {kBondsId, "all", "flatjoint/bonds"};
+    lmp->modify->add_fix(3, const_cast<char**>(args));
+  }
+  return static_cast<FixFlatJointBonds*>(lmp->modify->fix[lmp->modify->find_fix(kBondsId)]);
+}
+
+int FixFlatJointBonds::add_bond(int i, int j) {
+  const int r = store_.add(atom->tag[i], atom->tag[j]);
+  rows_[i].push_back(r);
+  if (j < atom->nlocal) rows_[j].push_back(r);
+  return r;
+}
+
+namespace {
+int resolve_in(const fj::BondStore& s, double handle, long tag_i, long tag_j) {
+  int r = s.arrival(tag_i, tag_j);  // what atom i brought: the history LIGGGHTS gave this entry
+  if (r >= 0) return r;
+  r = static_cast<int>(handle) - 1;
+  if (s.belongs_to(r, tag_i, tag_j)) return r;
+  return s.arrival(tag_j, tag_i);
+}
+}  // namespace
+
+int FixFlatJointBonds::resolve(double handle, long tag_i, long tag_j) const {
+  return resolve_in(store_, handle, tag_i, tag_j);
+}
+
+void FixFlatJointBonds::rebuild(int offset, int dnum) {
+  rebuilt_at_ = neighbor->ncalls;
+  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
+  if (!pg || !pg->list || !pg->listgranhistory) return;
+  LAMMPS_NS::NeighList* list = pg->list;
+  const int nlocal = atom->nlocal;
+  const int* tag = atom->tag;
+  for (int i = 0; i < nlocal; ++i) rows_[i].clear();
+  store_.begin_rebuild();
+  const fj::BondStore& old = store_.old();
+  long lost = 0, lost_i = 0, lost_j = 0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int* jlist = list->firstneigh[i];
+    double* hist = pg->listgranhistory->firstdouble[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      double& handle = hist[dnum * jj + offset];
+      if (handle <= 0) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const int r = resolve_in(old, handle, tag[i], tag[j]);
+      if (r < 0) {
+        if (!lost++) lost_i = tag[i], lost_j = tag[j];
+        handle = 0;
+        continue;
+      }
+      if (!old.bonded(r)) {  // forgotten (broken and out of range): gone with this build
+        handle = 0;
+        continue;
+      }
+      const int nr = store_.carry(r);  // a record met twice (a pair now across a periodic
+      handle = nr + 1;                 // boundary, seen from both ends) is carried twice
+      rows_[i].push_back(nr);
+      if (j < nlocal) rows_[j].push_back(nr);
+    }
+  }
+  store_.end_rebuild();
+  if (lost)
+    error->one(FLERR, ("flatjoint: internal error: the state of " + std::to_string(lost) +
+                       " bonds (the first between atoms " + std::to_string(lost_i) + " and " +
+                       std::to_string(lost_j) + ") was not found after a neighbour-list build")
+                          .c_str());
+  update_exchange_size();
+}
+
+int FixFlatJointBonds::packed_atom_size(int i) const {
+  int m = 1;
+  for (int r : rows_[i])
+    if (store_.bonded(r)) m += 1 + store_.packed_size(r);
+  return m;
+}
+
+void FixFlatJointBonds::update_exchange_size() {
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, packed_atom_size(i));
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, most);
+}
+
+int FixFlatJointBonds::pack_atom(int i, double* buf) const {
+  int m = 1, n = 0;
+  for (int r : rows_[i]) {
+    if (!store_.bonded(r)) continue;
+    buf[m++] = static_cast<double>(store_.other_tag(r, atom->tag[i]));
+    m += store_.pack(r, buf + m);
+    ++n;
+  }
+  buf[0] = n;
+  return m;
+}
+
+int FixFlatJointBonds::unpack_atom(int nlocal, const double* buf) {
+  rows_[nlocal].clear();
+  const int n = static_cast<int>(buf[0]);
+  int m = 1;
+  for (int k = 0; k < n; ++k) {
+    const long partner = static_cast<long>(buf[m++]);
+    int used = 0;
+    const int r = store_.unpack(atom->tag[nlocal], partner, buf + m, &used);
+    m += used;
+    rows_[nlocal].push_back(r);
+    store_.note_arrival(atom->tag[nlocal], partner, r);
+  }
+  return m;
+}
+
+void FixFlatJointBonds::grow_arrays(int nmax) { rows_.resize(nmax); }
+
+void FixFlatJointBonds::copy_arrays(int i, int j, int) { rows_[j] = rows_[i]; }
+
+int FixFlatJointBonds::pack_exchange(int i, double* buf) { return pack_atom(i, buf); }
+
+int FixFlatJointBonds::unpack_exchange(int nlocal, double* buf) { return unpack_atom(nlocal, buf); }
+
+int FixFlatJointBonds::size_restart(int i) { return 1 + packed_atom_size(i); }
+
+int FixFlatJointBonds::maxsize_restart() {
+  int most = 1, all = 1;
+  for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, size_restart(i));
+  MPI_Allreduce(&most, &all, 1, MPI_INT, MPI_MAX, world);
+  return all;
+}
+
+int FixFlatJointBonds::pack_restart(int i, double* buf) {
+  const int m = 1 + pack_atom(i, buf + 1);
+  buf[0] = m;
+  return m;
+}
+
+void FixFlatJointBonds::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  unpack_atom(nlocal, &extra[nlocal][m + 1]);
+}
+
+double FixFlatJointBonds::memory_usage() {
+  double bytes = store_.bytes() + static_cast<double>(rows_.size()) * sizeof(std::vector<int>);
+  for (int i = 0; i < atom->nlocal; ++i) bytes += rows_[i].capacity() * sizeof(int);
+  return bytes;
+}
+
+}  // namespace fjl
