@@ -67,6 +67,13 @@ void BondStore::end_rebuild() {
   arrivals_.clear();
 }
 
+void BondStore::shrink() {
+  core_.shrink_to_fit();
+  tags_.shrink_to_fit();
+  block_.shrink_to_fit();
+  shears_.shrink_to_fit();
+}
+
 double BondStore::bytes() const {
   return static_cast<double>(core_.capacity() * sizeof(double) + tags_.capacity() * sizeof(int) +
                              block_.capacity() * sizeof(int) + shears_.capacity() * sizeof(double)) +

@@ -75,6 +75,9 @@ public:
   int carry(int old_r);  // a copy of old record old_r (with its block) as the next new record
   const BondStore& old() const { return *old_; }
   void end_rebuild();
+  void forget_arrivals() { arrivals_.clear(); }
+  // releases spare capacity (after the installation pass: the table grew by doubling)
+  void shrink();
 
   double bytes() const;  // memory held (capacity)
 

@@ -58,47 +58,64 @@ int FixFlatJointBonds::resolve(double handle, long tag_i, long tag_j) const {
   return resolve_in(store_, handle, tag_i, tag_j);
 }
 
-void FixFlatJointBonds::rebuild(int offset, int dnum) {
-  rebuilt_at_ = neighbor->ncalls;
-  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
-  if (!pg || !pg->list || !pg->listgranhistory) return;
+// f(i, j, handle) for every neighbour-list entry with a handle (in the pair loop's order)
+template <typename F>
+void for_each_handle(LAMMPS_NS::PairGran* pg, int offset, int dnum, F f) {
   LAMMPS_NS::NeighList* list = pg->list;
-  const int nlocal = atom->nlocal;
-  const int* tag = atom->tag;
-  for (int i = 0; i < nlocal; ++i) rows_[i].clear();
-  store_.begin_rebuild();
-  const fj::BondStore& old = store_.old();
-  long lost = 0, lost_i = 0, lost_j = 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int* jlist = list->firstneigh[i];
     double* hist = pg->listgranhistory->firstdouble[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       double& handle = hist[dnum * jj + offset];
-      if (handle <= 0) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const int r = resolve_in(old, handle, tag[i], tag[j]);
-      if (r < 0) {
-        if (!lost++) lost_i = tag[i], lost_j = tag[j];
-        handle = 0;
-        continue;
-      }
-      if (!old.bonded(r)) {  // forgotten (broken and out of range): gone with this build
-        handle = 0;
-        continue;
-      }
-      const int nr = store_.carry(r);  // a record met twice (a pair now across a periodic
-      handle = nr + 1;                 // boundary, seen from both ends) is carried twice
-      rows_[i].push_back(nr);
-      if (j < nlocal) rows_[j].push_back(nr);
+      if (handle > 0) f(i, jlist[jj] & NEIGHMASK, handle);
     }
   }
-  store_.end_rebuild();
+}
+
+void FixFlatJointBonds::rebuild(int offset, int dnum) {
+  rebuilt_at_ = neighbor->ncalls;
+  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
+  if (!pg || !pg->list || !pg->listgranhistory) return;
+  const int nlocal = atom->nlocal;
+  const int* tag = atom->tag;
+  // pass 1: each entry's record in the table as it is (entries without one lose their handle)
+  std::vector<int> order;
+  order.reserve(store_.size());
+  long lost = 0, lost_i = 0, lost_j = 0;
+  bool in_order = true;
+  for_each_handle(pg, offset, dnum, [&](int i, int j, double& handle) {
+    const int r = resolve_in(store_, handle, tag[i], tag[j]);
+    if (r < 0 && !lost++) lost_i = tag[i], lost_j = tag[j];
+    if (r < 0 || !store_.bonded(r)) {  // lost, or forgotten (broken and out of range): gone now
+      handle = 0;
+      return;
+    }
+    in_order = in_order && r == static_cast<int>(order.size());
+    order.push_back(r);
+  });
   if (lost)
     error->one(FLERR, ("flatjoint: internal error: the state of " + std::to_string(lost) +
                        " bonds (the first between atoms " + std::to_string(lost_i) + " and " +
                        std::to_string(lost_j) + ") was not found after a neighbour-list build")
                           .c_str());
+  // pass 2: the table in this order (kept as it is when it already is; a record met twice, a
+  // pair now across a periodic boundary seen from both ends, is carried twice)
+  const bool same = in_order && static_cast<int>(order.size()) == store_.size();
+  if (same) store_.forget_arrivals();
+  else {
+    store_.begin_rebuild();
+    for (int r : order) store_.carry(r);
+    store_.end_rebuild();
+  }
+  for (int i = 0; i < nlocal; ++i) rows_[i].clear();
+  int k = 0;
+  for_each_handle(pg, offset, dnum, [&](int i, int j, double& handle) {
+    handle = k + 1;
+    rows_[i].push_back(k);
+    if (j < nlocal) rows_[j].push_back(k);
+    ++k;
+  });
   update_exchange_size();
 }
 

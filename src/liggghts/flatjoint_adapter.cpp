@@ -247,6 +247,7 @@ void FlatJointBond::endPass(SurfacesIntersectData&) {
     report_installation();
     if (weibull_) weibull_->report_installation();
     installing_ = false;
+    bonds_->store().shrink();  // grown by doubling while installing
     bonds_->update_exchange_size();
   }
   if (setup_pass_) critical_dt_ = timestep_.finish(lmp);
