@@ -67,11 +67,10 @@ void BondStore::end_rebuild() {
   arrivals_.clear();
 }
 
-void BondStore::shrink() {
-  core_.shrink_to_fit();
-  tags_.shrink_to_fit();
-  block_.shrink_to_fit();
-  shears_.shrink_to_fit();
+void BondStore::reserve_more(int n) {
+  core_.reserve(core_.size() + static_cast<size_t>(n) * kCore);
+  tags_.reserve(tags_.size() + 2 * static_cast<size_t>(n));
+  block_.reserve(block_.size() + static_cast<size_t>(n));
 }
 
 double BondStore::bytes() const {

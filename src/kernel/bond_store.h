@@ -76,8 +76,8 @@ public:
   const BondStore& old() const { return *old_; }
   void end_rebuild();
   void forget_arrivals() { arrivals_.clear(); }
-  // releases spare capacity (after the installation pass: the table grew by doubling)
-  void shrink();
+  // room for n more records (before an installation: no growth by doubling, no copy)
+  void reserve_more(int n);
 
   double bytes() const;  // memory held (capacity)
 

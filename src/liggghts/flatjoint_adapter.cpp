@@ -20,6 +20,7 @@
 #include "flatjoint_messages.h"
 #include "force.h"
 #include "modify.h"
+#include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_gran.h"
 #include "update.h"
@@ -233,6 +234,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   exact_ = deck_.settings.exact_sums && scales_set_ && sidata.computeflag && !pg->cpl() && !pg->storeContactForces() &&
            !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
   if (exact_) sums_.reserve(atom->nlocal);
+  if (installing_) bonds_->store().reserve_more(installation_candidates());
   if (installing_ && weibull_) weibull_->begin_installation();
   if (setup_pass_) timestep_.begin(atom->nlocal);
 }
@@ -247,11 +249,31 @@ void FlatJointBond::endPass(SurfacesIntersectData&) {
     report_installation();
     if (weibull_) weibull_->report_installation();
     installing_ = false;
-    bonds_->store().shrink();  // grown by doubling while installing
     bonds_->update_exchange_size();
   }
   if (setup_pass_) critical_dt_ = timestep_.finish(lmp);
   setup_pass_ = false;
+}
+
+// Neighbour entries within their installation gap: the bonds this pass will install, so that
+// the table is allocated once at its size (peak memory is what large specimens run out of).
+int FlatJointBond::installation_candidates() const {
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  if (!pg->list) return 0;
+  NeighList* list = pg->list;
+  double** x = atom->x;
+  int n = 0;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double radsum = atom->radius[i] + atom->radius[j];
+      const double gap = deck_.laws.at(atom->type[i], atom->type[j]).m.gap + 1e-9 * radsum;
+      if (dx * dx + dy * dy + dz * dz <= (radsum + gap) * (radsum + gap)) ++n;
+    }
+  }
+  return n;
 }
 
 void FlatJointBond::report_installation() {

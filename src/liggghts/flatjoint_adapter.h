@@ -95,6 +95,7 @@ private:
   void set_force_scales(double rmax);
   void install_bond(LIGGGHTS::ContactModels::SurfacesCloseData& d, double* h);
   void report_installation();
+  int installation_candidates() const;
   // Stops the run on the rank that found it: non-finite forces, or a blow-up of the bond
   // between atoms a and tag_b (what: "moved by X m in one step, more than ..." or "left ...").
   [[noreturn]] void non_finite(int a, int b);
