@@ -9,23 +9,16 @@
 set -uo pipefail
 build=$1 decks=$2 work=$3
 . "$(cd "$(dirname "$0")" && pwd)/lib/columns.sh"   # fj_cols: columns by name
+. "$(cd "$(dirname "$0")" && pwd)/lib/snapshots.sh" # fj_at_step, fj_bonds_at_step
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-export OMPI_MCA_hwloc_base_binding_policy=none
 "$build/fj_lattice" lat.data 5 4 4 0.001 > /dev/null
 dtcrit=6.39119e-08  # printed by the deck's setup for lat.data (checked below)
 run() {  # run NAME RANKS ARGS...: in its own directory
   mkdir -p "$1" && (cd "$1" && mpirun -np "$2" "$build/liggghts-fj" -log none -echo none -var data ../lat.data \
     -var dtcrit $dtcrit "${@:3}" -in "$decks/migration.in" > screen 2>&1)
 }
-at_end() {  # the rows of the snapshot at step 18000 of dump $1
-  awk '/^ITEM: TIMESTEP/ { getline; s = $1; rows = 0; next } /^ITEM: (ATOMS|ENTRIES)/ { rows = 1; next }
-       /^ITEM:/ { rows = 0; next } rows && s == 18000' "$1"
-}
-snapshot() { at_end "$1/atoms_$2.txt"; }
-bonds() {  # sorted by the two atom IDs
-  local t; t=$(fj_cols "$1/bonds_$2.txt" "c_fjl[1]" "c_fjl[2]") || return 1
-  at_end "$1/bonds_$2.txt" | sort -n -k${t% *},${t% *} -k${t#* },${t#* }; }
+snapshot() { fj_at_step "$1/atoms_$2.txt" 18000; }
+bonds() { fj_bonds_at_step "$1/bonds_$2.txt" 18000; }
 
 run np1 1 & run np2 2; wait
 run np4 4 & run write2 2 -var split 2; wait

@@ -1,5 +1,7 @@
 #include "fix_flatjoint_bonds.h"
 
+#include "bond_loop.h"
+
 #include <mpi.h>
 
 #include <algorithm>
@@ -60,20 +62,13 @@ int FixFlatJointBonds::resolve(double handle, long tag_i, long tag_j) const {
 
 // f(i, j, handle) for every neighbour-list entry with a handle (in the pair loop's order)
 template <typename F>
-void for_each_handle(LAMMPS_NS::PairGran* pg, int offset, int dnum, F f) {
-  LAMMPS_NS::NeighList* list = pg->list;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int* jlist = list->firstneigh[i];
-    double* hist = pg->listgranhistory->firstdouble[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      double& handle = hist[dnum * jj + offset];
-      if (handle > 0) f(i, jlist[jj] & NEIGHMASK, handle);
-    }
-  }
+void for_each_handle(LAMMPS_NS::PairGran* pg, int offset, F f) {
+  for_each_list_entry(pg, [&](int i, int j, int, double* history) {
+    if (history[offset] > 0) f(i, j, history[offset]);
+  });
 }
 
-void FixFlatJointBonds::rebuild(int offset, int dnum) {
+void FixFlatJointBonds::rebuild(int offset) {
   rebuilt_at_ = neighbor->ncalls;
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
   if (!pg || !pg->list || !pg->listgranhistory) return;
@@ -84,7 +79,7 @@ void FixFlatJointBonds::rebuild(int offset, int dnum) {
   order.reserve(store_.size());
   long lost = 0, lost_i = 0, lost_j = 0;
   bool in_order = true;
-  for_each_handle(pg, offset, dnum, [&](int i, int j, double& handle) {
+  for_each_handle(pg, offset, [&](int i, int j, double& handle) {
     const int r = resolve_in(store_, handle, tag[i], tag[j]);
     if (r < 0 && !lost++) lost_i = tag[i], lost_j = tag[j];
     if (r < 0 || !store_.bonded(r)) {  // lost, or forgotten (broken and out of range): gone now
@@ -110,7 +105,7 @@ void FixFlatJointBonds::rebuild(int offset, int dnum) {
   }
   for (int i = 0; i < nlocal; ++i) rows_[i].clear();
   int k = 0;
-  for_each_handle(pg, offset, dnum, [&](int i, int j, double& handle) {
+  for_each_handle(pg, offset, [&](int i, int j, double& handle) {
     handle = k + 1;
     rows_[i].push_back(k);
     if (j < nlocal) rows_[j].push_back(k);

@@ -27,10 +27,10 @@ public:
   const std::vector<int>& records_of(int i) const { return rows_[i]; }
   // a new bond of owned atom i with atom j (owned or ghost) at this neighbour entry
   int add_bond(int i, int j);
-  // Re-makes the table from the neighbour list of the pair style (history value `offset` of
-  // `dnum` per entry is the handle); records nobody refers to are dropped. Returns false if an
-  // entry's record was lost (then the table is not changed).
-  void rebuild(int offset, int dnum);
+  // Re-makes the table in the order of the pair style's neighbour list (history value `offset`
+  // of an entry is its handle) and rewrites the handles; records nobody refers to are dropped.
+  // An entry whose record cannot be found stops the run (an internal error).
+  void rebuild(int offset);
   // neighbour-list builds seen by the last rebuild
   long rebuilt_at() const { return rebuilt_at_; }
   // the record of a handle seen from owned atom i with partner tag_j, or -1: the handle if its

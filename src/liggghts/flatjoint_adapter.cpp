@@ -170,7 +170,6 @@ void FlatJointBond::find_weibull() {
 }
 
 void FlatJointBond::fit_history_pages() {
-  dnum_ = static_cast<PairGran*>(force->pair)->dnum();
   // LIGGGHTS 3.8.0's fix contact/history allocates pages of neighbor->pgsize doubles for
   // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page; with a
   // bond's history (dnum ~ 90) the default 2000 x 90 > 100000. Lower 'one' to what fits.
@@ -219,7 +218,7 @@ void FlatJointBond::set_force_scales(double rmax) {
 // ------------------------------------------------------------------ per pass
 
 void FlatJointBond::ensure_rebuilt() const {
-  if (bonds_ && bonds_->rebuilt_at() != neighbor->ncalls) bonds_->rebuild(offset_, dnum_);
+  if (bonds_ && bonds_->rebuilt_at() != neighbor->ncalls) bonds_->rebuild(offset_);
 }
 
 void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {

@@ -106,7 +106,6 @@ private:
   void count_failures(const fj::Result& r);
 
   int offset_ = -1;
-  int dnum_ = 0;  // history doubles per contact (all models)
   DeckProperties deck_;
   fj::Layout layout_;
   double range_gap_ = 0;   // surface gap beyond which a bond can no longer be tracked [m]
