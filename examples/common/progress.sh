@@ -1,6 +1,7 @@
 # Sourced by the example drivers: a progress line on the terminal (stderr, so the results on
 # stdout stay as they were) every FJ_PROGRESS seconds (default 20; 0: none) while a case runs,
-# read from the series its deck is writing (fix print: a title line "# <kind> <column> ...").
+# read from the series its deck is writing (fix print: a title line "# <kind> <column> ...", every
+# word after the kind a column name: "# tension step time ...", "# shock time_s mean_T ...").
 #
 #   progress_start LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
 #       XCOL    the column that moves linearly in time to at most XLIMIT (grip strain, opening,
@@ -13,6 +14,8 @@
 #               the time left is also estimated from its fall over the last 10 rows (the series'
 #               `time` column scaled to the elapsed wall time), the smaller of the two shown
 #   progress_stop    ends the watcher started last in this shell
+#   progress_wait_for FILE PID    returns once FILE has data or process PID has ended: a deck
+#               with phases (quench, soak, tension) switches watchers as each phase's series starts
 # A SERIES path with * is resolved to the newest match at each tick (fjcalibrate's sims/*/).
 #   e.g. tension m = 3: grip_strain 0.00021 = 21 % of 0.001, stress_Pa 5.12 MPa (peak 6.01 MPa), 1 min 40 s, 6 min 16 s left at this rate (stops after the peak)
 progress_every=${FJ_PROGRESS:-20}
@@ -21,7 +24,8 @@ progress_pid=
 progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP]
   awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" '
     function dur(s) { s = int(s + 0.5); return s < 60 ? s " s" : int(s / 60) " min " s % 60 " s" }
-    /^# [a-z]+ step / { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
+    function names(  i) { for (i = 3; i <= NF; i++) if ($i !~ /^[A-Za-z_][A-Za-z0-9_]*$/) return 0; return NF > 2 }
+    /^# [a-z]+ / && names() { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
     /^#/ { next }
     n && NF == n { x = $(col[xc]); y = $(col[yc]) * ys; if (y > peak || !seen) { peak = y; ipk = rows + 1 }
                    seen = 1; rows++; ty[rows] = y; tt[rows] = ("time" in col) ? $(col["time"]) : rows }
@@ -65,4 +69,8 @@ progress_stop() {
   kill "$progress_pid" 2> /dev/null || true
   wait "$progress_pid" 2> /dev/null || true
   progress_pid=
+}
+
+progress_wait_for() {  # FILE PID
+  while kill -0 "$2" 2> /dev/null && [ ! -s "$1" ]; do sleep 1; done
 }
