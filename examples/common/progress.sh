@@ -15,7 +15,9 @@
 #               `time` column scaled to the elapsed wall time), the smaller of the two shown
 #   progress_stop    ends the watcher started last in this shell
 #   progress_wait_for FILE PID    returns once FILE has data or process PID has ended: a deck
-#               with phases (quench, soak, tension) switches watchers as each phase's series starts
+#               with phases (quench, soak, tension) switches watchers as each phase's series starts;
+#               with progress_origin set (date +%s at the run's start) the lines of its watchers come
+#               every FJ_PROGRESS seconds from it, so phases shorter than that still get lines
 # A SERIES path with * is resolved to the newest match at each tick (fjcalibrate's sims/*/).
 #   e.g. tension m = 3: grip_strain 0.00021 = 21 % of 0.001, stress_Pa 5.12 MPa (peak 6.01 MPa), 1 min 40 s, 6 min 16 s left at this rate (stops after the peak)
 progress_every=${FJ_PROGRESS:-20}
@@ -47,14 +49,16 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
 
 progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
   [ "$progress_every" != 0 ] || return 0
-  local t0 owner=$BASHPID
+  local t0 owner=$BASHPID first=$progress_every
   t0=$(date +%s)
+  [ -z "${progress_origin:-}" ] || first=$(( progress_every - (t0 - progress_origin) % progress_every ))
   (
     sp=
     trap 'kill $sp 2> /dev/null; exit 0' TERM
     while kill -0 "$owner" 2> /dev/null; do  # ends with the shell that started it, however it ends
-      sleep "$progress_every" & sp=$!
+      sleep "$first" & sp=$!
       wait "$sp" || true
+      first=$progress_every
       # shellcheck disable=SC2086  # a pattern is meant to expand here
       f=$(ls -t $2 2> /dev/null | head -n 1)
       [ -n "$f" ] && [ -s "$f" ] || continue

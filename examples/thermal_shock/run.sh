@@ -16,6 +16,7 @@
 #   FJ_SEED    packing seed                                          [7]
 #   FJ_JOBS    bars run at the same time                 [cores / ranks per bar, at least 1]
 #   FJ_OUT     output directory (replaced whole at the end)          [examples/thermal_shock/out]
+#   FJ_PROGRESS  seconds between progress lines on stderr (0: none)   [20]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
@@ -26,15 +27,26 @@ jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}
 name=thermal_shock
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
+source "$here/../common/progress.sh" # progress lines on stderr while a bar runs (FJ_PROGRESS seconds)
 one_bar() {  # "m dT": runs in m_<m>_dT_<dT>
-  local m=${1% *} dT=${1#* } dir start end
-  dir="m_${m}_dT_${dT}"
+  local m=${1% *} dT=${1#* } dir start end run label progress_origin
+  dir="m_${m}_dT_${dT}" label="thermal_shock m = $m, dT = $dT K"
   mkdir -p "$dir" && cd "$dir"
   start=$(date +%s.%N)
   mpirun -np "$np" "$build/liggghts-fj" -log log.shock -echo none -var common "$here/../common" -var here "$here" \
     -var data ../specimen.data -var gap "$gap" -var m "$m" -var dT "$dT" -var h "$h" -var tq "$tq" \
-    -var relax "$relax" -var dtq "$dtq" -in "$here/in.shock" > screen.shock 2>&1 || {
+    -var relax "$relax" -var dtq "$dtq" -in "$here/in.shock" > screen.shock 2>&1 & run=$!
+  # one watcher per phase, each on its series: the quench (physical time), the soak, the tension;
+  # their lines every FJ_PROGRESS seconds from the bar's start
+  progress_origin=$(date +%s)
+  progress_start "$label, quench" shock_series.txt time_s "$tq" failures_tension 1 elements "then the soak and the tension"
+  progress_wait_for soak_series.txt "$run"; progress_stop
+  progress_start "$label, soak" soak_series.txt fraction 1 failures_tension 1 elements "then the tension"
+  progress_wait_for tension_series.txt "$run"; progress_stop
+  progress_start "$label, tension" tension_series.txt grip_strain 1e-3 stress_Pa 1e-6 MPa "it stops after the peak, at 0.3 of it" 0.3
+  wait "$run" || { progress_stop
     tail -n 15 screen.shock >&2; echo "thermal_shock: LIGGGHTS stopped (m = $m, dT = $dT); see $work/$dir/log.shock" >&2; return 1; }
+  progress_stop
   end=$(date +%s.%N)
   grep -a "^SHOCK:\|^TENSION:" screen.shock > summary.txt
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
