@@ -115,9 +115,9 @@ add_test(NAME "examples: progress line of a known series"
          COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'tension m = 3' '${FJ_POST_DATA}/bilinear_series.txt' grip_strain 1e-3 stress_Pa 1e-6 MPa 'note' 10 0.3")
 set_tests_properties("examples: progress line of a known series" PROPERTIES PASS_REGULAR_EXPRESSION
   "^tension m = 3: grip_strain 0.00025 = 25 % of 1e-3, stress_Pa 3 MPa \\(peak 8 MPa\\), 10 s, 30 s left at this rate \\(note\\)\n$")
-# a series whose first column is not the step (thermal_shock's quench: "# shock time_s ..."): at 0.15 s of
-# a 0.3 s quench, 400 element failures, 10 s in: 50 % and 10 s left
+# a series whose first column is not the step (thermal_shock's quench: "# shock time_s ...", the stored
+# quench series above): at 0.4 s of a 0.8 s quench, 40 element failures, 10 s in: 50 % and 10 s left
 add_test(NAME "examples: progress line of a series without a step column"
-         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'thermal_shock m = inf, dT = 40 K, quench' '${FJ_POST_DATA}/shock_series.txt' time_s 0.3 failures_tension 1 elements 'then the soak' 10")
+         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'thermal_shock m = inf, dT = 40 K, quench' '${FJ_POST_DATA}/shock_series.txt' time_s 0.8 failures_tension 1 elements 'then the soak' 10")
 set_tests_properties("examples: progress line of a series without a step column" PROPERTIES PASS_REGULAR_EXPRESSION
-  "^thermal_shock m = inf, dT = 40 K, quench: time_s 0.15 = 50 % of 0.3, failures_tension 400 elements \\(peak 400 elements\\), 10 s, 10 s left at this rate \\(then the soak\\)\n$")
+  "^thermal_shock m = inf, dT = 40 K, quench: time_s 0.4 = 50 % of 0.8, failures_tension 40 elements \\(peak 40 elements\\), 10 s, 10 s left at this rate \\(then the soak\\)\n$")
