@@ -12,6 +12,8 @@
 # install yade; not a set-up requirement).
 #   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
 #   FJ_SIDE_PARTS="pairs ranks elements sizes yade" (default: all), FJ_SIDE_SIZES="11 17 27 37"
+#   FJ_SIDE_SPECIMEN=pack: a dense random packing (fj_pack, R 0.5-0.83 mm, solid fraction 0.63,
+#   box 1 x 1 x 2.5) of CELLS spheres instead of the lattice (e.g. CELLS=20000)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-$here/../build}" && pwd)
@@ -27,7 +29,13 @@ export OMPI_MCA_hwloc_base_binding_policy=none
 has() { [[ " $parts " == *" $1 "* ]]; }
 
 specimen() {  # specimen CELLS: lattice_N.data and its grown twin hertz_N.data
-  [ -f "lattice_$1.data" ] || "$build/fj_lattice" "lattice_$1.data" "$1" "$1" "$1" 0.001 > /dev/null
+  if [ "${FJ_SIDE_SPECIMEN:-lattice}" = pack ]; then
+    # (one atom type declared as two: the bench deck sets properties for two types)
+    [ -f "lattice_$1.data" ] || { "$build/fj_pack" "lattice_$1.data" --count "$1" --phi 0.63 --aspect 1 1 2.5 --force > /dev/null &&
+      sed -i 's/^1 atom types$/2 atom types/' "lattice_$1.data"; }
+  else
+    [ -f "lattice_$1.data" ] || "$build/fj_lattice" "lattice_$1.data" "$1" "$1" "$1" 0.001 > /dev/null
+  fi
   # the diameter (3rd column of an atom line) + 6e-5 m + 1e-12: a pair overlaps iff its gap < 6e-5 m
   [ -f "hertz_$1.data" ] || awk '/^Atoms/ { atoms = 1; print; next } atoms && NF >= 7 { $3 = sprintf("%.17g", $3 + 6e-5 + 1e-12) } { print }' \
     "lattice_$1.data" > "hertz_$1.data"
