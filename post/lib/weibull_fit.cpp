@@ -1,5 +1,7 @@
 #include "weibull_fit.h"
 
+#include "kolmogorov_smirnov.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -58,32 +60,13 @@ WeibullLaw fit_weibull(const std::vector<double>& sample) {
 }
 
 double ks_distance(std::vector<double> sample, const WeibullLaw& law) {
-  std::sort(sample.begin(), sample.end());
-  const double n = static_cast<double>(sample.size());
-  double d = 0;
-  for (size_t i = 0; i < sample.size(); ++i) {
-    const double f = law.cdf(sample[i]);
-    d = std::max({d, (static_cast<double>(i) + 1) / n - f, f - static_cast<double>(i) / n});
-  }
-  return d;
+  for (double& x : sample) x = law.cdf(x);
+  return fj::ks::distance(std::move(sample));
 }
 
-double ks_critical(size_t n, double alpha) {
-  const double c = std::sqrt(-0.5 * std::log(0.5 * alpha)), r = std::sqrt(static_cast<double>(n));
-  return c / (r + 0.12 + 0.11 / r);
-}
+double ks_critical(size_t n, double alpha) { return fj::ks::critical(n, alpha); }
 
-double ks_p_value(size_t n, double d) {
-  const double r = std::sqrt(static_cast<double>(n)), lambda = (r + 0.12 + 0.11 / r) * d;
-  if (lambda < 0.2) return 1;
-  double q = 0, sign = 1;
-  for (int k = 1; k <= 100; ++k, sign = -sign) {
-    const double term = std::exp(-2.0 * k * k * lambda * lambda);
-    q += sign * term;
-    if (term < 1e-16) break;
-  }
-  return std::clamp(2 * q, 0.0, 1.0);
-}
+double ks_p_value(size_t n, double d) { return fj::ks::p_value(n, d); }
 
 Histogram density_histogram(const std::vector<double>& sample, int bins) {
   if (sample.empty() || bins < 1) throw std::runtime_error("histogram: no values or no bins");

@@ -10,31 +10,13 @@
 #include <utility>
 #include <vector>
 
+#include "kolmogorov_smirnov.h"
+
 namespace fj::stats {
 
-// sup |F_n - F| of n values whose law values F(x_k) are given (sorted inside).
-inline double ks_distance(std::vector<double> f) {
-  std::sort(f.begin(), f.end());
-  const double n = static_cast<double>(f.size());
-  double d = 0;
-  for (size_t k = 0; k < f.size(); ++k)
-    d = std::max({d, f[k] - static_cast<double>(k) / n, static_cast<double>(k + 1) / n - f[k]});
-  return d;
-}
-
-// P(D_n >= d) for a fully specified continuous law: Kolmogorov's Q at Stephens' (1970) lambda
-// = (sqrt(n) + 0.12 + 0.11 / sqrt(n)) d; accurate to ~1e-3 in p for n >= 35.
-inline double ks_p_value(size_t n, double d) {
-  const double r = std::sqrt(static_cast<double>(n)), lambda = (r + 0.12 + 0.11 / r) * d;
-  if (lambda < 0.2) return 1;
-  double q = 0, sign = 1;
-  for (int k = 1; k <= 100; ++k, sign = -sign) {
-    const double term = std::exp(-2.0 * k * k * lambda * lambda);
-    q += sign * term;
-    if (term < 1e-18) break;
-  }
-  return std::clamp(2 * q, 0.0, 1.0);
-}
+// the Kolmogorov-Smirnov distance and p-value (src/common/kolmogorov_smirnov.h)
+inline double ks_distance(std::vector<double> f) { return ks::distance(std::move(f)); }
+inline double ks_p_value(size_t n, double d) { return ks::p_value(n, d); }
 
 // p-value of a sample of p-values against the uniform law on (0, 1) (they should be uniform).
 inline double uniformity_p(const std::vector<double>& p) { return ks_p_value(p.size(), ks_distance(p)); }
