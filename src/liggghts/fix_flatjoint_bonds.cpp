@@ -47,6 +47,8 @@ int FixFlatJointBonds::add_bond(int i, int j) {
 }
 
 namespace {
+// the record of a handle seen from owned atom i with partner tag_j, or -1: the record atom i
+// brought (exchange, restart), else the handle's if it is that bond's, else the one j brought
 int resolve_in(const fj::BondStore& s, double handle, long tag_i, long tag_j) {
   int r = s.arrival(tag_i, tag_j);  // what atom i brought: the history LIGGGHTS gave this entry
   if (r >= 0) return r;
@@ -55,10 +57,6 @@ int resolve_in(const fj::BondStore& s, double handle, long tag_i, long tag_j) {
   return s.arrival(tag_j, tag_i);
 }
 }  // namespace
-
-int FixFlatJointBonds::resolve(double handle, long tag_i, long tag_j) const {
-  return resolve_in(store_, handle, tag_i, tag_j);
-}
 
 // f(i, j, handle) for every neighbour-list entry with a handle (in the pair loop's order)
 template <typename F>

@@ -33,9 +33,6 @@ public:
   void rebuild(int offset);
   // neighbour-list builds seen by the last rebuild
   long rebuilt_at() const { return rebuilt_at_; }
-  // the record of a handle seen from owned atom i with partner tag_j, or -1: the handle if its
-  // record is that bond's, else the record that came with atom i (or j) in an exchange or restart
-  int resolve(double handle, long tag_i, long tag_j) const;
   // bytes per rank of the table and the per-atom lists
   double memory_usage() override;
 

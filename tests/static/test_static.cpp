@@ -235,15 +235,14 @@ TEST_CASE("bad input is refused with the spheres named", "[static]") {
   }
 }
 
-TEST_CASE("tension test of a simple cubic bar gives E = pi E* / 4", "[static]") {
-  const double R = 1e-3;
-  const fj::Material m = material();
+// A free simple-cubic bar of nx x nx x nz spheres of radius R, bonded to its neighbours, with
+// its bottom layer held and its top layer moved in o.
+Cell simple_cubic_bar(int nx, int nz, double R, const fj::Material& m, TensionOptions& o) {
   Cell c = fjs::test::lattice({Vec3::Zero()}, 2 * R, 1, R, m);  // replaced below
   c.spheres.clear();
   c.bonds.clear();
   c.box.periodic = {false, false, false};
   long tag = 1;
-  const int nx = 3, nz = 6;
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < nx; ++y)
       for (int x = 0; x < nx; ++x) {
@@ -254,13 +253,21 @@ TEST_CASE("tension test of a simple cubic bar gives E = pi E* / 4", "[static]") 
         c.spheres.push_back(s);
       }
   fjs::test::bond_neighbours(c, 2 * R * 1.001, m);
-  TensionOptions o;
   o.held.assign(c.spheres.size(), false);
   o.moved.assign(c.spheres.size(), false);
   for (size_t s = 0; s < c.spheres.size(); ++s) {
     o.held[s] = c.spheres[s].x.z() < R;
     o.moved[s] = c.spheres[s].x.z() > 2 * R * (nz - 1) - R;
   }
+  return c;
+}
+
+TEST_CASE("tension test of a simple cubic bar gives E = pi E* / 4", "[static]") {
+  const double R = 1e-3;
+  const fj::Material m = material();
+  const int nx = 3, nz = 6;
+  TensionOptions o;
+  Cell c = simple_cubic_bar(nx, nz, R, m, o);
   const TensionResult t = tension_test(c, o);
   // columns of nz - 1 bonds k_n A in series: k = nx^2 k_n A / (nz - 1); E = k L / A_section
   const double knA = m.emod / (2 * R) * c.layout.area() * R * R;
@@ -298,29 +305,9 @@ TEST_CASE("two-level CG (rigid-body aggregates) agrees with the closed forms and
 TEST_CASE("two-level CG in a static tension test (non-periodic aggregates) gives E = pi E* / 4", "[static]") {
   const double R = 1e-3;
   const fj::Material m = material();
-  Cell c = fjs::test::lattice({Vec3::Zero()}, 2 * R, 1, R, m);  // replaced below
-  c.spheres.clear();
-  c.bonds.clear();
-  c.box.periodic = {false, false, false};
-  long tag = 1;
   const int nx = 4, nz = 12;
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < nx; ++y)
-      for (int x = 0; x < nx; ++x) {
-        Sphere s;
-        s.tag = tag++;
-        s.radius = R;
-        s.x = 2 * R * Vec3(x, y, z);
-        c.spheres.push_back(s);
-      }
-  fjs::test::bond_neighbours(c, 2 * R * 1.001, m);
   TensionOptions o;
-  o.held.assign(c.spheres.size(), false);
-  o.moved.assign(c.spheres.size(), false);
-  for (size_t s = 0; s < c.spheres.size(); ++s) {
-    o.held[s] = c.spheres[s].x.z() < R;
-    o.moved[s] = c.spheres[s].x.z() > 2 * R * (nz - 1) - R;
-  }
+  Cell c = simple_cubic_bar(nx, nz, R, m, o);
   o.solver.method = Method::kCgTwoLevel;
   o.solver.tolerance = 1e-12;
   for (double per : {1.0, 8.0, 27.0}) {
