@@ -67,9 +67,13 @@ void for_each_handle(LAMMPS_NS::PairGran* pg, int offset, F f) {
 }
 
 void FixFlatJointBonds::rebuild(int offset) {
-  rebuilt_at_ = neighbor->ncalls;
+  rebuilt_at_ = builds_;
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
-  if (!pg || !pg->list || !pg->listgranhistory) return;
+  if (!pg || !pg->list || !pg->listgranhistory) {
+    entries_.clear();
+    unbonded_.clear();
+    return;
+  }
   const int nlocal = atom->nlocal;
   const int* tag = atom->tag;
   // pass 1: each entry's record in the table as it is (entries without one lose their handle)
@@ -109,7 +113,94 @@ void FixFlatJointBonds::rebuild(int offset) {
     if (j < nlocal) rows_[j].push_back(k);
     ++k;
   });
+  move_bonded_entries_last(offset);
   update_exchange_size();
+}
+
+// A stable partition of each atom's entries (neighbour, contact flags and history moving
+// together): unbonded first, in their order, then the bonded ones, in theirs, so that the table's
+// order is still that of the whole list.
+void FixFlatJointBonds::move_bonded_entries_last(int offset) {
+  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(force->pair);
+  LAMMPS_NS::NeighList* list = pg->list;
+  const int dnum = pg->dnum();
+  int** flags = pg->listgranhistory->firstneigh;
+  double** hist = pg->listgranhistory->firstdouble;
+  entries_.assign(store_.size(), Entry{-1, -1, -1});
+  unbonded_.assign(list->inum, 0);
+  listed_ = 0;
+  std::vector<int> neigh, flag;
+  std::vector<double> values;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    int* jl = list->firstneigh[i];
+    int* fl = flags[i];
+    double* h = hist[i];
+    const int n = list->numneigh[i];
+    listed_ += n;
+    neigh.clear();
+    flag.clear();
+    values.clear();
+    int w = 0;
+    for (int jj = 0; jj < n; ++jj) {
+      double* e = h + static_cast<size_t>(dnum) * jj;
+      if (e[offset] > 0) {
+        neigh.push_back(jl[jj]);
+        flag.push_back(fl[jj]);
+        values.insert(values.end(), e, e + dnum);
+        continue;
+      }
+      if (w != jj) {
+        jl[w] = jl[jj];
+        fl[w] = fl[jj];
+        std::copy(e, e + dnum, h + static_cast<size_t>(dnum) * w);
+      }
+      ++w;
+    }
+    unbonded_[ii] = w;
+    for (size_t k = 0; k < neigh.size(); ++k, ++w) {
+      jl[w] = neigh[k];
+      fl[w] = flag[k];
+      double* e = h + static_cast<size_t>(dnum) * w;
+      std::copy(values.begin() + static_cast<long>(k) * dnum, values.begin() + static_cast<long>(k + 1) * dnum, e);
+      entries_[static_cast<int>(e[offset]) - 1] = Entry{i, neigh[k] & NEIGHMASK, w};
+    }
+  }
+}
+
+namespace {
+long listed_entries(const LAMMPS_NS::NeighList* list) {
+  long n = 0;
+  for (int ii = 0; ii < list->inum; ++ii) n += list->numneigh[list->ilist[ii]];
+  return n;
+}
+}  // namespace
+
+bool FixFlatJointBonds::stale() const {
+  if (rebuilt_at_ != builds_) return true;
+  const LAMMPS_NS::PairGran* pg = static_cast<const LAMMPS_NS::PairGran*>(force->pair);
+  if (!pg || !pg->list || hidden_) return false;
+  return static_cast<int>(unbonded_.size()) != pg->list->inum || listed_entries(pg->list) != listed_;
+}
+
+bool FixFlatJointBonds::hide_bonded_entries() {
+  LAMMPS_NS::NeighList* list = static_cast<LAMMPS_NS::PairGran*>(force->pair)->list;
+  if (hidden_ || !list || stale()) return false;
+  full_.resize(list->inum);
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    full_[ii] = list->numneigh[i];
+    list->numneigh[i] = unbonded_[ii];
+  }
+  hidden_ = true;
+  return true;
+}
+
+void FixFlatJointBonds::show_bonded_entries() {
+  if (!hidden_) return;
+  LAMMPS_NS::NeighList* list = static_cast<LAMMPS_NS::PairGran*>(force->pair)->list;
+  for (int ii = 0; ii < list->inum; ++ii) list->numneigh[list->ilist[ii]] = full_[ii];
+  hidden_ = false;
 }
 
 int FixFlatJointBonds::packed_atom_size(int i) const {

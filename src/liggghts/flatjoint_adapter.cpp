@@ -218,7 +218,7 @@ void FlatJointBond::set_force_scales(double rmax) {
 // ------------------------------------------------------------------ per pass
 
 void FlatJointBond::ensure_rebuilt() const {
-  if (bonds_ && bonds_->rebuilt_at() != neighbor->ncalls) bonds_->rebuild(offset_);
+  if (bonds_ && bonds_->stale()) bonds_->rebuild(offset_);
 }
 
 void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
@@ -236,9 +236,14 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   if (installing_) bonds_->store().reserve_more(installation_candidates());
   if (installing_ && weibull_) weibull_->begin_installation();
   if (setup_pass_) timestep_.begin(atom->nlocal);
+  // the bonds in a loop of their own; the pair style's loop is shown the unbonded entries alone
+  own_loop_ = own_loop_allowed(sidata) && bonds_->hide_bonded_entries();
+  if (own_loop_) advance_all(sidata);
 }
 
 void FlatJointBond::endPass(SurfacesIntersectData&) {
+  if (own_loop_) bonds_->show_bonded_entries();
+  own_loop_ = false;
   if (exact_) flush_sums();
   exact_ = false;
   if (installing_) {
@@ -248,7 +253,7 @@ void FlatJointBond::endPass(SurfacesIntersectData&) {
     report_installation();
     if (weibull_) weibull_->report_installation();
     installing_ = false;
-    bonds_->update_exchange_size();
+    bonds_->rebuild(offset_);  // the new bonds out of the pair style's loop from the next pass on
   }
   if (setup_pass_) critical_dt_ = timestep_.finish(lmp);
   setup_pass_ = false;
@@ -459,58 +464,148 @@ void FlatJointBond::retire_departed(bool in_run) {
     }
 }
 
-void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
-  const int rec = current_;
+// One bond's step (or evaluation, commit false) between owned atom i and atom j: the kernel, the
+// blow-up and range checks, failures counted, the time step's stiffness; the forces in r.
+FlatJointBond::BondStep FlatJointBond::step_bond(int rec, int i, int j, bool commit) {
   fj::BondStore& store = bonds_->store();
   const fj::BondView bond = store.view(rec);
-  const int i = d.i, j = d.j;
-  const bool i_first = atom->tag[i] < atom->tag[j];
-  const fj::Pair p = canonical_pair_ordered(i_first ? i : j, i_first ? j : i);
-  const fj::BondParams bp = params(d.itype, d.jtype, p.r1, p.r2);
-  const bool commit = d.computeflag && d.shearupdate;
+  BondStep s;
+  s.i_first = atom->tag[i] < atom->tag[j];
+  const int a = s.i_first ? i : j, b = s.i_first ? j : i;
+  const fj::Pair p = canonical_pair_ordered(a, b);
+  const fj::BondParams bp = params(atom->type[i], atom->type[j], p.r1, p.r2);
   const long step = static_cast<long>(update->ntimestep);
 
-  fj::Result r = commit ? fj::advance(bond, p, bp, layout_, update->dt, step) : fj::evaluate(bond, p, bp, layout_);
+  fj::Result& r = s.r;
+  r = commit ? fj::advance(bond, p, bp, layout_, update->dt, step) : fj::evaluate(bond, p, bp, layout_);
   // a bond that jumps a good part of its range in one step is integrating unstably (the first
   // step of a run may carry a displacement the deck made between runs)
   if (commit && r.motion > kBlowUpFraction * range_gap_ && update->ntimestep > update->firststep + 1)
     blow_up(i, atom->tag[j], "moved by " + num(r.motion) + " m in one step, more than " + num(kBlowUpFraction) +
                                  " of its range " + num(range_gap_) + " m");
-  bool retire = false;
   if (commit && r.gap > range_gap_) {  // leaving the tracked range: whatever holds breaks
-    const fj::Result b = fj::break_remaining(bond, p, bp, layout_, step);
-    r.new_tension += b.new_tension;
-    r.released += b.released;
-    r.force1 = b.force1;
-    r.force2 = b.force2;
-    r.torque1 = b.torque1;
-    r.torque2 = b.torque2;
-    retire = true;
+    const fj::Result br = fj::break_remaining(bond, p, bp, layout_, step);
+    r.new_tension += br.new_tension;
+    r.released += br.released;
+    r.force1 = br.force1;
+    r.force2 = br.force2;
+    r.torque1 = br.torque1;
+    r.torque2 = br.torque2;
+    s.retire = true;
   }
   if (commit) store.keep_shears(rec);  // a bond whose first element failed gets its shear block
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
+  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
+  if (setup_pass_) timestep_.add(a, b, atom->nlocal, p, bp);
+  // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
+  // contact of the deck's models, and LIGGGHTS drops the history at the next build
+  if (s.retire) bond.forget();
+  return s;
+}
 
-  ForceData& f1 = i_first ? fi : fj_forces;
-  ForceData& f2 = i_first ? fj_forces : fi;
+void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
+  const BondStep s = step_bond(current_, d.i, d.j, d.computeflag && d.shearupdate);
+  ForceData& f1 = s.i_first ? fi : fj_forces;
+  ForceData& f2 = s.i_first ? fj_forces : fi;
   for (int c = 0; c < 3; ++c) {
-    f1.delta_F[c] += r.force1[c];
-    f1.delta_torque[c] += r.torque1[c];
-    f2.delta_F[c] += r.force2[c];
-    f2.delta_torque[c] += r.torque2[c];
+    f1.delta_F[c] += s.r.force1[c];
+    f1.delta_torque[c] += s.r.torque1[c];
+    f2.delta_F[c] += s.r.force2[c];
+    f2.delta_torque[c] += s.r.torque2[c];
   }
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
   if (exact_) deliver(d, fi, fj_forces, true);
   else d.has_force_update = true;
-
-  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
-  if (setup_pass_) timestep_.add(i_first ? i : j, i_first ? j : i, atom->nlocal, p, bp);
-  if (retire) {
-    // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an
-    // unbonded contact of the deck's models, and LIGGGHTS drops the history at the next build
-    bond.forget();
+  if (s.retire) {
     d.contact_history[offset_] = 0;
     if (d.contact_flags) *d.contact_flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+  }
+}
+
+// Whether this pass may take the bonds out of the pair style's loop: not while bonds are being
+// installed (they are found in it), nor when something reads each contact's force on its way
+// (compute pair/gran/local, contact-force storage, CFD coupling, normal-force sums).
+bool FlatJointBond::own_loop_allowed(const SurfacesIntersectData& sidata) const {
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  (void)sidata;
+  return !installing_ && ledger_ && ledger_->installed() && !pg->cpl() && !pg->storeContactForces() &&
+         !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
+}
+
+// Every bond of the table in its order, outside the pair style's loop, as that loop would have
+// visited it: pairs beyond the contact distance are not visited (retire_departed finds them).
+void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
+  const std::vector<FixFlatJointBonds::Entry>& entries = bonds_->entries();
+  fj::BondStore& store = bonds_->store();
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  const bool commit = sidata.computeflag && sidata.shearupdate;
+  const double cdf2 = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
+  double** x = atom->x;
+  const double* radius = atom->radius;
+  const int n = store.size();
+  bool forgot = false;
+  for (int rec = 0; rec < n; ++rec) {
+    store.prefetch(rec + 1);
+    if (!store.bonded(rec)) continue;
+    const FixFlatJointBonds::Entry& e = entries[rec];
+    const int i = e.i, j = e.j;
+    const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+    const double radsum = radius[i] + radius[j];
+    if (rsq >= cdf2 * radsum * radsum) continue;
+    const BondStep s = step_bond(rec, i, j, commit);
+    const fj::Vec3& fi = s.i_first ? s.r.force1 : s.r.force2;
+    const fj::Vec3& ti = s.i_first ? s.r.torque1 : s.r.torque2;
+    const fj::Vec3& tj = s.i_first ? s.r.torque2 : s.r.torque1;
+    deliver_bond(i, j, fi.data(), ti.data(), tj.data(), delta, sidata.computeflag, pg);
+    if (s.retire) {
+      pg->listgranhistory->firstdouble[i][pg->dnum() * e.jj + offset_] = 0;
+      pg->listgranhistory->firstneigh[i][e.jj] &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+      forgot = true;
+    }
+  }
+  // a forgotten bond's entry goes back among the unbonded ones before the next pass
+  if (forgot) bonds_->mark_stale();
+}
+
+// A bond's forces on owned atom i and on j (f_j = -f_i exactly), delivered as the pair style
+// would: the virial tallied, into the exact sums or onto the atoms (j only when owned).
+void FlatJointBond::deliver_bond(int i, int j, const double* fi, const double* ti, const double* tj,
+                                 const double* delta, bool computeflag, PairGran* pg) {
+  const int nlocal = atom->nlocal;
+  if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
+  if (!computeflag) return;
+  const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
+  const double fj[3] = {-fi[0], -fi[1], -fi[2]};
+  if (exact_) {
+    bool ok;
+    if (j < nlocal && relax_i == 1.0 && relax_j == 1.0) {
+      ok = sums_.add_pair(i, j, fi, ti, tj);
+    } else {
+      auto add = [&](int a, const double* f0, const double* t0, double relax) {
+        double f[3], t[3];
+        for (int c = 0; c < 3; ++c) {
+          f[c] = relax * f0[c];
+          t[c] = relax * t0[c];
+        }
+        return sums_.add(a, f, t);
+      };
+      ok = add(i, fi, ti, relax_i) && (j >= nlocal || add(j, fj, tj, relax_j));
+    }
+    if (!ok) non_finite(i, j);
+    return;
+  }
+  double** f = atom->f;
+  double** t = atom->torque;
+  for (int c = 0; c < 3; ++c) {
+    f[i][c] += relax_i * fi[c];
+    t[i][c] += relax_i * ti[c];
+  }
+  if (j >= nlocal) return;
+  for (int c = 0; c < 3; ++c) {
+    f[j][c] += relax_j * fj[c];
+    t[j][c] += relax_j * tj[c];
   }
 }
 

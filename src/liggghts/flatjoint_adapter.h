@@ -17,6 +17,9 @@
 #include "pointers.h"
 
 class PropertyRegistry;
+namespace LAMMPS_NS {
+class PairGran;
+}
 namespace LIGGGHTS {
 namespace ContactModels {
 class ContactModelBase;
@@ -104,6 +107,16 @@ private:
                LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
   void flush_sums();
   void count_failures(const fj::Result& r);
+  struct BondStep {
+    fj::Result r;          // forces in the canonical orientation (1: the lower tag)
+    bool i_first = false;  // atom i is body 1
+    bool retire = false;   // left its range: fully broken and forgotten
+  };
+  BondStep step_bond(int rec, int i, int j, bool commit);
+  bool own_loop_allowed(const LIGGGHTS::ContactModels::SurfacesIntersectData& sidata) const;
+  void advance_all(const LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
+  void deliver_bond(int i, int j, const double* fi, const double* ti, const double* tj, const double* delta,
+                    bool computeflag, LAMMPS_NS::PairGran* pg);
 
   int offset_ = -1;
   DeckProperties deck_;
@@ -125,6 +138,7 @@ private:
   bool setup_pass_ = false;
   long installed_here_ = 0;   // bonds installed in this pass (owner copies)
   bool exact_ = false;        // order-independent force sums in this pass
+  bool own_loop_ = false;     // the bonds were advanced outside the pair style's loop in this pass
   fj::ExactSum sums_;
   long serial_ = 0;     // which pair style this is (a re-issued pair_style gets a new one)
 };
