@@ -38,6 +38,14 @@ enum class Energy { kSkip, kCompute };  // whether Result::stored is filled (cos
 Result advance(BondView b, const Pair& p, const BondParams& bp, const Layout& layout, double dt, long step,
                Energy energy = Energy::kSkip);
 
+// Up to kBatch intact bonds advanced side by side, each exactly as advance(b[l], p[l], bp[l],
+// layout, dt, step) would (to the last bit, with Energy::kSkip): returns the mask of the lanes
+// done (bit l: state committed, r[l] filled). A lane left out (not intact, an element may fail
+// in this step, a turn of 1e-3 rad or more per step) is untouched: advance() it.
+constexpr int kBatch = 4;
+unsigned advance_intact(const BondView* b, const Pair* p, const BondParams* bp, int n, const Layout& layout,
+                        double dt, Result* r);
+
 // The forces and stored energy of the stored state at the pair's current positions, changing
 // nothing (setup passes, computes, output).
 Result evaluate(ConstBondView b, const Pair& p, const BondParams& bp, const Layout& layout);

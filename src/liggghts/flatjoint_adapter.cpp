@@ -467,17 +467,24 @@ void FlatJointBond::retire_departed(bool in_run) {
 // One bond's step (or evaluation, commit false) between owned atom i and atom j: the kernel, the
 // blow-up and range checks, failures counted, the time step's stiffness; the forces in r.
 FlatJointBond::BondStep FlatJointBond::step_bond(int rec, int i, int j, bool commit) {
-  fj::BondStore& store = bonds_->store();
-  const fj::BondView bond = store.view(rec);
   BondStep s;
   s.i_first = atom->tag[i] < atom->tag[j];
-  const int a = s.i_first ? i : j, b = s.i_first ? j : i;
-  const fj::Pair p = canonical_pair_ordered(a, b);
+  const fj::Pair p = canonical_pair_ordered(s.i_first ? i : j, s.i_first ? j : i);
   const fj::BondParams bp = params(atom->type[i], atom->type[j], p.r1, p.r2);
-  const long step = static_cast<long>(update->ntimestep);
+  const fj::BondView bond = bonds_->store().view(rec);
+  s.r = commit ? fj::advance(bond, p, bp, layout_, update->dt, static_cast<long>(update->ntimestep))
+               : fj::evaluate(bond, p, bp, layout_);
+  finish_step(rec, i, j, commit, p, bp, s);
+  return s;
+}
 
+// What follows a bond's kernel step: the checks, the range, the counts (s.r holds its result).
+void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp,
+                                BondStep& s) {
+  fj::BondStore& store = bonds_->store();
+  const fj::BondView bond = store.view(rec);
+  const long step = static_cast<long>(update->ntimestep);
   fj::Result& r = s.r;
-  r = commit ? fj::advance(bond, p, bp, layout_, update->dt, step) : fj::evaluate(bond, p, bp, layout_);
   // a bond that jumps a good part of its range in one step is integrating unstably (the first
   // step of a run may carry a displacement the deck made between runs)
   if (commit && r.motion > kBlowUpFraction * range_gap_ && update->ntimestep > update->firststep + 1)
@@ -497,11 +504,10 @@ FlatJointBond::BondStep FlatJointBond::step_bond(int rec, int i, int j, bool com
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
   if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
-  if (setup_pass_) timestep_.add(a, b, atom->nlocal, p, bp);
+  if (setup_pass_) timestep_.add(s.i_first ? i : j, s.i_first ? j : i, atom->nlocal, p, bp);
   // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
   // contact of the deck's models, and LIGGGHTS drops the history at the next build
   if (s.retire) bond.forget();
-  return s;
 }
 
 void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
@@ -534,37 +540,82 @@ bool FlatJointBond::own_loop_allowed(const SurfacesIntersectData& sidata) const 
 }
 
 // Every bond of the table in its order, outside the pair style's loop, as that loop would have
-// visited it: pairs beyond the contact distance are not visited (retire_departed finds them).
+// visited it: pairs beyond the contact distance are not visited (retire_departed finds them). In
+// a time step, intact bonds go kBatch at a time through the kernel side by side (bit for bit as
+// one by one); each is then checked, counted and delivered in the table's order.
 void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
   const std::vector<FixFlatJointBonds::Entry>& entries = bonds_->entries();
   fj::BondStore& store = bonds_->store();
   PairGran* pg = static_cast<PairGran*>(force->pair);
   const bool commit = sidata.computeflag && sidata.shearupdate;
   const double cdf2 = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
+  const long step = static_cast<long>(update->ntimestep);
   double** x = atom->x;
   const double* radius = atom->radius;
   const int n = store.size();
   bool forgot = false;
+
+  struct Lane {
+    int rec, i, j;
+    double delta[3];
+  };
+  Lane lane[fj::kBatch];
+  const fj::BondView unset(nullptr, nullptr);
+  fj::BondView views[fj::kBatch] = {unset, unset, unset, unset};
+  static_assert(fj::kBatch == 4, "one initialiser per lane");
+  fj::Pair pairs[fj::kBatch];
+  fj::BondParams params_of[fj::kBatch];
+  fj::Result results[fj::kBatch];
+  BondStep steps[fj::kBatch];
+  int filled = 0;
+
+  auto deliver_lane = [&](const Lane& l, BondStep& s) {
+    const fj::Vec3& fi = s.i_first ? s.r.force1 : s.r.force2;
+    const fj::Vec3& ti = s.i_first ? s.r.torque1 : s.r.torque2;
+    const fj::Vec3& tj = s.i_first ? s.r.torque2 : s.r.torque1;
+    deliver_bond(l.i, l.j, fi.data(), ti.data(), tj.data(), l.delta, sidata.computeflag, pg);
+    if (s.retire) {
+      const FixFlatJointBonds::Entry& e = entries[l.rec];
+      pg->listgranhistory->firstdouble[e.i][pg->dnum() * e.jj + offset_] = 0;
+      pg->listgranhistory->firstneigh[e.i][e.jj] &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+      forgot = true;
+    }
+  };
+  auto flush = [&]() {
+    const unsigned done = fj::advance_intact(views, pairs, params_of, filled, layout_, update->dt, results);
+    for (int k = 0; k < filled; ++k) {
+      BondStep& s = steps[k];
+      s.r = (done >> k) & 1u ? results[k] : fj::advance(views[k], pairs[k], params_of[k], layout_, update->dt, step);
+      finish_step(lane[k].rec, lane[k].i, lane[k].j, true, pairs[k], params_of[k], s);
+      deliver_lane(lane[k], s);
+    }
+    filled = 0;
+  };
+
   for (int rec = 0; rec < n; ++rec) {
     store.prefetch(rec + 1);
     if (!store.bonded(rec)) continue;
     const FixFlatJointBonds::Entry& e = entries[rec];
     const int i = e.i, j = e.j;
-    const double delta[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-    const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+    Lane l{rec, i, j, {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]}};
+    const double rsq = l.delta[0] * l.delta[0] + l.delta[1] * l.delta[1] + l.delta[2] * l.delta[2];
     const double radsum = radius[i] + radius[j];
     if (rsq >= cdf2 * radsum * radsum) continue;
-    const BondStep s = step_bond(rec, i, j, commit);
-    const fj::Vec3& fi = s.i_first ? s.r.force1 : s.r.force2;
-    const fj::Vec3& ti = s.i_first ? s.r.torque1 : s.r.torque2;
-    const fj::Vec3& tj = s.i_first ? s.r.torque2 : s.r.torque1;
-    deliver_bond(i, j, fi.data(), ti.data(), tj.data(), delta, sidata.computeflag, pg);
-    if (s.retire) {
-      pg->listgranhistory->firstdouble[i][pg->dnum() * e.jj + offset_] = 0;
-      pg->listgranhistory->firstneigh[i][e.jj] &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-      forgot = true;
+    if (!commit) {  // set-up and output passes: evaluate, one by one
+      BondStep s = step_bond(rec, i, j, false);
+      deliver_lane(l, s);
+      continue;
     }
+    BondStep& s = steps[filled];
+    s = BondStep();
+    s.i_first = atom->tag[i] < atom->tag[j];
+    pairs[filled] = canonical_pair_ordered(s.i_first ? i : j, s.i_first ? j : i);
+    params_of[filled] = params(atom->type[i], atom->type[j], pairs[filled].r1, pairs[filled].r2);
+    views[filled] = store.view(rec);
+    lane[filled] = l;
+    if (++filled == fj::kBatch) flush();
   }
+  if (filled > 0) flush();
   // a forgotten bond's entry goes back among the unbonded ones before the next pass
   if (forgot) bonds_->mark_stale();
 }
