@@ -304,6 +304,11 @@ fj::Pair FlatJointBond::canonical_pair(int i, int j) const {
 
 fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   fj::Pair p;
+  canonical_pair_into(a, b, p);
+  return p;
+}
+
+void FlatJointBond::canonical_pair_into(int a, int b, fj::Pair& p) const {
   p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
   p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
   p.w1 = fj::Vec3(atom->omega[a][0], atom->omega[a][1], atom->omega[a][2]);
@@ -314,7 +319,6 @@ fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
     p.e1 = thermal_->strain(a);
     p.e2 = thermal_->strain(b);
   }
-  return p;
 }
 
 bool FlatJointBond::is_owner_copy(int i, int j) const {
@@ -585,15 +589,26 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
     const unsigned done = fj::advance_intact(views, pairs, params_of, filled, layout_, update->dt, results);
     for (int k = 0; k < filled; ++k) {
       BondStep& s = steps[k];
-      s.r = (done >> k) & 1u ? results[k] : fj::advance(views[k], pairs[k], params_of[k], layout_, update->dt, step);
+      // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
+      s.r = (done >> k) & 1u ? results[k]
+                             : fj::advance(store.view(lane[k].rec), pairs[k], params_of[k], layout_, update->dt, step);
       finish_step(lane[k].rec, lane[k].i, lane[k].j, true, pairs[k], params_of[k], s);
       deliver_lane(lane[k], s);
     }
     filled = 0;
   };
 
+  double** omega = atom->omega;
+  constexpr int kAhead = 8;  // the atoms of the bond this many records ahead are fetched now
   for (int rec = 0; rec < n; ++rec) {
     store.prefetch(rec + 1);
+    if (rec + kAhead < n && entries[rec + kAhead].i >= 0) {
+      const FixFlatJointBonds::Entry& ahead = entries[rec + kAhead];
+      __builtin_prefetch(x[ahead.j]);
+      __builtin_prefetch(omega[ahead.j]);
+      __builtin_prefetch(x[ahead.i]);
+      __builtin_prefetch(omega[ahead.i]);
+    }
     if (!store.bonded(rec)) continue;
     const FixFlatJointBonds::Entry& e = entries[rec];
     const int i = e.i, j = e.j;
@@ -609,7 +624,7 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
     BondStep& s = steps[filled];
     s = BondStep();
     s.i_first = atom->tag[i] < atom->tag[j];
-    pairs[filled] = canonical_pair_ordered(s.i_first ? i : j, s.i_first ? j : i);
+    canonical_pair_into(s.i_first ? i : j, s.i_first ? j : i, pairs[filled]);
     params_of[filled] = params(atom->type[i], atom->type[j], pairs[filled].r1, pairs[filled].r2);
     views[filled] = store.view(rec);
     lane[filled] = l;

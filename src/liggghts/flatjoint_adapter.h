@@ -71,6 +71,7 @@ public:
   fj::BondParams params(int itype, int jtype, double r1, double r2) const;
   fj::Pair canonical_pair(int i, int j) const;           // lower tag first
   fj::Pair canonical_pair_ordered(int a, int b) const;   // a has the lower tag
+  void canonical_pair_into(int a, int b, fj::Pair& p) const;
   bool is_owner_copy(int i, int j) const;  // the one copy of a pair that counts
   double range_gap() const { return range_gap_; }
   // the thermal strains (flatjointThermalExpansion), or nullptr
