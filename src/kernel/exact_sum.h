@@ -77,6 +77,11 @@ public:
     }
     return true;
   }
+  void prefetch(int a) const {
+    if (static_cast<size_t>(a + 1) * 2 * kComponents > acc_.size()) return;
+    __builtin_prefetch(&acc_[static_cast<size_t>(a) * 2 * kComponents], 1);
+    __builtin_prefetch(&acc_[static_cast<size_t>(a) * 2 * kComponents + 8], 1);
+  }
   // the sums of atom a as doubles (one rounding each), which start again from zero
   void take(int a, double* f, double* t) {
     double* acc = at(a);

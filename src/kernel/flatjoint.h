@@ -16,6 +16,8 @@
 // The bond functions require layout.fits_history() and never throw.
 #pragma once
 
+#include <string>
+
 #include "bond_state.h"
 #include "layout.h"
 #include "pair.h"
@@ -45,6 +47,15 @@ Result advance(BondView b, const Pair& p, const BondParams& bp, const Layout& la
 constexpr int kBatch = 4;
 unsigned advance_intact(const BondView* b, const Pair* p, const BondParams* bp, int n, const Layout& layout,
                         double dt, Result* r);
+
+// The lanes the batch runs on: "avx2" where the processor has it, else "sse2" (x86-64) or
+// "scalar"; use_batch_lanes picks one of those available (tests), false for any other.
+const char* batch_lanes();
+bool use_batch_lanes(const std::string& name);
+
+// make_params(*m[l], tan_phi[l], r1[l], r2[l]) for n <= kBatch lanes side by side (bit for bit).
+void make_params(const Material* const* m, const double* tan_phi, const double* r1, const double* r2, int n,
+                 BondParams* out);
 
 // The forces and stored energy of the stored state at the pair's current positions, changing
 // nothing (setup passes, computes, output).

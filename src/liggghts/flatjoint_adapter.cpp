@@ -573,10 +573,11 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
   BondStep steps[fj::kBatch];
   int filled = 0;
 
-  auto deliver_lane = [&](const Lane& l, BondStep& s) {
-    const fj::Vec3& fi = s.i_first ? s.r.force1 : s.r.force2;
-    const fj::Vec3& ti = s.i_first ? s.r.torque1 : s.r.torque2;
-    const fj::Vec3& tj = s.i_first ? s.r.torque2 : s.r.torque1;
+  auto deliver_lane = [&](const Lane& l, const BondStep& s) {
+    const fj::Result& r = s.r;
+    const fj::Vec3& fi = s.i_first ? r.force1 : r.force2;
+    const fj::Vec3& ti = s.i_first ? r.torque1 : r.torque2;
+    const fj::Vec3& tj = s.i_first ? r.torque2 : r.torque1;
     deliver_bond(l.i, l.j, fi.data(), ti.data(), tj.data(), l.delta, sidata.computeflag, pg);
     if (s.retire) {
       const FixFlatJointBonds::Entry& e = entries[l.rec];
@@ -585,13 +586,26 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
       forgot = true;
     }
   };
+  const fj::Material* materials[fj::kBatch];
+  double tan_phis[fj::kBatch], r1s[fj::kBatch], r2s[fj::kBatch];
   auto flush = [&]() {
+    fj::make_params(materials, tan_phis, r1s, r2s, filled, params_of);
     const unsigned done = fj::advance_intact(views, pairs, params_of, filled, layout_, update->dt, results);
     for (int k = 0; k < filled; ++k) {
       BondStep& s = steps[k];
-      // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
-      s.r = (done >> k) & 1u ? results[k]
-                             : fj::advance(store.view(lane[k].rec), pairs[k], params_of[k], layout_, update->dt, step);
+      if ((done >> k) & 1u) {
+        s.r = results[k];
+        // an intact bond with finite forces in its range and no jump: nothing to check further
+        const fj::Result& r = s.r;
+        if (!setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
+            std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm())) {
+          deliver_lane(lane[k], s);
+          continue;
+        }
+      } else {
+        // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
+        s.r = fj::advance(store.view(lane[k].rec), pairs[k], params_of[k], layout_, update->dt, step);
+      }
       finish_step(lane[k].rec, lane[k].i, lane[k].j, true, pairs[k], params_of[k], s);
       deliver_lane(lane[k], s);
     }
@@ -608,6 +622,7 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
       __builtin_prefetch(omega[ahead.j]);
       __builtin_prefetch(x[ahead.i]);
       __builtin_prefetch(omega[ahead.i]);
+      if (exact_) sums_.prefetch(ahead.j);
     }
     if (!store.bonded(rec)) continue;
     const FixFlatJointBonds::Entry& e = entries[rec];
@@ -622,10 +637,14 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
       continue;
     }
     BondStep& s = steps[filled];
-    s = BondStep();
+    s.retire = false;
     s.i_first = atom->tag[i] < atom->tag[j];
     canonical_pair_into(s.i_first ? i : j, s.i_first ? j : i, pairs[filled]);
-    params_of[filled] = params(atom->type[i], atom->type[j], pairs[filled].r1, pairs[filled].r2);
+    const Law& law = deck_.laws.at(atom->type[i], atom->type[j]);
+    materials[filled] = &law.m;
+    tan_phis[filled] = law.tan_phi;
+    r1s[filled] = pairs[filled].r1;
+    r2s[filled] = pairs[filled].r2;
     views[filled] = store.view(rec);
     lane[filled] = l;
     if (++filled == fj::kBatch) flush();

@@ -39,6 +39,12 @@ bool same_result(const Result& a, const Result& b) {
          same_bits(a.stored, b.stored);
 }
 
+// puts the batch's default lanes back at the end of a test case
+struct RestoreLanes {
+  std::string was = batch_lanes();
+  ~RestoreLanes() { use_batch_lanes(was); }
+};
+
 struct Lane {
   std::vector<double> h;
   Pair p;
@@ -126,6 +132,10 @@ void run(Scene& s, int batches, int steps, double tensile, int& taken, int& left
 }  // namespace
 
 TEST_CASE("intact bonds advanced side by side equal advance() to the last bit", "[batch]") {
+  const std::string lanes = GENERATE(as<std::string>{}, "avx2", "sse2", "scalar");
+  RestoreLanes restore;
+  if (!use_batch_lanes(lanes)) return;  // not on this processor or build
+  INFO("lanes " << batch_lanes());
   Scene s(12345);
   int taken = 0, left = 0;
   run(s, 200, 20, 6e6, taken, left);  // lane 1 of each batch weak: it fails and is left out
@@ -135,6 +145,9 @@ TEST_CASE("intact bonds advanced side by side equal advance() to the last bit", 
 }
 
 TEST_CASE("side by side: thermal strains, large turns and damaged bonds", "[batch]") {
+  const std::string lanes = GENERATE(as<std::string>{}, "avx2", "sse2", "scalar");
+  RestoreLanes restore;
+  if (!use_batch_lanes(lanes)) return;
   SECTION("thermal strains") {
     Scene s(777);
     s.thermal = 1e-3;
@@ -148,5 +161,32 @@ TEST_CASE("side by side: thermal strains, large turns and damaged bonds", "[batc
     int taken = 0, left = 0;
     run(s, 100, 5, 6e6, taken, left);
     CHECK(left > 0);
+  }
+}
+
+TEST_CASE("bond parameters made side by side equal make_params() to the last bit", "[batch]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int n = 1 + trial % kBatch;
+    Material m[kBatch];
+    const Material* mp[kBatch];
+    double tan_phi[kBatch], r1[kBatch], r2[kBatch];
+    for (int l = 0; l < n; ++l) {
+      m[l] = material(6e6 * u(rng));
+      m[l].emod *= u(rng);
+      m[l].kratio *= u(rng);
+      m[l].radius_multiplier = u(rng);
+      mp[l] = &m[l];
+      tan_phi[l] = u(rng);
+      r1[l] = R * u(rng);
+      r2[l] = R * u(rng);
+    }
+    BondParams out[kBatch];
+    make_params(mp, tan_phi, r1, r2, n, out);
+    for (int l = 0; l < n; ++l) {
+      const BondParams ref = make_params(m[l], tan_phi[l], r1[l], r2[l]);
+      CHECK(std::memcmp(&ref, &out[l], sizeof(BondParams)) == 0);
+    }
   }
 }
