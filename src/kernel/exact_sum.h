@@ -55,7 +55,10 @@ public:
   // adds f, ta to atom a and -f, tb to atom b (a bond: equal and opposite forces), splitting f once
   bool add_pair(int a, int b, const double* f, const double* ta, const double* tb) {
     double va[kComponents], vb[kComponents];
-    if (!scaled(f, ta, va) || !scaled(f, tb, vb)) return false;
+    if (!scaled(f, ta, va)) return false;
+    for (int c = 0; c < 3; ++c) vb[3 + c] = tb[c] * inv_unit_[1];  // (f's part is va's)
+    for (int c = 3; c < kComponents; ++c)
+      if (!(std::fabs(vb[c]) < kLimit)) return false;
     double* acc_a = at(a);
     double* acc_b = at(b);
     for (int c = 0; c < 3; ++c) {  // the split is odd: the parts of -x are minus those of x

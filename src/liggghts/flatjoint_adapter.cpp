@@ -573,12 +573,14 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
   BondStep steps[fj::kBatch];
   int filled = 0;
 
-  auto deliver_lane = [&](const Lane& l, const BondStep& s) {
-    const fj::Result& r = s.r;
-    const fj::Vec3& fi = s.i_first ? r.force1 : r.force2;
-    const fj::Vec3& ti = s.i_first ? r.torque1 : r.torque2;
-    const fj::Vec3& tj = s.i_first ? r.torque2 : r.torque1;
+  auto deliver_result = [&](const Lane& l, const fj::Result& r, bool i_first) {
+    const fj::Vec3& fi = i_first ? r.force1 : r.force2;
+    const fj::Vec3& ti = i_first ? r.torque1 : r.torque2;
+    const fj::Vec3& tj = i_first ? r.torque2 : r.torque1;
     deliver_bond(l.i, l.j, fi.data(), ti.data(), tj.data(), l.delta, sidata.computeflag, pg);
+  };
+  auto deliver_lane = [&](const Lane& l, const BondStep& s) {
+    deliver_result(l, s.r, s.i_first);
     if (s.retire) {
       const FixFlatJointBonds::Entry& e = entries[l.rec];
       pg->listgranhistory->firstdouble[e.i][pg->dnum() * e.jj + offset_] = 0;
@@ -594,14 +596,14 @@ void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
     for (int k = 0; k < filled; ++k) {
       BondStep& s = steps[k];
       if ((done >> k) & 1u) {
-        s.r = results[k];
         // an intact bond with finite forces in its range and no jump: nothing to check further
-        const fj::Result& r = s.r;
+        const fj::Result& r = results[k];
         if (!setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
             std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm())) {
-          deliver_lane(lane[k], s);
+          deliver_result(lane[k], r, s.i_first);
           continue;
         }
+        s.r = r;
       } else {
         // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
         s.r = fj::advance(store.view(lane[k].rec), pairs[k], params_of[k], layout_, update->dt, step);
