@@ -149,7 +149,16 @@ fi
 if has yade; then
   if command -v yade > /dev/null; then
     specimen "$cells"
-    yade -n -x "$here/yade_jcfpm.py" "lattice_$cells.data" "$steps" 2>&1 | tee yade.log | grep -E "^YADE" || true
+    # one thread (YADE's default), the peak memory of the process; against (b) of the pairs part
+    # when it ran in this call (its best intact us per particle-step)
+    /usr/bin/time -f "MAXRSS_KB %M" yade -j1 -n -x "$here/yade_jcfpm.py" "lattice_$cells.data" "$steps" > yade.log 2>&1 || true
+    awk -v fj="$(has pairs && awk 'NR == 4 { print $(NF - 4) }' pairs_table.txt)" '
+      /^YADE JCFpm/ { line = $0; match($0, /[0-9.]+ us\/part-step/); us = substr($0, RSTART, RLENGTH - 13) }
+      /^MAXRSS_KB/ { mb = $2 / 1024 }
+      END { if (line == "") { print "yade: no result (yade.log)"; exit }
+            printf "%s, peak %.1f MB", line, mb
+            if (fj > 0) printf "; %.2fx the flat joints intact (%s us)", us / fj, fj
+            printf "\n" }' yade.log | tee yade_table.txt
   else
     echo "yade: not installed (apt-get install yade), skipped"
   fi
