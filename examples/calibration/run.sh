@@ -2,6 +2,9 @@
 # Calibration of local flat-joint parameters with fjcalibrate (seed section 2.2, Fig. 4, and 4.2):
 #   mgo      MgO-like: uniform local tensile strength t for an apparent tensile strength of
 #            6.5 MPa (seed: t^loc near 6 MPa) on the 5,000-sphere tension specimen;
+#   mh15     MH15-like (magnesia-hercynite, seed section 5): Weibull m = 3 kept, sigma_0 searched for
+#            an apparent strength of FJ_MH15_STRENGTH (default 6.5 MPa, the MgO target: the seed
+#            gives no MH15 strength; README.md "MH15 target") on the same specimen;
 #   spinel   Alumina-Spinel-like: E_ap 10.37 GPa, E_s / E_ap 0.624 (seed Fig. 13) and an apparent
 #            strength of FJ_AS_STRENGTH (default 1.5 MPa) on the same specimen: E*, then the
 #            Weibull modulus m, then the scale sigma_0 (seed 4.2.3);
@@ -11,11 +14,15 @@
 # usage: examples/calibration/run.sh [case...]      (after scripts/setup.sh; default: mgo spinel)
 #   FJ_COUNT        spheres in the tension specimen                  [5000]
 #   FJ_AS_STRENGTH  Alumina-Spinel target strength [Pa]              [1.5e6]
+#   FJ_MH15_STRENGTH  MH15-like target strength [Pa]                 [6.5e6]
+#   FJ_JOBS         simulations side by side (fjcalibrate --jobs)   [cores]
 #   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
-count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6}
+count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6} mh15_strength=${FJ_MH15_STRENGTH:-6.5e6}
+jobs=()
+[ -z "${FJ_JOBS:-}" ] || jobs=(--jobs "$FJ_JOBS")
 out=$(realpath -m "${FJ_OUT:-$here/out}")
 cases=${*:-mgo spinel}
 mkdir -p "$out" && cd "$out"
@@ -28,11 +35,12 @@ gap=${gap:-$(awk -v n="$count" 'BEGIN { printf "%.6g", 1e-4 * (5000 / n) ^ (1 / 
 for c in $cases; do
   case $c in
     mgo) args=(--specimen specimen.data --strength 6.5e6 --start-sigma0 6e6) ;;
+    mh15) args=(--specimen specimen.data --strength "$mh15_strength" --start-m 3 --start-sigma0 6e6) ;;  # m stays 3: no --es-ratio
     spinel) args=(--specimen specimen.data --E 10.37e9 --es-ratio 0.624 --strength "$as_strength" --start-E 14e9 --start-sigma0 2e6) ;;
-    *) echo "calibration: unknown case $c (allowed mgo, spinel)" >&2; exit 2 ;;
+    *) echo "calibration: unknown case $c (allowed mgo, mh15, spinel)" >&2; exit 2 ;;
   esac
   echo "calibration: $c"
-  "$build/fjcalibrate" --work "$c" --gap "$gap" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!
+  "$build/fjcalibrate" --work "$c" --gap "$gap" "${jobs[@]}" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!
   # its run / done / progress lines (every 30 s) on stderr while it runs; tail ends with it
   tail --pid="$fjc" -n +1 -F "$c.txt" 2> /dev/null | grep --line-buffered "^fjcalibrate: \(run\|done\|progress\)" |
     sed -u "s/^fjcalibrate: /calibration $c: /" >&2 & shown=$!

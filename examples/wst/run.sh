@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
-# Wedge splitting test of an MgO-like bonded random packing (seed section 5, Fig. 15-16): uniform
-# local tensile strength 6 MPa (MgO-like, m = inf) and Weibull m = 3, sigma_0 = 6 MPa (MH15-like),
-# side by side on the free cores. Runs fjpost on each case and prints the table F_H,max, G_f,
-# sigma_NT, l_ch, B, crack spread, quasi-static indicators and run time; writes the F_H-opening
-# plot of both cases (fh_opening.png) and, per case, fjpost's fh_opening.png and cracks.vtp.
+# Wedge splitting test of an MgO-like bonded random packing (seed section 5, Fig. 15-16) on the
+# calibrated materials of examples/calibration (the 5,000-sphere tension specimen: the same spheres,
+# sphere size, gap and bonds): MgO-like, a uniform local tensile strength (m = inf) of 11.852 MPa
+# (apparent 6.47 MPa), and MH15-like, Weibull m = 3 with sigma_0 SIGMA0_MH15 (apparent
+# STRENGTH_MH15), side by side on the free cores. Runs fjpost on each case and prints the table
+# F_H,max, G_f, sigma_NT, l_ch, B, crack spread, quasi-static indicators and run time; writes the
+# F_H-opening plot of both cases (fh_opening.png) and, per case, fjpost's fh_opening.png and cracks.vtp.
 # usage: examples/wst/run.sh [ranks per case]      (after scripts/setup.sh)
 #   FJ_COUNT   spheres in the 24 x 24 x 12 mm prism before the groove and notch are cut  [3330]
 #   FJ_RATE    load-line opening rate [m/s]                                           [0.005]
 #   FJ_CASES   Weibull moduli to run                                                  ["inf 3"]
+#   FJ_SIGMA0  Weibull scale sigma_0 (m = inf: the uniform strength) [Pa]: one number for every
+#              case, or CASE=VALUE words for some cases, the others keeping their default
+#              (e.g. FJ_SIGMA0=6e6: the figures before the calibration; FJ_SIGMA0="inf=6e6")
+#                                                    ["inf=11.852e6 3=SIGMA0_MH15"]
+#   FJ_E       Young's modulus for l_ch and B [Pa] (E_ap of the calibrated tension specimen), the
+#              same forms                            ["inf=E_AP_INF 3=E_AP_MH15"]
+#   FJ_FT      apparent tensile strength f_t of the tension specimen [Pa] for Hillerborg's
+#              l_ch,t = E G_f / f_t^2 (a column beside fjpost's l_ch = E G_f / sigma_NT^2), the
+#              same forms                            ["inf=6.472e6 3=STRENGTH_MH15"]
 #   FJ_SEED    packing seed                                                           [7]
 #   FJ_WSEED   Weibull seed                                                           [15485863]
-#   FJ_E       Young's modulus for l_ch and B [Pa] (E_ap of examples/tension, m = inf)  [56.9e9]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
 #   FJ_BUILD   build directory                                                        [build]
 #   FJ_OUT     output directory (replaced whole at the end of the run)                [examples/wst/out]
@@ -19,15 +29,33 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-3330} rate=${FJ_RATE:-0.005} cases=${FJ_CASES:-inf 3} seed=${FJ_SEED:-7}
-wseed=${FJ_WSEED:-15485863} emod=${FJ_E:-56.9e9}
+wseed=${FJ_WSEED:-15485863}
+# the calibrated materials (examples/calibration/README.md): sigma_0, E_ap and apparent strength of
+# the 5,000-sphere tension specimen per case; FJ_SIGMA0, FJ_E, FJ_FT override them
+sigma0_def="inf=11.852e6 3=SIGMA0_MH15" e_def="inf=E_AP_INF 3=E_AP_MH15" ft_def="inf=6.472e6 3=STRENGTH_MH15"
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out} name=wst
 bad() { echo "wst: $1" >&2; exit 2; }
+per_case() {  # NAME SPEC DEFAULTS M: the value for case M from SPEC (one number: every case; CASE=VALUE words), else DEFAULTS
+  local w
+  if [ -n "$2" ] && [[ $2 != *=* ]]; then echo "$2"; return; fi
+  for w in $2 $3; do [ "${w%%=*}" = "$4" ] && { echo "${w#*=}"; return; }; done
+  bad "$1: no value for m = $4 (calibrated: inf and 3): give $1=\"$4=VALUE\" or one number for every case"
+}
 [[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per case '$np': allowed an integer >= 1"
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || bad "FJ_JOBS '$jobs': allowed an integer >= 1"
 for m in $cases; do [ "$m" = inf ] || awk -v x="$m" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_CASES: Weibull modulus '$m': allowed a number > 0 or inf"; done
 awk -v x="$rate" 'BEGIN { exit !(x + 0 == x && x > 0 && x <= 1) }' || bad "FJ_RATE $rate: allowed (0, 1] m/s"
-awk -v x="$emod" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_E $emod: allowed > 0 Pa"
+declare -A s0 emod ft
+for m in $cases; do
+  s0[$m]=$(per_case FJ_SIGMA0 "${FJ_SIGMA0:-}" "$sigma0_def" "$m")
+  emod[$m]=$(per_case FJ_E "${FJ_E:-}" "$e_def" "$m")
+  ft[$m]=$(per_case FJ_FT "${FJ_FT:-}" "$ft_def" "$m")
+  for v in "FJ_SIGMA0 ${s0[$m]}" "FJ_E ${emod[$m]}" "FJ_FT ${ft[$m]}"; do
+    set -- $v
+    awk -v x="$2" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "$1 $2 (m = $m): allowed > 0 Pa"
+  done
+done
 [[ $wseed =~ ^[1-9][0-9]*$ ]] || bad "FJ_WSEED '$wseed': allowed an integer > 0"
 source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
 read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data 2> pack.txt)
@@ -39,7 +67,7 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   # the opening grows linearly to at most in.wst's maxopen 1e-4 m; the run stops after the peak
   progress_start "wst m = $1" wst_series.txt opening 1e-4 fh 1 N "it stops after the peak, at 0.15 of it" 0.15
   mpirun -np "$np" "$build/liggghts-fj" -log log.wst -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
-    -var gap "$gap" -var rate "$rate" -var E "$emod" -in "$here/in.wst" > screen.wst 2>&1 || {
+    -var gap "$gap" -var rate "$rate" -var sigma0 "${s0[$1]}" -var E "${emod[$1]}" -in "$here/in.wst" > screen.wst 2>&1 || {
     tail -n 15 screen.wst >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/log.wst" >&2; return 1; }
   end=$(date +%s.%N)
   progress_stop
@@ -48,20 +76,20 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
 }
 run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time\|WST: wave"
-printf "| case | F_H,max [N] | opening at peak [um] | G_f [J/m^2] | sigma_NT [MPa] | l_ch [mm] | B | crack spread [mm] | spread / R_b | imbalance to peak | KE / U max | steps | run [s] |\n"
-printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+printf "| case | F_H,max [N] | opening at peak [um] | G_f [J/m^2] | sigma_NT [MPa] | l_ch [mm] | B | l_ch,t [mm] | crack spread [mm] | spread / R_b | imbalance to peak | KE / U max | steps | run [s] |\n"
+printf "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
 plots=() labels=()
 for m in $cases; do
   # fjpost: F_H-opening, G_f, sigma_NT, l_ch, B from the series; crack plane and spread from the bonds (docs/fjpost.md)
   # (wst.dump brings its wst_series.txt; the series names the crack axis; quasi-static indicators up to the peak)
   # (the series carries the groove and notch: crack_map.png outlines them; strengths.png against the deck's Weibull law)
   law=()
-  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 6e6)
+  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 "${s0[$m]}")
   "$build/fjpost" "m_$m/wst.dump" --out "m_$m/fjpost" "${law[@]}" > "m_$m/fjpost.txt"
   steps=$(awk '/^WST: stopped at step/ { print $5 }' "m_$m/summary.txt" | tr -d ,)
-  awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" -v n="$steps" '{ v[$1] = $2 } END {
-      printf "| m = %s | %.2f | %.2f | %.3g | %.3f | %.1f | %.3f | %.2f | %.2f | %s | %s | %s | %s |\n", m, v["F_H_max_N"], v["opening_at_F_H_max_m"] * 1e6,
-             v["G_f_J_per_m2"], v["sigma_NT_Pa"] / 1e6, v["l_ch_m"] * 1e3, v["brittleness_B"], v["crack_spread_m"] * 1e3,
+  awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" -v n="$steps" -v E="${emod[$m]}" -v ft="${ft[$m]}" '{ v[$1] = $2 } END {
+      printf "| m = %s | %.2f | %.2f | %.3g | %.3f | %.1f | %.3f | %.1f | %.2f | %.2f | %s | %s | %s | %s |\n", m, v["F_H_max_N"], v["opening_at_F_H_max_m"] * 1e6,
+             v["G_f_J_per_m2"], v["sigma_NT_Pa"] / 1e6, v["l_ch_m"] * 1e3, v["brittleness_B"], E * v["G_f_J_per_m2"] / ft^2 * 1e3, v["crack_spread_m"] * 1e3,
              v["crack_spread_over_bond_radius"], sprintf("%.3f", v["left_right_imbalance"]),
              sprintf("%.3g", v["ke_over_strain_max_to_peak"]), n, t }' "m_$m/fjpost.txt"
   plots+=("m_$m/wst_series.txt") labels+=(--label "m = $m")
@@ -71,5 +99,6 @@ for p in "${plots[@]:1}"; do also+=(--also "$p"); done
 "$build/fj_plot" "${plots[0]}" fh_opening.png --x 3 --y 4 --xscale 1e6 --xlabel "load-line opening [um]" --ylabel "F_H [N]" \
   --title "wedge splitting test, $count spheres, opening rate $rate m/s" "${also[@]}" "${labels[@]}" > /dev/null
 finish_run
-echo "wst: G_f up to F_H = 0.15 F_H,max after the peak; B = sigma_NT^2 h / (G_f E), E = $emod Pa; imbalance = |F_left - F_right| / mean, mean over F_H > 0.1 peak before the peak (fjpost, docs/wst.md)"
+for m in $cases; do echo "wst: m = $m: sigma_0 ${s0[$m]} Pa, E ${emod[$m]} Pa, f_t ${ft[$m]} Pa"; done
+echo "wst: G_f up to F_H = 0.15 F_H,max after the peak; l_ch = G_f E / sigma_NT^2, B = h / l_ch = sigma_NT^2 h / (G_f E); l_ch,t = G_f E / f_t^2; imbalance = |F_left - F_right| / mean, mean over F_H > 0.1 peak before the peak (fjpost, docs/wst.md)"
 echo "wst: results in $out (fh_opening.png, m_*/wst_series.txt, m_*/wst.dump, m_*/fjpost/: fh_opening.png, crack_map.png, strengths.png, CSV, cracks.vtp, bonds.vtp)"
