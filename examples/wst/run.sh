@@ -2,8 +2,8 @@
 # Wedge splitting test of an MgO-like bonded random packing (seed section 5, Fig. 15-16) on the
 # calibrated materials of examples/calibration (the 5,000-sphere tension specimen: the same spheres,
 # sphere size, gap and bonds): MgO-like, a uniform local tensile strength (m = inf) of 11.852 MPa
-# (apparent 6.47 MPa), and MH15-like, Weibull m = 3 with sigma_0 SIGMA0_MH15 (apparent
-# STRENGTH_MH15), side by side on the free cores. Runs fjpost on each case and prints the table
+# (apparent 6.47 MPa), and MH15-like, Weibull m = 3 with sigma_0 16.922 MPa (apparent
+# 6.44 MPa), side by side on the free cores. Runs fjpost on each case and prints the table
 # F_H,max, G_f, sigma_NT, l_ch, B, crack spread, quasi-static indicators and run time; writes the
 # F_H-opening plot of both cases (fh_opening.png) and, per case, fjpost's fh_opening.png and cracks.vtp.
 # usage: examples/wst/run.sh [ranks per case]      (after scripts/setup.sh)
@@ -13,12 +13,12 @@
 #   FJ_SIGMA0  Weibull scale sigma_0 (m = inf: the uniform strength) [Pa]: one number for every
 #              case, or CASE=VALUE words for some cases, the others keeping their default
 #              (e.g. FJ_SIGMA0=6e6: the figures before the calibration; FJ_SIGMA0="inf=6e6")
-#                                                    ["inf=11.852e6 3=SIGMA0_MH15"]
+#                                                    ["inf=11.852e6 3=16.922e6"]
 #   FJ_E       Young's modulus for l_ch and B [Pa] (E_ap of the calibrated tension specimen), the
-#              same forms                            ["inf=E_AP_INF 3=E_AP_MH15"]
+#              same forms                            ["inf=57.04e9 3=56.05e9"]
 #   FJ_FT      apparent tensile strength f_t of the tension specimen [Pa] for Hillerborg's
 #              l_ch,t = E G_f / f_t^2 (a column beside fjpost's l_ch = E G_f / sigma_NT^2), the
-#              same forms                            ["inf=6.472e6 3=STRENGTH_MH15"]
+#              same forms                            ["inf=6.472e6 3=6.437e6"]
 #   FJ_SEED    packing seed                                                           [7]
 #   FJ_WSEED   Weibull seed                                                           [15485863]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
@@ -32,7 +32,7 @@ count=${FJ_COUNT:-3330} rate=${FJ_RATE:-0.005} cases=${FJ_CASES:-inf 3} seed=${F
 wseed=${FJ_WSEED:-15485863}
 # the calibrated materials (examples/calibration/README.md): sigma_0, E_ap and apparent strength of
 # the 5,000-sphere tension specimen per case; FJ_SIGMA0, FJ_E, FJ_FT override them
-sigma0_def="inf=11.852e6 3=SIGMA0_MH15" e_def="inf=E_AP_INF 3=E_AP_MH15" ft_def="inf=6.472e6 3=STRENGTH_MH15"
+sigma0_def="inf=11.852e6 3=16.922e6" e_def="inf=57.04e9 3=56.05e9" ft_def="inf=6.472e6 3=6.437e6"
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out} name=wst
 bad() { echo "wst: $1" >&2; exit 2; }
