@@ -8,7 +8,7 @@
 # the median of the per-round ratios), the peak memory (RSS of the one-rank process) and the memory
 # per bond ((b) - (a)) / bonds; then 2 ranks against 1 (parallel efficiency = T1 / (2 T2), best
 # of each), the element-count table (1, 4, 16, 32 elements) and the cost against specimen size.
-# YADE (JCFpm) runs on the same spheres and pairs when `yade` is installed (Debian: apt-get
+# YADE (JCFpm, one thread, its peak memory) runs on the same spheres and pairs when `yade` is installed (Debian: apt-get
 # install yade; not a set-up requirement).
 #   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
 #   FJ_SIDE_PARTS="pairs ranks elements sizes yade" (default: all), FJ_SIDE_SIZES="11 17 27 37"
