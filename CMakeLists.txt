@@ -28,7 +28,9 @@ add_library(fj_kernel STATIC src/kernel/layout.cpp src/kernel/properties.cpp src
 target_include_directories(fj_kernel PUBLIC src/kernel src/common)
 target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})
 target_link_libraries(fj_kernel PUBLIC Eigen3::Eigen)
-target_compile_options(fj_kernel PRIVATE ${FJ_WARNINGS})
+# no fused multiply-adds (-march=native or -mfma would allow them): the batched kernel's lanes and
+# the one-bond code must round alike (tests/kernel/test_batch.cpp)
+target_compile_options(fj_kernel PRIVATE ${FJ_WARNINGS} -ffp-contract=off)
 set_target_properties(fj_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

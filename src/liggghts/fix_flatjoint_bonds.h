@@ -23,12 +23,17 @@ public:
   FixFlatJointBonds(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   ~FixFlatJointBonds() override;
   // a neighbour-list build follows each pre_neighbor (LIGGGHTS 3.8 resets neighbor->ncalls at
-  // every run's setup, so it does not tell one list from the next)
-  int setmask() override { return LAMMPS_NS::FixConst::PRE_NEIGHBOR | LAMMPS_NS::FixConst::MIN_PRE_NEIGHBOR; }
+  // every run's setup, so it does not tell one list from the next); a minimizer's rebuild is
+  // preceded by min_pre_exchange only (Min::energy_force)
+  int setmask() override {
+    return LAMMPS_NS::FixConst::PRE_NEIGHBOR | LAMMPS_NS::FixConst::MIN_PRE_NEIGHBOR |
+           LAMMPS_NS::FixConst::MIN_PRE_EXCHANGE;
+  }
   void setup_pre_neighbor() override { ++builds_; }
   void pre_neighbor() override { ++builds_; }
   void min_setup_pre_neighbor() override { ++builds_; }
   void min_pre_neighbor() override { ++builds_; }
+  void min_pre_exchange() override { ++builds_; }
   // neighbour-list builds so far (the count rebuilt_at() compares with)
   long builds() const { return builds_; }
   // whether the table is not of the pair style's current list: a build since the last rebuild,

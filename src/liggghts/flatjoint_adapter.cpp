@@ -530,17 +530,21 @@ void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& f
   if (s.retire) {
     d.contact_history[offset_] = 0;
     if (d.contact_flags) *d.contact_flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+    bonds_->mark_stale();  // its entry goes back among the unbonded ones before a pass of the own loop
   }
 }
 
 // Whether this pass may take the bonds out of the pair style's loop: not while bonds are being
 // installed (they are found in it), nor when something reads each contact's force on its way
-// (compute pair/gran/local, contact-force storage, CFD coupling, normal-force sums).
+// (compute pair/gran/local, contact-force storage, CFD coupling, normal-force sums), nor where
+// that loop visits pairs otherwise than by the spheres' radii (multicontact radii, non-spherical
+// particles) or copies histories into entries (fix insert/stream/predefined).
 bool FlatJointBond::own_loop_allowed(const SurfacesIntersectData& sidata) const {
   PairGran* pg = static_cast<PairGran*>(force->pair);
   (void)sidata;
   return !installing_ && ledger_ && ledger_->installed() && !pg->cpl() && !pg->storeContactForces() &&
-         !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
+         !pg->storeContactForcesStress() && !pg->store_sum_normal_force() && !pg->storeSumDelta() &&
+         !atom->shapetype_flag && modify->n_fixes_style("insert/stream/predefined") == 0;
 }
 
 // Every bond of the table in its order, outside the pair style's loop, as that loop would have
