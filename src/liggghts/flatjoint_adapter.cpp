@@ -171,8 +171,9 @@ void FlatJointBond::find_weibull() {
 
 void FlatJointBond::fit_history_pages() {
   // LIGGGHTS 3.8.0's fix contact/history allocates pages of neighbor->pgsize doubles for
-  // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page; with a
-  // bond's history (dnum ~ 90) the default 2000 x 90 > 100000. Lower 'one' to what fits.
+  // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page: the default
+  // 2000 x dnum > 100000 once the deck's models keep more than 50 history values per contact
+  // (the flat joint keeps one, its handle). Lower 'one' to what fits.
   const int dnum = static_cast<PairGran*>(force->pair)->dnum();
   if (dnum > 0 && static_cast<long>(neighbor->oneatom) * dnum > neighbor->pgsize) {
     const int one = neighbor->pgsize / dnum;
