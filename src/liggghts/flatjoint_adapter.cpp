@@ -238,7 +238,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   if (installing_ && weibull_) weibull_->begin_installation();
   if (setup_pass_) timestep_.begin(atom->nlocal);
   // the bonds in a loop of their own; the pair style's loop is shown the unbonded entries alone
-  own_loop_ = own_loop_allowed(sidata) && bonds_->hide_bonded_entries();
+  own_loop_ = own_loop_allowed() && bonds_->hide_bonded_entries();
   if (own_loop_) advance_all(sidata);
 }
 
@@ -540,9 +540,8 @@ void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& f
 // (compute pair/gran/local, contact-force storage, CFD coupling, normal-force sums), nor where
 // that loop visits pairs otherwise than by the spheres' radii (multicontact radii, non-spherical
 // particles) or copies histories into entries (fix insert/stream/predefined).
-bool FlatJointBond::own_loop_allowed(const SurfacesIntersectData& sidata) const {
+bool FlatJointBond::own_loop_allowed() const {
   PairGran* pg = static_cast<PairGran*>(force->pair);
-  (void)sidata;
   return !installing_ && ledger_ && ledger_->installed() && !pg->cpl() && !pg->storeContactForces() &&
          !pg->storeContactForcesStress() && !pg->store_sum_normal_force() && !pg->storeSumDelta() &&
          !atom->shapetype_flag && modify->n_fixes_style("insert/stream/predefined") == 0;

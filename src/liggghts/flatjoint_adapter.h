@@ -115,7 +115,7 @@ private:
   };
   BondStep step_bond(int rec, int i, int j, bool commit);
   void finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp, BondStep& s);
-  bool own_loop_allowed(const LIGGGHTS::ContactModels::SurfacesIntersectData& sidata) const;
+  bool own_loop_allowed() const;
   void advance_all(const LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
   void deliver_bond(int i, int j, const double* fi, const double* ti, const double* tj, const double* delta,
                     bool computeflag, LAMMPS_NS::PairGran* pg);
