@@ -15,14 +15,18 @@
 #   FJ_COUNT        spheres in the tension specimen                  [5000]
 #   FJ_AS_STRENGTH  Alumina-Spinel target strength [Pa]              [1.5e6]
 #   FJ_MH15_STRENGTH  MH15-like target strength [Pa]                 [6.5e6]
-#   FJ_JOBS         simulations side by side (fjcalibrate --jobs)   [cores]
+#   FJ_MGO_START    local strength t the mgo search starts from [Pa]     [6e6]
+#   FJ_MH15_START   sigma_0 the mh15 search starts from [Pa]             [6e6]
+#   FJ_NP           MPI ranks per simulation (fjcalibrate --np)          [1]
+#   FJ_JOBS         simulations side by side (fjcalibrate --jobs)   [cores / FJ_NP]
 #   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6} mh15_strength=${FJ_MH15_STRENGTH:-6.5e6}
-jobs=()
-[ -z "${FJ_JOBS:-}" ] || jobs=(--jobs "$FJ_JOBS")
+mgo_start=${FJ_MGO_START:-6e6} mh15_start=${FJ_MH15_START:-6e6}
+jobs=(--np "${FJ_NP:-1}")
+[ -z "${FJ_JOBS:-}" ] || jobs+=(--jobs "$FJ_JOBS")
 out=$(realpath -m "${FJ_OUT:-$here/out}")
 cases=${*:-mgo spinel}
 mkdir -p "$out" && cd "$out"
@@ -34,13 +38,13 @@ fi
 gap=${gap:-$(awk -v n="$count" 'BEGIN { printf "%.6g", 1e-4 * (5000 / n) ^ (1 / 3) }')}
 for c in $cases; do
   case $c in
-    mgo) args=(--specimen specimen.data --strength 6.5e6 --start-sigma0 6e6) ;;
-    mh15) args=(--specimen specimen.data --strength "$mh15_strength" --start-m 3 --start-sigma0 6e6) ;;  # m stays 3: no --es-ratio
+    mgo) args=(--specimen specimen.data --strength 6.5e6 --start-sigma0 "$mgo_start") ;;
+    mh15) args=(--specimen specimen.data --strength "$mh15_strength" --start-m 3 --start-sigma0 "$mh15_start") ;;  # m stays 3: no --es-ratio
     spinel) args=(--specimen specimen.data --E 10.37e9 --es-ratio 0.624 --strength "$as_strength" --start-E 14e9 --start-sigma0 2e6) ;;
     *) echo "calibration: unknown case $c (allowed mgo, mh15, spinel)" >&2; exit 2 ;;
   esac
   echo "calibration: $c"
-  "$build/fjcalibrate" --work "$c" --gap "$gap" "${jobs[@]}" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!
+  "$build/fjcalibrate" --work "$c" --gap "$gap" --decks "$here/../.." "${jobs[@]}" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!
   # its run / done / progress lines (every 30 s) on stderr while it runs; tail ends with it
   tail --pid="$fjc" -n +1 -F "$c.txt" 2> /dev/null | grep --line-buffered "^fjcalibrate: \(run\|done\|progress\)" |
     sed -u "s/^fjcalibrate: /calibration $c: /" >&2 & shown=$!

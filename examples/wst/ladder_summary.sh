@@ -1,0 +1,2 @@
+#!/usr/bin/env bash
+echo "ladder_summary: (to come) $*"
