@@ -134,6 +134,10 @@ fj_plot_bad_numbers)
   expect 1 "fj_plot: inf.txt:2: column 2: 'inf' is not a finite number" "$build/fj_plot" inf.txt t.png
   printf "0 -1.7e308\n1 1.7e308\n" > wide.txt
   expect 1 "fj_plot: t.png: y values span .* too wide to draw" "$build/fj_plot" wide.txt t.png
+  printf "0 0 -1\n1 1 0\n" > err.txt   # error bars: a negative half-width, a missing column, a bad legend place
+  expect 1 "fj_plot: err.txt:1: the --yerr value times --yscale is not a finite number >= 0" "$build/fj_plot" err.txt t.png --yerr 3
+  expect 1 "fj_plot: err.txt:1: fewer than 4 numbers" "$build/fj_plot" err.txt t.png --yerr 4
+  expect 2 "fj_plot: --legend: middle not in {top-right,top-left,bottom-right}" "$build/fj_plot" err.txt t.png --legend middle
   absent t.png ;;
 fj_bounds_infinite_modulus)
   expect 2 "fj_bounds: E1: inf: allowed \(0, 1e\+15\] Pa \(a finite number\)" "$build/fj_bounds" inf 0.2 1e9 0.2

@@ -4,3 +4,10 @@ add_test(NAME "wst: force relation, crack at the notch, symmetry, fjpost, 1 vs 2
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wst.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wst")
 set_tests_properties("wst: force relation, crack at the notch, symmetry, fjpost, 1 vs 2 ranks" PROPERTIES
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
+
+# ---- the WST resolution ladder (examples/wst/ladder.sh, ladder_summary.sh) on a stored synthetic
+# ladder: bad input before any work, means, spreads, the straight-line extrapolation, the 5 %-per-doubling size, core-hours, plots (seconds)
+add_test(NAME "wst ladder: bad input, summary against closed forms, plots"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wst_ladder.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wst_ladder")
+set_tests_properties("wst ladder: bad input, summary against closed forms, plots" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ALL PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 120)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Uniaxial tension of an MgO-like bonded random packing: uniform local tensile strength (m = inf)
-# and Weibull m = 5 and m = 3 with sigma_0 = 6 MPa (seed section 4.1, Fig. 12). Prints the table
+# and Weibull m = 5 and m = 3 with the scale sigma_0 kept at the MgO-like calibrated t^loc, 11.852
+# MPa (apparent 6.47 MPa for the target 6.5, examples/calibration; seed section 4.1, Fig. 12, where
+# t^loc = sigma_0 = 6 MPa plays that part). Prints the table
 # E_ap, strength, peak strain, E_s / E_ap per case and writes the curves as PNG. The cases run
 # side by side on the free cores (each on `ranks` MPI ranks).
 # usage: examples/tension/run.sh [ranks per case]      (after scripts/setup.sh)
 #   FJ_COUNT   spheres in the 16 x 16 x 40 mm specimen (radii scale with it)  [5000]
 #   FJ_ERATE   grip strain rate [1/s]                                         [0.1]
 #   FJ_CASES   Weibull moduli to run                                          ["inf 5 3"]
+#   FJ_SIGMA0  Weibull scale sigma_0 of every case (m = inf: the strength) [Pa] [11.852e6]
 #   FJ_SEED    packing seed                                                   [7]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
 #   FJ_BUILD   build directory                                                [build]
@@ -16,10 +19,11 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
-count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7}
+count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7} sigma0=${FJ_SIGMA0:-11.852e6}
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}
 name=tension
+awk -v x="$sigma0" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "tension: FJ_SIGMA0 $sigma0: allowed (0, 1e12) Pa" >&2; exit 2; }
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
@@ -29,7 +33,7 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   # the grip strain grows linearly to at most in.tension's maxstrain 1e-3; the run stops after the peak
   progress_start "tension m = $1" tension_series.txt grip_strain 1e-3 stress_Pa 1e-6 MPa "it stops after the peak, at 0.3 of it" 0.3
   mpirun -np "$np" "$build/liggghts-fj" -log log.tension -echo none -var common "$here/../common" \
-    -var data ../specimen.data -var erate "$erate" -var m "$1" -var gap "$gap" -in "$here/in.tension" > screen.tension 2>&1 || {
+    -var data ../specimen.data -var erate "$erate" -var m "$1" -var sigma0 "$sigma0" -var gap "$gap" -in "$here/in.tension" > screen.tension 2>&1 || {
     tail -n 15 screen.tension >&2; echo "tension: LIGGGHTS stopped (m = $1); see $work/m_$1/log.tension" >&2; return 1; }
   end=$(date +%s.%N)
   progress_stop
@@ -45,7 +49,7 @@ for m in $cases; do
   # fjpost: E_ap, strength, E_s, crack measures, CSV, PNG (stress-strain, crack map, strengths against
   # the deck's Weibull law) and cracks.vtp (docs/fjpost.md)
   law=()
-  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 6e6)
+  [ "$m" = inf ] || law=(--weibull-m "$m" --weibull-sigma0 "$sigma0")
   "$build/fjpost" "m_$m/tension_series.txt" "m_$m/tension_bonds.dump" --out "m_$m/fjpost" "${law[@]}" > "m_$m/fjpost.txt"
   awk -v m="$m" -v t="$(cat "m_$m/wall.txt")" '{ v[$1] = $2 } END {
       printf "| m = %s | %.2f | %.4f | %.3f | %.3g | %.2f | %.3f | %.3f | %s |\n", m, v["E_ap_Pa"] / 1e9, v["E_ap_fit_R2"],

@@ -49,7 +49,7 @@ void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lc
   for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
   PLFLT w, h;
   plcol0(15);
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | (where == LegendAt::top_right ? PL_POSITION_TOP : PL_POSITION_BOTTOM), 0.02, 0.02,
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, (where == LegendAt::top_left ? PL_POSITION_LEFT : PL_POSITION_RIGHT) | (where == LegendAt::bottom_right ? PL_POSITION_BOTTOM : PL_POSITION_TOP), 0.02, 0.02,
            0.1, 0, 15, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 1.0, tcol.data(), text.data(), zero.data(),
            zero.data(), fzero.data(), fzero.data(), lcol.data(), lsty.data(), lwid.data(), zero.data(), fzero.data(),
            zero.data(), sym.data());
@@ -73,6 +73,16 @@ void draw_markers(const Curve& cv) {
   plssym(0, mx.size() <= 30 ? 1.2 : 0.7);  // visible on a few points, not a blob on many
   plpoin(static_cast<PLINT>(mx.size()), mx.data(), my.data(), 17);
   plssym(0, 1);
+}
+
+// Vertical bars y -+ yerr at every point, with end ticks (PLplot's plerry).
+void draw_error_bars(const Curve& cv) {
+  const size_t n = std::min(cv.x.size(), cv.yerr.size());
+  std::vector<PLFLT> x(cv.x.begin(), cv.x.begin() + n), lo(n), hi(n);
+  for (size_t i = 0; i < n; ++i) lo[i] = cv.y[i] - cv.yerr[i], hi[i] = cv.y[i] + cv.yerr[i];
+  plsmin(0, 2.0);
+  plerry(static_cast<PLINT>(n), x.data(), lo.data(), hi.data());
+  plsmin(0, 1.0);
 }
 
 void draw_curves(const std::vector<Curve>& curves, LegendAt where = LegendAt::top_right) {
@@ -100,6 +110,7 @@ void draw_curves(const std::vector<Curve>& curves, LegendAt where = LegendAt::to
       plline(n, cv.x.data(), cv.y.data());
       draw_markers(cv);
     }
+    if (!cv.yerr.empty()) draw_error_bars(cv);
     if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colour), lsty.push_back(cv.markers ? 1 : 2);
   }
   if (!labels.empty()) legend(labels, lcol, lsty, where);
@@ -182,8 +193,10 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
     for (size_t i = 0; i < c.x.size(); ++i) {
       if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]))
         throw std::runtime_error(out + ": point " + std::to_string(i + 1) + " of a curve is not finite");
+      const double e = i < c.yerr.size() ? std::abs(c.yerr[i]) : 0.0;
+      if (!std::isfinite(e)) throw std::runtime_error(out + ": error bar " + std::to_string(i + 1) + " of a curve is not finite");
       lo[0] = std::min(lo[0], c.x[i]), hi[0] = std::max(hi[0], c.x[i]);
-      lo[1] = std::min(lo[1], c.y[i]), hi[1] = std::max(hi[1], c.y[i]);
+      lo[1] = std::min(lo[1], c.y[i] - e), hi[1] = std::max(hi[1], c.y[i] + e);
       any = true;
     }
   if (!any) throw std::runtime_error(out + ": nothing to plot");

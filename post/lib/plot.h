@@ -15,10 +15,11 @@ struct Curve {
   bool markers = true;   // a line with a marker on its points (at most kMarkers of them); false: a model
                          // line (a fit, a law), drawn dashed
   int colour = -1;       // PLplot colour map 0 index; -1: the next of kColours
+  std::vector<double> yerr = {};  // half-widths of vertical error bars at the points (empty: none)
 };
 
 inline constexpr int kColours[6] = {9, 1, 3, 8, 12, 13};  // blue, red, green, brown, pink, grey-blue
-enum class LegendAt { top_right, bottom_right };
+enum class LegendAt { top_right, bottom_right, top_left };
 
 inline constexpr size_t kMarkers = 80;  // markers per curve: every point up to this, else evenly spread
 

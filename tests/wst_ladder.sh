@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# The WST resolution ladder's driver and summary (examples/wst/ladder.sh, ladder_summary.sh) on a
+# stored synthetic ladder (no simulation). Checks:
+#  (1) bad input to ladder.sh stops before any work (no output directory) and names the variable,
+#      its value and what is allowed;
+#  (2) the summary against closed forms: m = inf runs with G_f = 2 + 3 D -+ 0.1 (two packings per
+#      size, D the mean sphere diameter 2 x 0.665 mm x (3330 / N)^(1/3)) give per size the mean
+#      2 + 3 D and the standard deviation 0.1 sqrt(2), and the straight-line fit Q_0 = 2, a = 3;
+#      B = 1 -+ 0.05 gives Q_0 = 1, a = 0; the change per doubling (2 + 3 D_2) / (2 + 3 D_1) - 1;
+#      m = 3 runs whose G_f stops moving from 3,330 spheres on are reported converged from 3,330;
+#      core-hours = wall x ranks / 3600, the calibration's from its log's seconds x ranks;
+#  (3) the plots are whole PNGs.
+# usage: wst_ladder.sh BUILD_DIR WORK_DIR
+set -uo pipefail
+build=$(cd "$1" && pwd) work=$2
+here=$(cd "$(dirname "$0")" && pwd)
+ex=$here/../examples/wst
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail=0
+check() { if [ "$1" -eq 0 ]; then echo "PASS: $2"; else echo "FAIL: $2"; fail=1; fi; }
+
+# (1) bad input: exit 2, the message, nothing made
+for c in "FJ_RANKS=13320:2|FJ_RANKS: '13320:2': allowed SIZE=RANKS words" \
+         "FJ_RANKS=999=2|FJ_RANKS: '999=2': size 999 is not in FJ_SIZES" \
+         "FJ_CASES=5|FJ_CASES: '5': allowed inf and 3 (the calibrated materials)" \
+         "FJ_SIZES=100|FJ_SIZES: '100': allowed integers >= 500" \
+         "FJ_CORES=0|FJ_CORES '0': allowed an integer >= 1" \
+         "FJ_RATE=2|FJ_RATE 2: allowed (0, 1] m/s"; do
+  set="${c%%|*}" msg="${c#*|}"
+  env "$set" FJ_OUT="$work/bad" FJ_BUILD="$build" bash "$ex/ladder.sh" > bad.txt 2>&1; st=$?
+  [ "$st" -eq 2 ] && grep -qF "ladder: $msg" bad.txt && [ ! -e "$work/bad" ]
+  check $? "ladder.sh $set: exit 2 with '$msg', no output directory (got $st: $(head -c 200 bad.txt))"
+done
+env FJ_RANKS="3330=4" FJ_CORES=2 FJ_OUT="$work/bad" FJ_BUILD="$build" bash "$ex/ladder.sh" > bad.txt 2>&1
+[ $? -eq 2 ] && grep -qF "size 3330 on 4 ranks: more than FJ_CORES 2" bad.txt && [ ! -e "$work/bad" ]
+check $? "ladder.sh: ranks above FJ_CORES refused before any work"
+
+# (2) a stored synthetic ladder
+diam() { awk -v n="$1" 'BEGIN { printf "%.10g", 2 * 0.665 * (3330 / n) ^ (1 / 3) }'; }
+run() {  # N SEED M GF B WALL RANKS
+  local d=out/wst_$1/seed_$2_m$3/m_$3
+  mkdir -p "$d"
+  printf "  F_H_max_N 100\n  G_f_J_per_m2 %s\n  sigma_NT_Pa 4e6\n  brittleness_B %s\n  crack_spread_over_bond_radius 1\n" "$4" "$5" > "$d/fjpost.txt"
+  printf "  G_f_J_per_m2 %s\n  brittleness_B %s\n" "$4" "$(awk -v b="$5" 'BEGIN { print 1.1 * b }')" > "$d/fjpost_cut03.txt"
+  echo "$7 $6 1e7 5e10 6.5e6" > "$d/ladder.txt"
+  echo "WST: stopped at step 1,000, opening 1e-5 m" > "$d/summary.txt"
+}
+for n in 1665 3330 6660; do
+  D=$(diam "$n")
+  run "$n" 7 inf "$(awk -v d="$D" 'BEGIN { printf "%.10g", 2 + 3 * d + 0.1 }')" 1.05 360 1
+  run "$n" 11 inf "$(awk -v d="$D" 'BEGIN { printf "%.10g", 2 + 3 * d - 0.1 }')" 0.95 720 2
+  g=5; [ "$n" = 1665 ] && g=6
+  run "$n" 7 3 "$g" 1 36 1
+  mkdir -p "out/cal_$n/mgo"
+  printf "# setup\ntension a | E 1 seconds 1800 end\ntension b | E 1 seconds 1800 end\n" > "out/cal_$n/mgo/calibration.log"
+done
+bash "$ex/ladder_summary.sh" out "$build" > summary.txt 2>&1
+check $? "ladder_summary.sh runs on the stored ladder ($(tail -n 2 summary.txt | tr '\n' ' '))"
+row() { grep -F "| m = $1 | $2 |" out/ladder_summary.md | head -n 1; }   # the per-size row
+cell() { awk -F'|' -v k="$2" '{ print $(k + 1) }' <<< "$1"; }
+ok=0
+for n in 1665 3330 6660; do
+  r=$(row "inf (MgO-like)" "$n") D=$(diam "$n")
+  gf=$(cell "$r" 6) b=$(cell "$r" 8)
+  awk -v s="$gf" -v d="$D" 'BEGIN { split(s, p, "[+][-]"); exit !(p[1] + 0 - (2 + 3 * d) < 0.006 && 2 + 3 * d - p[1] < 0.006 && (p[2] - 0.1414) ^ 2 < 1e-4) }' || ok=1
+  [ "$(echo $b)" = "1.00 +- 0.07" ] || ok=1
+  [ "$(cell "$r" 11 | tr -d ' ')" = "0.500(0.250)" ] || ok=1   # (360 s x 1 rank + 720 s x 2 ranks) / 3600
+done
+check $ok "per size: mean G_f = 2 + 3 D, sd 0.1 sqrt(2), B 1.00 +- 0.07, core-hours of the runs ($(row "inf (MgO-like)" 3330))"
+r=$(row "inf (MgO-like)" 3330)
+want=$(awk -v a="$(diam 1665)" -v b="$(diam 3330)" 'BEGIN { printf "%+.1f %%", 100 * ((2 + 3 * b) / (2 + 3 * a) - 1) }')
+[ "$(echo $(cell "$r" 10))" = "$want" ]
+check $? "change of G_f per doubling 1,665 -> 3,330: $want ($(cell "$r" 10))"
+[ "$(echo $(cell "$r" 12))" = "1.000" ]
+check $? "calibration core-hours from the log: 2 x 1800 s x 1 rank = 1.000 ($(cell "$r" 12))"
+fitrow() { grep "^| m = $1 | $2 |" out/ladder_summary.md; }
+f=$(fitrow inf "G_f \[J/m^2\]")
+[ "$(echo $(cell "$f" 3) | cut -d' ' -f1)" = 2 ]
+check $? "fit of G_f: Q_0 = 2 ($f)"
+[ "$(echo $(cell "$f" 4) | cut -d' ' -f1)" = 3 ]
+check $? "fit of G_f: a = 3 per mm"
+f=$(fitrow inf B)
+awk -v s="$(cell "$f" 3)" -v a="$(cell "$f" 4)" 'BEGIN { split(s, p, "[+][-]"); split(a, q, "[+][-]"); exit !((p[1] - 1)^2 < 1e-12 && (q[1] + 0)^2 < 1e-12) }'
+check $? "fit of B: Q_0 = 1, a = 0 ($f)"
+grep -q "^G_f, m = 3: every doubling from 3330 spheres on moves it by less than 5 %" out/ladder_summary.md
+check $? "m = 3: converged from 3,330 spheres ($(grep '^G_f, m = 3' out/ladder_summary.md))"
+grep -q "^G_f, m = inf: moves by 5 % or more at the last doubling run" out/ladder_summary.md
+check $? "m = inf: not converged (-14 % per doubling)"
+
+# (3) the plots
+for p in gf_size.png b_size.png; do
+  head -c 8 "out/$p" | od -An -c | grep -q "P   N   G" && [ "$(tail -c 8 "out/$p" | od -An -tx1 | tr -d ' \n')" = "49454e44ae426082" ]
+  check $? "$p is a whole PNG"
+done
+[ "$fail" -eq 0 ] && echo "ALL PASS"
