@@ -43,7 +43,7 @@ fj::post::Curve read_curve(const std::string& name, const Columns& c) {
       throw std::runtime_error(at + "a value times --xscale / --yscale is not a finite number");
     cv.x.push_back(x), cv.y.push_back(y);
     if (c.yerr > 0) {
-      const double e = v[c.yerr - 1] * c.ys;
+      const double e = v[c.yerr - 1] * std::abs(c.ys);  // a half-width: a negative --yscale flips y, not the bar
       if (!std::isfinite(e) || e < 0) throw std::runtime_error(at + "the --yerr value times --yscale is not a finite number >= 0");
       cv.yerr.push_back(e);
     }

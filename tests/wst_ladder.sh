@@ -9,7 +9,8 @@
 #      B = 1 -+ 0.05 gives Q_0 = 1, a = 0; the change per doubling (2 + 3 D_2) / (2 + 3 D_1) - 1;
 #      m = 3 runs whose G_f stops moving from 3,330 spheres on are reported converged from 3,330;
 #      core-hours = wall x ranks / 3600, the calibration's from its log's seconds x ranks;
-#  (3) the plots are whole PNGs.
+#  (3) ladder_material.sh on stored calibrations; one that missed its targets is refused;
+#  (4) the plots are whole PNGs.
 # usage: wst_ladder.sh BUILD_DIR WORK_DIR
 set -uo pipefail
 build=$(cd "$1" && pwd) work=$2
@@ -25,7 +26,11 @@ for c in "FJ_RANKS=13320:2|FJ_RANKS: '13320:2': allowed SIZE=RANKS words" \
          "FJ_CASES=5|FJ_CASES: '5': allowed inf and 3 (the calibrated materials)" \
          "FJ_SIZES=100|FJ_SIZES: '100': allowed integers >= 500" \
          "FJ_CORES=0|FJ_CORES '0': allowed an integer >= 1" \
-         "FJ_RATE=2|FJ_RATE 2: allowed (0, 1] m/s"; do
+         "FJ_RATE=2|FJ_RATE 2: allowed (0, 1] m/s" \
+         "FJ_SEEDS=7 07|FJ_SEEDS: '07': allowed integers in 0..999999999 without leading zeros" \
+         "FJ_SIZES=3330 3330|FJ_SIZES: '3330' given twice" \
+         "FJ_START=3330=13e6|FJ_START: '3330=13e6': allowed SIZE=T/SIGMA0 words" \
+         "FJ_MH15_STRENGTH=-1|FJ_MH15_STRENGTH -1: allowed (0, 1e12) Pa"; do
   set="${c%%|*}" msg="${c#*|}"
   env "$set" FJ_OUT="$work/bad" FJ_BUILD="$build" bash "$ex/ladder.sh" > bad.txt 2>&1; st=$?
   [ "$st" -eq 2 ] && grep -qF "ladder: $msg" bad.txt && [ ! -e "$work/bad" ]
@@ -52,6 +57,7 @@ for n in 1665 3330 6660; do
   g=5; [ "$n" = 1665 ] && g=6
   run "$n" 7 3 "$g" 1 36 1
   mkdir -p "out/cal_$n/mgo"
+  [ "$n" = 6660 ] && echo 2 > "out/cal_$n/ranks.txt"   # the calibration ran on 2 ranks
   printf "# setup\ntension a | E 1 seconds 1800 end\ntension b | E 1 seconds 1800 end\n" > "out/cal_$n/mgo/calibration.log"
 done
 bash "$ex/ladder_summary.sh" out "$build" > summary.txt 2>&1
@@ -64,30 +70,56 @@ for n in 1665 3330 6660; do
   gf=$(cell "$r" 6) b=$(cell "$r" 8)
   awk -v s="$gf" -v d="$D" 'BEGIN { split(s, p, "[+][-]"); exit !(p[1] + 0 - (2 + 3 * d) < 0.006 && 2 + 3 * d - p[1] < 0.006 && (p[2] - 0.1414) ^ 2 < 1e-4) }' || ok=1
   [ "$(echo $b)" = "1.00 +- 0.07" ] || ok=1
-  [ "$(cell "$r" 11 | tr -d ' ')" = "0.500(0.250)" ] || ok=1   # (360 s x 1 rank + 720 s x 2 ranks) / 3600
+  [ "$(cell "$r" 12 | tr -d ' ')" = "0.500(0.250)" ] || ok=1   # (360 s x 1 rank + 720 s x 2 ranks) / 3600
 done
 check $ok "per size: mean G_f = 2 + 3 D, sd 0.1 sqrt(2), B 1.00 +- 0.07, core-hours of the runs ($(row "inf (MgO-like)" 3330))"
 r=$(row "inf (MgO-like)" 3330)
 want=$(awk -v a="$(diam 1665)" -v b="$(diam 3330)" 'BEGIN { printf "%+.1f %%", 100 * ((2 + 3 * b) / (2 + 3 * a) - 1) }')
-[ "$(echo $(cell "$r" 10))" = "$want" ]
-check $? "change of G_f per doubling 1,665 -> 3,330: $want ($(cell "$r" 10))"
-[ "$(echo $(cell "$r" 12))" = "1.000" ]
-check $? "calibration core-hours from the log: 2 x 1800 s x 1 rank = 1.000 ($(cell "$r" 12))"
+[ "$(echo $(cell "$r" 11))" = "$want" ]
+check $? "change of G_f per doubling 1,665 -> 3,330: $want ($(cell "$r" 11))"
+[ "$(echo $(cell "$r" 13))" = "1.000" ]
+check $? "calibration core-hours from the log: 2 x 1800 s x 1 rank (ranks of its WST) = 1.000 ($(cell "$r" 13))"
+r6=$(row "inf (MgO-like)" 6660)
+[ "$(echo $(cell "$r6" 13))" = "2.000" ]
+check $? "calibration core-hours with cal_6660/ranks.txt: 2 x 1800 s x 2 ranks = 2.000 ($(cell "$r6" 13))"
+r3=$(row "3 (MH15-like)" 3330)
+[ "$(echo $(cell "$r3" 6))" = "5.00 (one)" ] && [ "$(echo $(cell "$r3" 4))" = "1 (7)" ]
+check $? "one packing: the mean and '(one)', no spread ($(cell "$r3" 4) $(cell "$r3" 6))"
 fitrow() { grep "^| m = $1 | $2 |" out/ladder_summary.md; }
 f=$(fitrow inf "G_f \[J/m^2\]")
 [ "$(echo $(cell "$f" 3) | cut -d' ' -f1)" = 2 ]
 check $? "fit of G_f: Q_0 = 2 ($f)"
 [ "$(echo $(cell "$f" 4) | cut -d' ' -f1)" = 3 ]
 check $? "fit of G_f: a = 3 per mm"
+# standard errors: residuals -+0.1 on 6 runs, s^2 = 6 x 0.01 / (6 - 2); se(Q_0) = sqrt(s^2 (1/n + xbar^2 / Sxx)), se(a) = sqrt(s^2 / Sxx)
+read -r se0 sea < <(awk -v a="$(diam 1665)" -v b="$(diam 3330)" -v c="$(diam 6660)" 'BEGIN { xb = (a + b + c) / 3
+  sxx = 2 * ((a - xb)^2 + (b - xb)^2 + (c - xb)^2); s2 = 0.06 / 4; printf "%.2g %.2g\n", sqrt(s2 * (1 / 6 + xb^2 / sxx)), sqrt(s2 / sxx) }')
+[ "$(echo $(cell "$f" 3) | awk '{ print $3 }')" = "$se0" ] && [ "$(echo $(cell "$f" 4) | awk '{ print $3 }')" = "$sea" ]
+check $? "fit of G_f: standard errors $se0 (Q_0) and $sea (a) from the closed form ($(cell "$f" 3) / $(cell "$f" 4))"
 f=$(fitrow inf B)
 awk -v s="$(cell "$f" 3)" -v a="$(cell "$f" 4)" 'BEGIN { split(s, p, "[+][-]"); split(a, q, "[+][-]"); exit !((p[1] - 1)^2 < 1e-12 && (q[1] + 0)^2 < 1e-12) }'
 check $? "fit of B: Q_0 = 1, a = 0 ($f)"
 grep -q "^G_f, m = 3: every doubling from 3330 spheres on moves it by less than 5 %" out/ladder_summary.md
 check $? "m = 3: converged from 3,330 spheres ($(grep '^G_f, m = 3' out/ladder_summary.md))"
-grep -q "^G_f, m = inf: moves by 5 % or more at the last doubling run" out/ladder_summary.md
+grep -q "^G_f, m = inf: moves by 5 % or more per doubling at the last step" out/ladder_summary.md
 check $? "m = inf: not converged (-14 % per doubling)"
 
-# (3) the plots
+# (3) a calibrated material from fjcalibrate's files (stored: the 3,330-sphere ladder size's calibrations on
+#     the 5,000-sphere tension specimen, two simulations each): the stage row's parameter and its simulation's E_ap and strength
+data=$here/post/data/ladder_cal
+for c in "mgo|inf $(awk -F'|' '$2 ~ /^ t $/ { gsub(/ /, "", $6); print $6 }' "$data/mgo/calibration.md")" \
+         "mh15|3 $(awk -F'|' '$2 ~ /^ sigma0 $/ { gsub(/ /, "", $6); print $6 }' "$data/mh15/calibration.md")"; do
+  got=$(bash "$ex/ladder_material.sh" "$data/${c%%|*}")
+  want=${c#*|}
+  [ "$(echo "$got" | cut -d' ' -f1-2)" = "$want" ] && echo "$got" | awk '{ exit !($3 > 4e10 && $3 < 7e10 && ($4 - 6.5e6)^2 < (0.02 * 6.5e6)^2) }'
+  check $? "ladder_material.sh ${c%%|*}: '$want', E_ap and a strength within 2 % of 6.5 MPa ($got)"
+done
+mkdir -p notreached && cp "$data/mgo/"* notreached/ && sed -i 's/^all targets reached/NOT all targets reached/' notreached/calibration.md
+bash "$ex/ladder_material.sh" notreached > nr.txt 2>&1
+[ $? -eq 1 ] && grep -q "did not reach its targets: not used" nr.txt
+check $? "ladder_material.sh refuses a calibration that missed its targets ($(cat nr.txt))"
+
+# (4) the plots
 for p in gf_size.png b_size.png; do
   head -c 8 "out/$p" | od -An -c | grep -q "P   N   G" && [ "$(tail -c 8 "out/$p" | od -An -tx1 | tr -d ' \n')" = "49454e44ae426082" ]
   check $? "$p is a whole PNG"

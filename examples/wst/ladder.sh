@@ -9,13 +9,17 @@
 # usage: examples/wst/ladder.sh [ranks per simulation]      (after scripts/setup.sh)
 #   FJ_SIZES     sphere counts of the WST prism (before the cuts)             ["1665 3330 6660 13320"]
 #   FJ_SEEDS     packing seeds, run in rounds: every size with the first seed, then every size
-#                with the second, ... (a stopped ladder has whole rounds)            ["7 11 13"]
+#                with the second, ... (a stopped ladder has its earlier rounds whole) ["7 11 13"]
 #   FJ_CASES     materials: inf (MgO-like, uniform t) and / or 3 (MH15-like, Weibull m = 3)  ["inf 3"]
 #   FJ_RANKS     SIZE=RANKS words for sizes that run on other ranks than the argument, e.g.
 #                "13320=2" (calibration and WST of that size)                             [""]
 #   FJ_CORES     cores the ladder keeps busy at once (the sum of the running ranks)   [nproc]
 #   FJ_RATE      load-line opening rate [m/s]                                            [0.005]
 #   FJ_PROGRESS  seconds between the ladder's progress lines (0: none)                       [60]
+#   FJ_START     SIZE=T/SIGMA0 words: where the calibrations of a size start [Pa] (a start within
+#                the 2 % tolerance saves a simulation); other sizes start from 13.5e6/19e6, near
+#                what the ladder found (examples/wst/ladder_results)
+#                                          ["1665=14.0e6/19.8e6 13320=13.2e6/18.7e6"]
 #   FJ_BUILD     build directory                                                        [build]
 #   FJ_OUT       output directory, kept between runs: rerunning the same command resumes (a
 #                finished calibration or WST is not run again)               [examples/wst/ladder_out]
@@ -23,7 +27,7 @@
 #   FJ_CORES=64 FJ_SIZES="3330 6660 13320 26640 53280" FJ_SEEDS="7 11 13 17 19" \
 #     FJ_RANKS="26640=8 53280=16" bash examples/wst/ladder.sh 2
 main() {
-set -euo pipefail
+set -eEuo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1} sizes=${FJ_SIZES:-1665 3330 6660 13320} seeds=${FJ_SEEDS:-7 11 13} cases=${FJ_CASES:-inf 3}
@@ -33,10 +37,15 @@ bad() { echo "ladder: $1" >&2; exit 2; }
 [[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per simulation '$np': allowed an integer >= 1"
 [[ $cores =~ ^[1-9][0-9]*$ ]] || bad "FJ_CORES '$cores': allowed an integer >= 1"
 [[ $every =~ ^[0-9]+$ ]] || bad "FJ_PROGRESS '$every': allowed an integer >= 0 (seconds)"
-for n in $sizes; do [[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 500 ] || bad "FJ_SIZES: '$n': allowed integers >= 500"; done
-for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || bad "FJ_SEEDS: '$s': allowed non-negative integers"; done
+for n in $sizes; do [[ $n =~ ^[1-9][0-9]*$ ]] && [ "$n" -ge 500 ] || bad "FJ_SIZES: '$n': allowed integers >= 500"; done
+for s in $seeds; do [[ $s =~ ^(0|[1-9][0-9]{0,8})$ ]] || bad "FJ_SEEDS: '$s': allowed integers in 0..999999999 without leading zeros"; done
 for m in $cases; do [ "$m" = inf ] || [ "$m" = 3 ] || bad "FJ_CASES: '$m': allowed inf and 3 (the calibrated materials)"; done
 [ -n "$sizes" ] && [ -n "$seeds" ] && [ -n "$cases" ] || bad "FJ_SIZES, FJ_SEEDS and FJ_CASES need one word at least"
+for v in "FJ_SIZES $sizes" "FJ_SEEDS $seeds" "FJ_CASES $cases"; do
+  set -- $v
+  w=$(printf '%s\n' "${@:2}" | sort | uniq -d | head -n 1)
+  [ -z "$w" ] || bad "$1: '$w' given twice (each would run into the same directory)"
+done
 declare -gA ranks
 for n in $sizes; do ranks[$n]=$np; done
 for w in ${FJ_RANKS:-}; do
@@ -44,21 +53,37 @@ for w in ${FJ_RANKS:-}; do
   [ -n "${ranks[${BASH_REMATCH[1]}]:-}" ] || bad "FJ_RANKS: '$w': size ${BASH_REMATCH[1]} is not in FJ_SIZES ($sizes)"
   ranks[${BASH_REMATCH[1]}]=${BASH_REMATCH[2]}
 done
+declare -gA cal_start
+for n in $sizes; do cal_start[$n]=13.5e6/19e6; done
+for w in ${FJ_START-1665=14.0e6/19.8e6 13320=13.2e6/18.7e6}; do
+  [[ $w =~ ^([0-9]+)=([0-9.]+e[0-9]+)/([0-9.]+e[0-9]+)$ ]] || bad "FJ_START: '$w': allowed SIZE=T/SIGMA0 words (e.g. 3330=13.5e6/19e6)"
+  [ -z "${cal_start[${BASH_REMATCH[1]}]:-}" ] || cal_start[${BASH_REMATCH[1]}]=${BASH_REMATCH[2]}/${BASH_REMATCH[3]}   # sizes not run: ignored
+done
 for n in $sizes; do [ "${ranks[$n]}" -le "$cores" ] || bad "size $n on ${ranks[$n]} ranks: more than FJ_CORES $cores"; done
 awk -v x="$rate" 'BEGIN { exit !(x + 0 == x && x > 0 && x <= 1) }' || bad "FJ_RATE $rate: allowed (0, 1] m/s"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mh15=${FJ_MH15_STRENGTH:-6.5e6}
+awk -v x="$mh15" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || bad "FJ_MH15_STRENGTH $mh15: allowed (0, 1e12) Pa"
+for b in liggghts-fj fjpost fjcalibrate fj_pack fj_plot; do [ -x "$build/$b" ] || bad "$build/$b: missing (run scripts/setup.sh, or give FJ_BUILD)"; done
+# the settings every result depends on: a directory of another ladder is refused, not mixed in
+conf="rate $rate mh15_strength $mh15 mgo_strength 6.5e6 box 24x24x12mm"
+if [ -e "$out/ladder.conf" ] && [ "$(cat "$out/ladder.conf")" != "$conf" ]; then
+  bad "$out holds a ladder of other settings ($(cat "$out/ladder.conf")) than these ($conf): give another FJ_OUT"
+fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 FJ_MH15_STRENGTH=$mh15
 mkdir -p "$out/logs"
+[ -e "$out/ladder.conf" ] || echo "$conf" > "$out/ladder.conf"
 trap 'echo "ladder: stopped; finished simulations are kept in $out (rerun the same command to resume)" >&2' ERR
 plan_tasks
-run_tasks
+local failed=0
+run_tasks || failed=$?
 summarise
+[ "$failed" -eq 0 ] || { echo "ladder: $failed task(s) failed or were skipped: the summary covers the others (rerun to retry)" >&2; exit 1; }
 }
 
 # The prism is 24 x 24 x 12 mm (make_wst_specimen.sh); the tension specimen 16 x 16 x 40 mm at the
 # same solid fraction 0.63 (examples/common/make_specimen.sh: 5,000 spheres at the radii of 3,330 here).
 tension_count() { awk -v n="$1" 'BEGIN { a = 0.5; b = 0.83; v = 4 / 3 * 3.14159265358979 * (b^4 - a^4) / (4 * (b - a)) / 0.63
   printf "%d\n", 5000 * n * v / 6912 + 0.5 }'; }
-spacing_mm() { awk -v n="$1" 'BEGIN { printf "%.4f\n", (24 * 24 * 12 / n) ^ (1 / 3) }'; }
 weibull_seed() { case $1 in 7) echo 15485863 ;; 11) echo 2718281 ;; 13) echo 3141593 ;; *) echo $(( $1 * 7919 + 1 )) ;; esac; }
 material() { [ "$1" = inf ] && echo mgo || echo mh15; }
 
@@ -80,7 +105,7 @@ plan_tasks() {
 
 is_done() {  # task name: its result is there
   case $1 in
-    cal_*) [ -s "$out/$1/materials.txt" ] ;;
+    cal_*) local m; for m in $cases; do awk -v m="$m" '$1 == m { f = 1 } END { exit !f }' "$out/$1/materials.txt" 2> /dev/null || return 1; done ;;
     wst_*) local r=${1#wst_} n s m; n=${r%%_*} r=${r#*_s} s=${r%%_m*} m=${r#*_m}
            [ -s "$out/wst_$n/seed_${s}_m$m/m_$m/fjpost_cut03.txt" ] ;;
   esac
@@ -89,15 +114,9 @@ is_done() {  # task name: its result is there
 calibrate() {  # N MATERIAL...: calibrations on the tension specimen of N's sphere size -> cal_N/materials.txt
   local n=$1 c m found; shift
   FJ_COUNT=$(tension_count "$n") FJ_OUT="$out/cal_$n" FJ_NP=${ranks[$n]} FJ_JOBS=1 FJ_BUILD=$build \
-    FJ_MGO_START=11.852e6 FJ_MH15_START=16.922e6 bash "$here/../calibration/run.sh" "$@"
-  for c in "$@"; do   # the parameter found, then E_ap and the strength of its simulation
-    [ "$c" = mgo ] && m=inf || m=3
-    found=$(awk -F'|' '$2 ~ /^ (t|sigma0) $/ { gsub(/ /, "", $6); print $6 }' "$out/cal_$n/$c/calibration.md")
-    awk -v m="$m" -v s="$found" 'index($0, " sigma0 " s " m ") && / end$/ { split($0, part, "|"); k = split(part[2], w, " ")
-      for (i = 1; i < k; ++i) { if (w[i] == "E") e = w[i + 1]; if (w[i] == "strength") f = w[i + 1] }
-      printf "%s %s %.6g %.6g\n", m, s, e, f }' "$out/cal_$n/$c/calibration.log" | tail -n 1
-  done > "$out/cal_$n/materials.txt.part"
-  [ "$(wc -l < "$out/cal_$n/materials.txt.part")" -eq $# ] || { echo "ladder: cal_$n: no calibrated value read" >&2; return 1; }
+    FJ_MGO_START=${cal_start[$n]%/*} FJ_MH15_START=${cal_start[$n]#*/} bash "$here/../calibration/run.sh" "$@"
+  echo "${ranks[$n]}" > "$out/cal_$n/ranks.txt"   # for the cost in core-hours
+  for c in "$@"; do bash "$here/ladder_material.sh" "$out/cal_$n/$c"; done > "$out/cal_$n/materials.txt.part"
   mv "$out/cal_$n/materials.txt.part" "$out/cal_$n/materials.txt"
 }
 
@@ -116,17 +135,19 @@ wst() {  # N SEED M: run.sh on the calibrated material of size N -> wst_N/seed_S
 }
 
 run_tasks() {  # in order: a task starts when the one it waits for is done and its cores are free
-  local n=${#t_name[@]} state=() pid=() used=0 k start=$SECONDS last=$SECONDS todo=0 busy dep
+  local n=${#t_name[@]} state=() pid=() used=0 k start=$SECONDS last=$SECONDS todo=0 busy dep alive
+  set -m   # each task in its own process group: stopping the ladder stops its simulations too
   for ((k = 0; k < n; ++k)); do
     if is_done "${t_name[k]}"; then state[k]=done; else state[k]=pending; todo=$((todo + 1)); fi
   done
   echo "ladder: $n tasks, $todo to run (sizes $sizes; seeds $seeds; cases $cases; $cores cores; results in $out)"
-  trap 'for p in "${pid[@]}"; do [ -n "$p" ] && kill -- "$p" 2> /dev/null; done' EXIT
+  trap 'for p in "${pid[@]}"; do [ -n "$p" ] && kill -- -"$p" 2> /dev/null; done; wait' EXIT
+  trap 'exit 130' INT TERM HUP
   while :; do
-    busy=0
+    busy=0 alive=" $(jobs -pr | tr '\n' ' ') "   # this shell's running children (not kill -0: a finished task's pid may be reused)
     for ((k = 0; k < n; ++k)); do   # collect finished tasks
       [ "${state[k]}" = running ] || continue
-      if kill -0 "${pid[k]}" 2> /dev/null; then busy=1; continue; fi
+      if [[ $alive == *" ${pid[k]} "* ]]; then busy=1; continue; fi
       if wait "${pid[k]}"; then state[k]=done; echo "ladder: done ${t_name[k]} ($(( SECONDS - start )) s into the run)"
       else state[k]=failed; echo "ladder: ${t_name[k]} FAILED: see $out/logs/${t_name[k]}.txt" >&2; fi
       pid[k]="" used=$((used - t_cores[k]))
@@ -141,7 +162,7 @@ run_tasks() {  # in order: a task starts when the one it waits for is done and i
         *) continue ;;
       esac
       [ $((used + t_cores[k])) -le "$cores" ] || break
-      ${t_cmd[k]} > "$out/logs/${t_name[k]}.txt" 2>&1 & pid[k]=$!
+      ( trap - ERR; ${t_cmd[k]} ) > "$out/logs/${t_name[k]}.txt" 2>&1 & pid[k]=$!
       state[k]=running used=$((used + t_cores[k])) busy=1
       echo "ladder: start ${t_name[k]} on ${t_cores[k]} rank(s)"
     done
@@ -154,11 +175,11 @@ run_tasks() {  # in order: a task starts when the one it waits for is done and i
     fi
     sleep 1
   done
-  trap - EXIT
+  trap - EXIT INT TERM HUP
+  set +m
   local failed=0
   for ((k = 0; k < n; ++k)); do [ "${state[k]}" = done ] || failed=$((failed + 1)); done
-  [ "$failed" -eq 0 ] || { echo "ladder: $failed of $n tasks failed or were skipped; the summary covers the others (rerun to retry)" >&2; }
-  return 0
+  return $(( failed > 255 ? 255 : failed ))
 }
 dep_index() { local k; for ((k = 0; k < ${#t_name[@]}; ++k)); do [ "${t_name[k]}" = "$1" ] && { echo "$k"; return; }; done; echo "ladder: no task $1" >&2; exit 3; }
 

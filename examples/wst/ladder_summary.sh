@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Summary of a WST resolution ladder (ladder.sh): from every finished WST under OUT, per size and
 # material the mean and standard deviation over the packings of F_H,max, G_f, sigma_NT and B (G_f
-# cut-off 0.15 F_H,max, and B with the cut-off 0.3), the change of the means per doubling of the
-# sphere count, a straight-line fit of each quantity against the mean sphere diameter D over every
-# run (Q = Q_0 + a D, the first-order discretisation error; Q_0 the extrapolation to D -> 0, with
-# its standard error), the cost in core-hours, and the plots of G_f and B against D with error bars.
+# up to the cut-off 0.15 F_H,max after the peak; G_f and B also with the cut-off 0.3), the change
+# of the mean G_f per doubling of the sphere count, a straight-line fit of each quantity against
+# the mean sphere diameter D over every run (Q = Q_0 + a D, the first-order discretisation error;
+# Q_0 the extrapolation to D -> 0, with its standard error), the cost in core-hours, and the plots
+# of G_f and B against D with error bars (one standard deviation over the packings).
 # Writes OUT/ladder_runs.txt, OUT/ladder_summary.md (also printed), OUT/gf_size.png, OUT/b_size.png.
 # usage: ladder_summary.sh OUT BUILD_DIR
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: ladder_summary.sh OUT BUILD_DIR" >&2; exit 2; }
 out=$1 build=$2
 cd "$out"
-value() { awk -v k="$2" '$1 == k { print $2; exit }' "$1"; }
+value() { awk -v k="$2" '$1 == k { v = $2; exit } END { print v == "" ? "nan" : v }' "$1"; }   # nan: not there
 # one row per finished run; D = 2 x the mean radius 0.665 mm x s, s = (3330 / N)^(1/3) (make_wst_specimen.sh)
 {
   echo "# size D_mm seed m ranks wall_s steps F_H_max_N G_f_J_m2 sigma_NT_Pa B G_f_cut03 B_cut03 spread_over_Rb sigma0_Pa E_Pa f_t_Pa"
@@ -19,7 +20,7 @@ value() { awk -v k="$2" '$1 == k { print $2; exit }' "$1"; }
     [ -e "$f" ] || continue
     d=${f%/fjpost_cut03.txt} n=${f%%/*} n=${n#wst_} r=${f#*/seed_} s=${r%%_m*} m=${d##*/m_}
     read -r ranks wall s0 e ft < "$d/ladder.txt"
-    steps=$(awk '/^WST: stopped at step/ { gsub(/,/, "", $5); print $5 }' "$d/summary.txt")
+    steps=$(awk '/^WST: stopped at step/ { gsub(/,/, "", $5); v = $5 } END { print v == "" ? "nan" : v }' "$d/summary.txt")
     echo "$n $(awk -v n="$n" 'BEGIN { printf "%.4f", 2 * 0.665 * (3330 / n) ^ (1 / 3) }') $s $m $ranks $wall $steps" \
       "$(value "$d/fjpost.txt" F_H_max_N) $(value "$d/fjpost.txt" G_f_J_per_m2) $(value "$d/fjpost.txt" sigma_NT_Pa)" \
       "$(value "$d/fjpost.txt" brittleness_B) $(value "$d/fjpost_cut03.txt" G_f_J_per_m2) $(value "$d/fjpost_cut03.txt" brittleness_B)" \
@@ -27,29 +28,34 @@ value() { awk -v k="$2" '$1 == k { print $2; exit }' "$1"; }
   done | sort -k4,4 -k1,1n -k3,3n
 } > ladder_runs.txt
 [ "$(grep -vc '^#' ladder_runs.txt)" -gt 0 ] || { echo "ladder_summary: no finished WST under $out" >&2; exit 1; }
+awk '!/^#/ && (NF != 17 || /nan/) { print "ladder_summary: ladder_runs.txt:" NR ": a value missing (" NF " of 17 fields, or nan): " $0 > "/dev/stderr"; bad = 1 } END { exit bad }' ladder_runs.txt
 
-# calibration cost per size: the simulations' seconds in the logs times the ranks of that size
+# calibration cost per size: the simulations' seconds in the logs times the ranks they ran on
+# (cal_N/ranks.txt, written by ladder.sh; else the ranks of that size's first WST; else 1)
 calib_core_h() { awk -v r="$2" '/ end$/ { for (i = 1; i < NF; ++i) if ($i == "seconds") t += $(i + 1) } END { printf "%.3f", t * r / 3600 }' cal_"$1"/*/calibration.log 2> /dev/null; }
+calib_ranks() { cat "cal_$1/ranks.txt" 2> /dev/null || awk -v n="$1" '$1 == n { r = $5; exit } END { print r == "" ? 1 : r }' ladder_runs.txt; }
+cal=""
+for c in cal_*; do [ -d "$c" ] || continue; n=${c#cal_}; cal+="$n=$(calib_core_h "$n" "$(calib_ranks "$n")") "; done
 
 rm -f size_m*.txt fit_m*.txt
-awk -v cal="$(for c in cal_*; do [ -d "$c" ] || continue; n=${c#cal_}; r=$(awk -v n="$n" '$1 == n { print $5; exit }' ladder_runs.txt); echo -n "$n=$(calib_core_h "$n" "${r:-1}") "; done)" '
+awk -v cal="$cal" '
 function add(k, q, x) { S[k, q] += x; SS[k, q] += x * x }
 function mean(k, q) { return S[k, q] / N[k] }
-function sd(k, q,   v) { if (N[k] < 2) return 0; v = (SS[k, q] - S[k, q]^2 / N[k]) / (N[k] - 1); return v > 0 ? sqrt(v) : 0 }
-function fit(m, q,   i, n, sx, sy, sxx, sxy, xb, yb, a, b, s2, r) {  # y = b + a x over the runs of material m
-  n = 0; sx = sy = sxx = sxy = 0
-  delete seen; nd = 0
+function sd(k, q,   v) { v = (SS[k, q] - S[k, q]^2 / N[k]) / (N[k] - 1); return v > 0 ? sqrt(v) : 0 }   # N[k] >= 2
+function pm(k, q, f, sc) { return N[k] < 2 ? sprintf(f " (one)", mean(k, q) * sc) : sprintf(f " +- " f, mean(k, q) * sc, sd(k, q) * sc) }
+function fit(m, q,   i, n, nd, seen, sx, sy, sxx, sxy, xb, yb, a, b, s2, r) {  # y = b + a x over the runs of material m
+  n = nd = 0; sx = sy = sxx = sxy = 0
   for (i = 1; i <= R; ++i) if (rm[i] == m) { n++; sx += rx[i]; sy += ry[i, q]; if (!(rx[i] in seen)) { seen[rx[i]] = 1; nd++ } }
-  if (nd < 3) { FIT0 = FITS = FITA = FITAS = "nan"; return }  # a trend needs three sizes at least
+  FIT0 = "nan"
+  if (nd < 3 || n < 4) return   # a trend needs three sizes and a residual at least
   xb = sx / n; yb = sy / n
   for (i = 1; i <= R; ++i) if (rm[i] == m) { sxx += (rx[i] - xb)^2; sxy += (rx[i] - xb) * (ry[i, q] - yb) }
-  if (sxx <= 0) { FIT0 = FITS = FITA = FITAS = "nan"; return }
   a = sxy / sxx; b = yb - a * xb; s2 = 0
   for (i = 1; i <= R; ++i) if (rm[i] == m) { r = ry[i, q] - b - a * rx[i]; s2 += r * r }
-  s2 = n > 2 ? s2 / (n - 2) : 0
+  s2 /= n - 2
   FIT0 = b; FITS = sqrt(s2 * (1 / n + xb^2 / sxx)); FITA = a; FITAS = sqrt(s2 / sxx)
 }
-BEGIN { nq = split("F_H,max [N]|G_f [J/m^2]|sigma_NT [MPa]|B|B, G_f cut-off 0.3", Q, "|"); split("8 9 10 11 13", col, " ")
+BEGIN { nq = split("F_H,max [N]|G_f [J/m^2]|sigma_NT [MPa]|B|G_f, cut-off 0.3 [J/m^2]|B, G_f cut-off 0.3", Q, "|"); split("8 9 10 11 12 13", col, " ")
   k = split(cal, w, " "); for (i = 1; i <= k; ++i) { split(w[i], p, "="); calh[p[1]] = p[2] } }
 /^#/ { next }
 { key = $1 SUBSEP $4; if (!(key in N)) { N[key] = 0; sizes[$1] = $2; mats[$4] = 1 }
@@ -61,27 +67,30 @@ END {
   for (i = 1; i <= ns; ++i) for (j = i + 1; j <= ns; ++j) if (list[j] < list[i]) { t = list[i]; list[i] = list[j]; list[j] = t }
   split("inf 3", order, " ")
   print "## Per size (mean +- standard deviation over the packings; D = mean sphere diameter)\n"
-  print "| material | spheres | D [mm] | packings | F_H,max [N] | G_f [J/m^2] | sigma_NT [MPa] | B | B, cut-off 0.3 | G_f change from the size before | WST core-hours (mean per run) | calibration core-hours |"
-  print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  print "| material | spheres | D [mm] | packings | F_H,max [N] | G_f [J/m^2] | sigma_NT [MPa] | B | G_f, cut-off 0.3 [J/m^2] | B, cut-off 0.3 | G_f change per doubling from the size before | WST core-hours (mean per run) | calibration core-hours |"
+  print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for (o = 1; o <= 2; ++o) { m = order[o]; if (!(m in mats)) continue
     prev = ""; nsm = 0
     for (i = 1; i <= ns; ++i) { key = list[i] SUBSEP m; if (!(key in N)) continue
-      ch = prev == "" ? "" : sprintf("%+.1f %%", 100 * (mean(key, 2) / prev - 1))
-      if (prev != "") { step[m, nsm] = mean(key, 2) / prev - 1; from[m, nsm] = prevn }
+      ch = ""
+      if (prev != "" && prev > 0) {  # per doubling: (ratio of the means)^(1 / log2 of the count ratio) - 1
+        step[m, nsm] = (mean(key, 2) / prev) ^ (log(2) / log(list[i] / prevn)) - 1; from[m, nsm] = prevn
+        ch = sprintf("%+.1f %%", 100 * step[m, nsm]) }
       prev = mean(key, 2); prevn = list[i]; nsm++; nsizes[m] = nsm
-      printf "| %s | %d | %.3f | %d (%s) | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.2f +- %.2f | %.2f +- %.2f | %s | %.3f (%.3f) | %s |\n",
+      printf "| %s | %d | %.3f | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %.3f (%.3f) | %s |\n",
         m == "inf" ? "m = inf (MgO-like)" : "m = 3 (MH15-like)", list[i], sizes[list[i]], N[key], seeds[key],
-        mean(key, 1), sd(key, 1), mean(key, 2), sd(key, 2), mean(key, 3) / 1e6, sd(key, 3) / 1e6,
-        mean(key, 4), sd(key, 4), mean(key, 5), sd(key, 5), ch, coreh[key], coreh[key] / N[key], calh[list[i]] == "" ? "-" : calh[list[i]]
-      printf "%s %s %.6g %.6g %.6g %.6g\n", sizes[list[i]], N[key], mean(key, 2), sd(key, 2), mean(key, 4), sd(key, 4) > ("size_m" m ".txt")
+        pm(key, 1, "%.1f", 1), pm(key, 2, "%.2f", 1), pm(key, 3, "%.2f", 1e-6), pm(key, 4, "%.2f", 1), pm(key, 5, "%.2f", 1), pm(key, 6, "%.2f", 1),
+        ch, coreh[key], coreh[key] / N[key], calh[list[i]] == "" ? "-" : calh[list[i]]
+      # plot table: D, packings, G_f mean, sd, B mean, sd (sd 0 with one packing: no bar)
+      printf "%s %s %.6g %.6g %.6g %.6g\n", sizes[list[i]], N[key], mean(key, 2), N[key] < 2 ? 0 : sd(key, 2), mean(key, 4), N[key] < 2 ? 0 : sd(key, 4) > ("size_m" m ".txt")
     }
   }
   print ""
   for (o = 1; o <= 2; ++o) { m = order[o]; if (!(m in mats)) continue
+    if (nsizes[m] < 2) { printf "G_f, m = %s: one size only\n", m; continue }
     # the smallest size from which every further doubling moves G_f by less than 5 %
     at = ""; for (j = nsizes[m] - 1; j >= 1; --j) { c = step[m, j] < 0 ? -step[m, j] : step[m, j]; if (c >= 0.05) break; at = from[m, j] }
-    if (nsizes[m] < 2) { printf "G_f, m = %s: one size only\n", m; continue }
-    printf "G_f, m = %s: %s\n", m, at == "" ? "moves by 5 % or more at the last doubling run: not converged within these sizes" : "every doubling from " at " spheres on moves it by less than 5 %"
+    printf "G_f, m = %s: %s\n", m, at == "" ? "moves by 5 % or more per doubling at the last step: not converged within these sizes" : "every doubling from " at " spheres on moves it by less than 5 %"
   }
   print "\n## Straight line against the sphere diameter over every run, Q = Q_0 + a D (Q_0: extrapolated to D -> 0; +- one standard error)\n"
   print "| material | quantity | Q_0 | a [per mm] | slope / its standard error | runs |"
@@ -90,7 +99,7 @@ END {
     nr = 0; for (i = 1; i <= R; ++i) if (rm[i] == m) nr++
     for (q = 1; q <= nq; ++q) { fit(m, q)
       sc = q == 3 ? 1e-6 : 1
-      if (FIT0 == "nan") { printf "| m = %s | %s | - (fewer than 3 sizes) | - | - | %d |\n", m, Q[q], nr; continue }
+      if (FIT0 == "nan") { printf "| m = %s | %s | - (fewer than 3 sizes or 4 runs) | - | - | %d |\n", m, Q[q], nr; continue }
       printf "| m = %s | %s | %.3g +- %.2g | %.3g +- %.2g | %.1f | %d |\n", m, Q[q], FIT0 * sc, FITS * sc, FITA * sc, FITAS * sc, (FITAS > 0 ? FITA / FITAS : 0), nr
       # the fit line from D = 0 to the largest D, in the columns of size_m*.txt (G_f in 3, B in 5)
       if (q == 2) printf "0 0 %.6g 0 0 0\n%.6g 0 %.6g 0 0 0\n", FIT0, sizes[list[1]], FIT0 + FITA * sizes[list[1]] > ("fit_m" m "_q" q ".txt")
@@ -101,13 +110,14 @@ END {
 mv ladder_summary.md.part ladder_summary.md
 cat ladder_summary.md
 plot() {  # OUT Y-COLUMN ERR-COLUMN FIT-Q YLABEL TITLE
-  local tables=() labels=() fits=() m
+  local tables=() labels=() fits=() m nofit=0
   for m in inf 3; do
     [ -s "size_m$m.txt" ] && [ "$(wc -l < "size_m$m.txt")" -ge 2 ] || continue
     tables+=("size_m$m.txt") labels+=(--label "$([ $m = inf ] && echo "m = inf (MgO-like)" || echo "m = 3 (MH15-like)")")
-    [ -s "fit_m${m}_q$4.txt" ] && fits+=(--dashed "fit_m${m}_q$4.txt")
+    if [ -s "fit_m${m}_q$4.txt" ]; then fits+=(--dashed "fit_m${m}_q$4.txt"); else nofit=1; fi
   done
   [ ${#tables[@]} -gt 0 ] || { echo "ladder_summary: $1: no material with two sizes yet" >&2; return 0; }
+  [ "$nofit" -eq 0 ] || fits=()   # fj_plot colours a dashed line as the curve of its rank: all or none
   local also=() p
   for p in "${tables[@]:1}"; do also+=(--also "$p"); done
   for p in "${fits[@]}"; do [ "$p" = --dashed ] || labels+=(--label "straight-line fit, $(echo "$p" | sed 's/fit_m\(.*\)_q.*/m = \1/')"); done

@@ -77,11 +77,12 @@ void draw_markers(const Curve& cv) {
 
 // Vertical bars y -+ yerr at every point, with end ticks (PLplot's plerry).
 void draw_error_bars(const Curve& cv) {
-  const size_t n = std::min(cv.x.size(), cv.yerr.size());
-  std::vector<PLFLT> x(cv.x.begin(), cv.x.begin() + n), lo(n), hi(n);
-  for (size_t i = 0; i < n; ++i) lo[i] = cv.y[i] - cv.yerr[i], hi[i] = cv.y[i] + cv.yerr[i];
+  std::vector<PLFLT> x, lo, hi;  // a zero half-width (e.g. one sample) draws no bar
+  for (size_t i = 0; i < std::min(cv.x.size(), cv.yerr.size()); ++i)
+    if (cv.yerr[i] > 0) x.push_back(cv.x[i]), lo.push_back(cv.y[i] - cv.yerr[i]), hi.push_back(cv.y[i] + cv.yerr[i]);
+  if (x.empty()) return;
   plsmin(0, 2.0);
-  plerry(static_cast<PLINT>(n), x.data(), lo.data(), hi.data());
+  plerry(static_cast<PLINT>(x.size()), x.data(), lo.data(), hi.data());
   plsmin(0, 1.0);
 }
 
