@@ -6,7 +6,9 @@
 #  (2) the summary against closed forms: m = inf runs with G_f = 2 + 3 D -+ 0.1 (two packings per
 #      size, D the mean sphere diameter 2 x 0.665 mm x (3330 / N)^(1/3)) give per size the mean
 #      2 + 3 D and the standard deviation 0.1 sqrt(2), and the straight-line fit Q_0 = 2, a = 3;
-#      B = 1 -+ 0.05 gives Q_0 = 1, a = 0; the change per doubling (2 + 3 D_2) / (2 + 3 D_1) - 1;
+#      B = 1 -+ 0.05 gives Q_0 = 1, a = 0; the standard errors of Q_0 and a; the change per doubling
+#      (2 + 3 D_2) / (2 + 3 D_1) - 1 (its square root over the two doublings 6,660 -> 26,640) with its
+#      standard error from the means' (0.1 each); a run with a value missing is left out, with a warning;
 #      m = 3 runs whose G_f stops moving from 3,330 spheres on are reported converged from 3,330;
 #      core-hours = wall x ranks / 3600, the calibration's from its log's seconds x ranks;
 #  (3) ladder_material.sh on stored calibrations; one that missed its targets is refused;
@@ -60,12 +62,21 @@ for n in 1665 3330 6660; do
   [ "$n" = 6660 ] && echo 2 > "out/cal_$n/ranks.txt"   # the calibration ran on 2 ranks
   printf "# setup\ntension a | E 1 seconds 1800 end\ntension b | E 1 seconds 1800 end\n" > "out/cal_$n/mgo/calibration.log"
 done
+# a fourth size two doublings on (the per-doubling exponent ln 2 / ln 4), its calibration without a log yet
+D=$(diam 26640)
+run 26640 7 inf "$(awk -v d="$D" 'BEGIN { printf "%.10g", 2 + 3 * d + 0.1 }')" 1.05 360 1
+run 26640 11 inf "$(awk -v d="$D" 'BEGIN { printf "%.10g", 2 + 3 * d - 0.1 }')" 0.95 720 2
+mkdir -p out/cal_26640/mgo
+# a run whose fjpost table lacks sigma_NT: left out with a warning
+run 3330 99 inf 9 9 1 1 && sed -i '/sigma_NT/d' out/wst_3330/seed_99_minf/m_inf/fjpost.txt
 bash "$ex/ladder_summary.sh" out "$build" > summary.txt 2>&1
 check $? "ladder_summary.sh runs on the stored ladder ($(tail -n 2 summary.txt | tr '\n' ' '))"
+grep -q "^ladder_summary: left out (a value missing: 17 of 17 fields, or nan): 3330 .* 99 inf" summary.txt && ! grep -q " 99 inf" out/ladder_runs.txt
+check $? "a run with a value missing is left out with a warning ($(grep 'left out' summary.txt | cut -c1-90))"
 row() { grep -F "| m = $1 | $2 |" out/ladder_summary.md | head -n 1; }   # the per-size row
 cell() { awk -F'|' -v k="$2" '{ print $(k + 1) }' <<< "$1"; }
 ok=0
-for n in 1665 3330 6660; do
+for n in 1665 3330 6660 26640; do
   r=$(row "inf (MgO-like)" "$n") D=$(diam "$n")
   gf=$(cell "$r" 6) b=$(cell "$r" 8)
   awk -v s="$gf" -v d="$D" 'BEGIN { split(s, p, "[+][-]"); exit !(p[1] + 0 - (2 + 3 * d) < 0.006 && 2 + 3 * d - p[1] < 0.006 && (p[2] - 0.1414) ^ 2 < 1e-4) }' || ok=1
@@ -74,9 +85,18 @@ for n in 1665 3330 6660; do
 done
 check $ok "per size: mean G_f = 2 + 3 D, sd 0.1 sqrt(2), B 1.00 +- 0.07, core-hours of the runs ($(row "inf (MgO-like)" 3330))"
 r=$(row "inf (MgO-like)" 3330)
-want=$(awk -v a="$(diam 1665)" -v b="$(diam 3330)" 'BEGIN { printf "%+.1f %%", 100 * ((2 + 3 * b) / (2 + 3 * a) - 1) }')
+want=$(awk -v a="$(diam 1665)" -v b="$(diam 3330)" 'BEGIN { g = (2 + 3 * b) / (2 + 3 * a)
+  printf "%+.1f %% +- %.1f %%", 100 * (g - 1), 100 * g * sqrt(0.01 / (2 + 3 * b)^2 + 0.01 / (2 + 3 * a)^2) }')
 [ "$(echo $(cell "$r" 11))" = "$want" ]
 check $? "change of G_f per doubling 1,665 -> 3,330: $want ($(cell "$r" 11))"
+r4=$(row "inf (MgO-like)" 26640)
+want=$(awk -v a="$(diam 6660)" -v b="$(diam 26640)" 'BEGIN { g = (2 + 3 * b) / (2 + 3 * a); c = sqrt(g) - 1   # two doublings
+  printf "%+.1f %% +- %.1f %%", 100 * c, 100 * (1 + c) * 0.5 * sqrt(0.01 / (2 + 3 * b)^2 + 0.01 / (2 + 3 * a)^2) }')
+[ "$(echo $(cell "$r4" 11))" = "$want" ]
+check $? "change per doubling 6,660 -> 26,640 (two doublings) and its standard error (sd / sqrt 2 = 0.1 per mean): $want ($(cell "$r4" 11))"
+[ "$(echo $(cell "$r4" 13))" = "0.000" ] && [ "$(echo $(cell "$r" 9))" = "$(echo $(cell "$r" 6))" ] && [ "$(echo $(cell "$r" 10))" = "1.10 +- 0.08" ] &&
+  [ "$(echo $(cell "$r" 7))" = "4.00 +- 0.00" ]
+check $? "a calibration without a log costs 0.000; cut-off 0.3 columns (G_f as stored, B 1.1 x); sigma_NT in MPa"
 [ "$(echo $(cell "$r" 13))" = "1.000" ]
 check $? "calibration core-hours from the log: 2 x 1800 s x 1 rank (ranks of its WST) = 1.000 ($(cell "$r" 13))"
 r6=$(row "inf (MgO-like)" 6660)
@@ -91,14 +111,16 @@ f=$(fitrow inf "G_f \[J/m^2\]")
 check $? "fit of G_f: Q_0 = 2 ($f)"
 [ "$(echo $(cell "$f" 4) | cut -d' ' -f1)" = 3 ]
 check $? "fit of G_f: a = 3 per mm"
-# standard errors: residuals -+0.1 on 6 runs, s^2 = 6 x 0.01 / (6 - 2); se(Q_0) = sqrt(s^2 (1/n + xbar^2 / Sxx)), se(a) = sqrt(s^2 / Sxx)
-read -r se0 sea < <(awk -v a="$(diam 1665)" -v b="$(diam 3330)" -v c="$(diam 6660)" 'BEGIN { xb = (a + b + c) / 3
-  sxx = 2 * ((a - xb)^2 + (b - xb)^2 + (c - xb)^2); s2 = 0.06 / 4; printf "%.2g %.2g\n", sqrt(s2 * (1 / 6 + xb^2 / sxx)), sqrt(s2 / sxx) }')
+# standard errors: residuals -+0.1 on 8 runs, s^2 = 8 x 0.01 / (8 - 2); se(Q_0) = sqrt(s^2 (1/n + xbar^2 / Sxx)), se(a) = sqrt(s^2 / Sxx)
+read -r se0 sea < <(awk -v a="$(diam 1665)" -v b="$(diam 3330)" -v c="$(diam 6660)" -v d="$(diam 26640)" 'BEGIN { xb = (a + b + c + d) / 4
+  sxx = 2 * ((a - xb)^2 + (b - xb)^2 + (c - xb)^2 + (d - xb)^2); s2 = 0.08 / 6; printf "%.2g %.2g\n", sqrt(s2 * (1 / 8 + xb^2 / sxx)), sqrt(s2 / sxx) }')
 [ "$(echo $(cell "$f" 3) | awk '{ print $3 }')" = "$se0" ] && [ "$(echo $(cell "$f" 4) | awk '{ print $3 }')" = "$sea" ]
 check $? "fit of G_f: standard errors $se0 (Q_0) and $sea (a) from the closed form ($(cell "$f" 3) / $(cell "$f" 4))"
 f=$(fitrow inf B)
 awk -v s="$(cell "$f" 3)" -v a="$(cell "$f" 4)" 'BEGIN { split(s, p, "[+][-]"); split(a, q, "[+][-]"); exit !((p[1] - 1)^2 < 1e-12 && (q[1] + 0)^2 < 1e-12) }'
 check $? "fit of B: Q_0 = 1, a = 0 ($f)"
+grep -q "^| m = 3 | G_f \[J/m^2\] | - (fewer than 3 sizes or 4 runs) | - | - | 3 |" out/ladder_summary.md
+check $? "m = 3, three runs: no fit"
 grep -q "^G_f, m = 3: every doubling from 3330 spheres on moves it by less than 5 %" out/ladder_summary.md
 check $? "m = 3: converged from 3,330 spheres ($(grep '^G_f, m = 3' out/ladder_summary.md))"
 grep -q "^G_f, m = inf: moves by 5 % or more per doubling at the last step" out/ladder_summary.md

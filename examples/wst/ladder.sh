@@ -9,16 +9,19 @@
 # usage: examples/wst/ladder.sh [ranks per simulation]      (after scripts/setup.sh)
 #   FJ_SIZES     sphere counts of the WST prism (before the cuts)             ["1665 3330 6660 13320"]
 #   FJ_SEEDS     packing seeds, run in rounds: every size with the first seed, then every size
-#                with the second, ... (a stopped ladder has its earlier rounds whole) ["7 11 13"]
+#                with the second, ... (a size whose calibration is still running lets the
+#                next rounds of the other sizes start)                               ["7 11 13"]
 #   FJ_CASES     materials: inf (MgO-like, uniform t) and / or 3 (MH15-like, Weibull m = 3)  ["inf 3"]
 #   FJ_RANKS     SIZE=RANKS words for sizes that run on other ranks than the argument, e.g.
 #                "13320=2" (calibration and WST of that size)                             [""]
 #   FJ_CORES     cores the ladder keeps busy at once (the sum of the running ranks)   [nproc]
 #   FJ_RATE      load-line opening rate [m/s]                                            [0.005]
 #   FJ_PROGRESS  seconds between the ladder's progress lines (0: none)                       [60]
+#   FJ_MH15_STRENGTH  MH15-like target apparent strength [Pa]                          [6.5e6]
 #   FJ_START     SIZE=T/SIGMA0 words: where the calibrations of a size start [Pa] (a start within
-#                the 2 % tolerance saves a simulation); other sizes start from 13.5e6/19e6, near
-#                what the ladder found (examples/wst/ladder_results)
+#                the 2 % tolerance is accepted as it is, saving a simulation); other sizes start
+#                from 13.5e6/19e6, near what the ladder found (examples/wst/ladder_results);
+#                FJ_START="" for none
 #                                          ["1665=14.0e6/19.8e6 13320=13.2e6/18.7e6"]
 #   FJ_BUILD     build directory                                                        [build]
 #   FJ_OUT       output directory, kept between runs: rerunning the same command resumes (a
@@ -124,6 +127,8 @@ wst() {  # N SEED M: run.sh on the calibrated material of size N -> wst_N/seed_S
   local n=$1 s=$2 m=$3 s0 e ft dir
   read -r _ s0 e ft < <(awk -v m="$m" '$1 == m' "$out/cal_$n/materials.txt")
   dir=$out/wst_$n/seed_${s}_m$m
+  # run.sh writes its directory whole at the end: a stop before the lines below reruns fjpost only
+  [ -s "$dir/m_$m/fjpost.txt" ] && [ -s "$dir/m_$m/wall.txt" ] ||
   FJ_COUNT=$n FJ_SEED=$s FJ_WSEED=$(weibull_seed "$s") FJ_CASES=$m FJ_SIGMA0=$s0 FJ_E=$e FJ_FT=$ft FJ_RATE=$rate \
     FJ_JOBS=1 FJ_BUILD=$build FJ_OUT=$dir FJ_PROGRESS=$every bash "$here/run.sh" "${ranks[$n]}"
   # the G_f cut-off 0.3 F_H,max beside the 0.15 of the run (fjpost --cutoff; docs/fjpost.md)
@@ -183,6 +188,6 @@ run_tasks() {  # in order: a task starts when the one it waits for is done and i
 }
 dep_index() { local k; for ((k = 0; k < ${#t_name[@]}; ++k)); do [ "${t_name[k]}" = "$1" ] && { echo "$k"; return; }; done; echo "ladder: no task $1" >&2; exit 3; }
 
-summarise() { bash "$here/ladder_summary.sh" "$out" "$build"; }
+summarise() { bash "$here/ladder_summary.sh" "$out" "$build" || echo "ladder: the summary failed (above); the runs are kept in $out" >&2; }
 
 main "$@"; exit $?

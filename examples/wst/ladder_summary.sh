@@ -28,11 +28,22 @@ value() { awk -v k="$2" '$1 == k { v = $2; exit } END { print v == "" ? "nan" : 
   done | sort -k4,4 -k1,1n -k3,3n
 } > ladder_runs.txt
 [ "$(grep -vc '^#' ladder_runs.txt)" -gt 0 ] || { echo "ladder_summary: no finished WST under $out" >&2; exit 1; }
-awk '!/^#/ && (NF != 17 || /nan/) { print "ladder_summary: ladder_runs.txt:" NR ": a value missing (" NF " of 17 fields, or nan): " $0 > "/dev/stderr"; bad = 1 } END { exit bad }' ladder_runs.txt
+# a run with a value missing is left out, with a warning (ladder_runs_incomplete.txt lists it)
+awk '!/^#/ && (NF != 17 || /nan/)' ladder_runs.txt > ladder_runs_incomplete.txt
+if [ -s ladder_runs_incomplete.txt ]; then
+  awk '{ print "ladder_summary: left out (a value missing: " NF " of 17 fields, or nan): " $0 }' ladder_runs_incomplete.txt >&2
+  awk '/^#/ || (NF == 17 && !/nan/)' ladder_runs.txt > ladder_runs.txt.part && mv ladder_runs.txt.part ladder_runs.txt
+  [ "$(grep -vc '^#' ladder_runs.txt)" -gt 0 ] || { echo "ladder_summary: no whole WST under $out" >&2; exit 1; }
+else rm -f ladder_runs_incomplete.txt; fi
+# the runs of one size and material should share one calibrated material (a redone calibration mixes two)
+awk '!/^#/ { k = $1 " m = " $4; if (k in s0 && s0[k] != $15) print "ladder_summary: warning: size " k ": runs with sigma_0 " s0[k] " and " $15 " (calibrated twice?)"; s0[k] = $15 }' ladder_runs.txt >&2
 
 # calibration cost per size: the simulations' seconds in the logs times the ranks they ran on
 # (cal_N/ranks.txt, written by ladder.sh; else the ranks of that size's first WST; else 1)
-calib_core_h() { awk -v r="$2" '/ end$/ { for (i = 1; i < NF; ++i) if ($i == "seconds") t += $(i + 1) } END { printf "%.3f", t * r / 3600 }' cal_"$1"/*/calibration.log 2> /dev/null; }
+calib_core_h() {  # none yet (a calibration still making its specimen): 0
+  local logs=(cal_"$1"/*/calibration.log)
+  [ -e "${logs[0]}" ] || { printf "0.000"; return; }
+  awk -v r="$2" '/ end$/ { for (i = 1; i < NF; ++i) if ($i == "seconds") t += $(i + 1) } END { printf "%.3f", t * r / 3600 }' "${logs[@]}"; }
 calib_ranks() { cat "cal_$1/ranks.txt" 2> /dev/null || awk -v n="$1" '$1 == n { r = $5; exit } END { print r == "" ? 1 : r }' ladder_runs.txt; }
 cal=""
 for c in cal_*; do [ -d "$c" ] || continue; n=${c#cal_}; cal+="$n=$(calib_core_h "$n" "$(calib_ranks "$n")") "; done
@@ -67,16 +78,21 @@ END {
   for (i = 1; i <= ns; ++i) for (j = i + 1; j <= ns; ++j) if (list[j] < list[i]) { t = list[i]; list[i] = list[j]; list[j] = t }
   split("inf 3", order, " ")
   print "## Per size (mean +- standard deviation over the packings; D = mean sphere diameter)\n"
-  print "| material | spheres | D [mm] | packings | F_H,max [N] | G_f [J/m^2] | sigma_NT [MPa] | B | G_f, cut-off 0.3 [J/m^2] | B, cut-off 0.3 | G_f change per doubling from the size before | WST core-hours (mean per run) | calibration core-hours |"
+  print "| material | spheres | D [mm] | packings | F_H,max [N] | G_f [J/m^2] | sigma_NT [MPa] | B | G_f, cut-off 0.3 [J/m^2] | B, cut-off 0.3 | G_f change per doubling from the size before (+- standard error over the packings) | WST core-hours (mean per run) | calibration core-hours |"
   print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for (o = 1; o <= 2; ++o) { m = order[o]; if (!(m in mats)) continue
     prev = ""; nsm = 0
     for (i = 1; i <= ns; ++i) { key = list[i] SUBSEP m; if (!(key in N)) continue
       ch = ""
-      if (prev != "" && prev > 0) {  # per doubling: (ratio of the means)^(1 / log2 of the count ratio) - 1
-        step[m, nsm] = (mean(key, 2) / prev) ^ (log(2) / log(list[i] / prevn)) - 1; from[m, nsm] = prevn
-        ch = sprintf("%+.1f %%", 100 * step[m, nsm]) }
-      prev = mean(key, 2); prevn = list[i]; nsm++; nsizes[m] = nsm
+      if (prev != "") { from[m, nsm] = prevn; step[m, nsm] = "nan"; ch = "- (a mean G_f <= 0)" }
+      if (prev != "" && prev > 0 && mean(key, 2) > 0) {  # per doubling: (ratio of the means)^(ln 2 / ln of the count ratio) - 1
+        e = log(2) / log(list[i] / prevn)
+        step[m, nsm] = (mean(key, 2) / prev) ^ e - 1
+        ch = sprintf("%+.1f %%", 100 * step[m, nsm])
+        # its standard error from the spread over the packings: (1 + change) e sqrt(se_i^2 / G_i^2 + se_p^2 / G_p^2), se = sd / sqrt(n)
+        if (N[key] >= 2 && prevN >= 2)
+          ch = ch sprintf(" +- %.1f %%", 100 * (1 + step[m, nsm]) * e * sqrt(sd(key, 2)^2 / N[key] / mean(key, 2)^2 + prevsd^2 / prevN / prev^2)) }
+      prev = mean(key, 2); prevn = list[i]; prevN = N[key]; prevsd = N[key] >= 2 ? sd(key, 2) : 0; nsm++; nsizes[m] = nsm
       printf "| %s | %d | %.3f | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %.3f (%.3f) | %s |\n",
         m == "inf" ? "m = inf (MgO-like)" : "m = 3 (MH15-like)", list[i], sizes[list[i]], N[key], seeds[key],
         pm(key, 1, "%.1f", 1), pm(key, 2, "%.2f", 1), pm(key, 3, "%.2f", 1e-6), pm(key, 4, "%.2f", 1), pm(key, 5, "%.2f", 1), pm(key, 6, "%.2f", 1),
@@ -89,7 +105,7 @@ END {
   for (o = 1; o <= 2; ++o) { m = order[o]; if (!(m in mats)) continue
     if (nsizes[m] < 2) { printf "G_f, m = %s: one size only\n", m; continue }
     # the smallest size from which every further doubling moves G_f by less than 5 %
-    at = ""; for (j = nsizes[m] - 1; j >= 1; --j) { c = step[m, j] < 0 ? -step[m, j] : step[m, j]; if (c >= 0.05) break; at = from[m, j] }
+    at = ""; for (j = nsizes[m] - 1; j >= 1; --j) { if (step[m, j] == "nan") break; c = step[m, j] < 0 ? -step[m, j] : step[m, j]; if (c >= 0.05) break; at = from[m, j] }
     printf "G_f, m = %s: %s\n", m, at == "" ? "moves by 5 % or more per doubling at the last step: not converged within these sizes" : "every doubling from " at " spheres on moves it by less than 5 %"
   }
   print "\n## Straight line against the sphere diameter over every run, Q = Q_0 + a D (Q_0: extrapolated to D -> 0; +- one standard error)\n"
@@ -100,7 +116,7 @@ END {
     for (q = 1; q <= nq; ++q) { fit(m, q)
       sc = q == 3 ? 1e-6 : 1
       if (FIT0 == "nan") { printf "| m = %s | %s | - (fewer than 3 sizes or 4 runs) | - | - | %d |\n", m, Q[q], nr; continue }
-      printf "| m = %s | %s | %.3g +- %.2g | %.3g +- %.2g | %.1f | %d |\n", m, Q[q], FIT0 * sc, FITS * sc, FITA * sc, FITAS * sc, (FITAS > 0 ? FITA / FITAS : 0), nr
+      printf "| m = %s | %s | %.3g +- %.2g | %.3g +- %.2g | %s | %d |\n", m, Q[q], FIT0 * sc, FITS * sc, FITA * sc, FITAS * sc, (FITAS > 0 ? sprintf("%.1f", FITA / FITAS) : "- (no residual)"), nr
       # the fit line from D = 0 to the largest D, in the columns of size_m*.txt (G_f in 3, B in 5)
       if (q == 2) printf "0 0 %.6g 0 0 0\n%.6g 0 %.6g 0 0 0\n", FIT0, sizes[list[1]], FIT0 + FITA * sizes[list[1]] > ("fit_m" m "_q" q ".txt")
       if (q == 4) printf "0 0 0 0 %.6g 0\n%.6g 0 0 0 %.6g 0\n", FIT0, sizes[list[1]], FIT0 + FITA * sizes[list[1]] > ("fit_m" m "_q" q ".txt")
