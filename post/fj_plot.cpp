@@ -4,7 +4,7 @@
 //
 //   fj_plot TABLE OUT.png --x 2 --y 3 [--xlabel ...] [--ylabel ...] [--title ...]
 //           [--xscale 1] [--yscale 1] [--also TABLE2 --also TABLE3 ...] [--label A --label B ...]
-//           [--yerr COLUMN] [--dashed TABLE ...] [--legend top-right|top-left|bottom-right]
+//           [--yerr COLUMN] [--dashed TABLE ...] [--legend top-right|top-left|bottom-right] [--headroom F]
 //   --also adds curves from more tables (same columns); --label names the curves in a legend (the
 //   tables', then the dashed ones'); --yerr draws y -+ that column (scaled as y) as error bars on
 //   the tables' points; --dashed adds model lines (a fit, a law: dashed, no markers, no bars).
@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
   app.add_option("--label", labels, "legend text of each curve in order, the dashed ones last (repeatable)");
   std::string legend_at = "top-right";
   app.add_option("--legend", legend_at, "where the legend goes")->check(CLI::IsMember({"top-right", "top-left", "bottom-right"}));
+  double headroom = 0;
+  app.add_option("--headroom", headroom, "grow the y range above the data by this fraction of its span (room for the legend)")
+      ->check(CLI::Range(0.0, 5.0));
   app.add_option("--yerr", c.yerr, "column of error-bar half-widths (1-based; scaled by --yscale)")->check(CLI::Range(1, 10000));
   app.add_option("--dashed", dashed, "a table drawn as a dashed model line, same columns, no error bars (repeatable)")->check(CLI::ExistingFile);
   if (const int status = fj::post::cli::parse(app, argc, argv, "fj_plot"); status >= 0) return status;
@@ -100,7 +103,7 @@ int main(int argc, char** argv) {
     }
     const auto where = legend_at == "top-left" ? fj::post::LegendAt::top_left
                        : legend_at == "bottom-right" ? fj::post::LegendAt::bottom_right : fj::post::LegendAt::top_right;
-    fj::post::plot_png(out, curves, xlabel, ylabel, title, where);  // post/lib/plot.h
+    fj::post::plot_png(out, curves, xlabel, ylabel, title, where, headroom);  // post/lib/plot.h
     std::printf("fj_plot: %zu points -> %s\n", points, out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fj_plot: %s\n", e.what());

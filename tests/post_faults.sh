@@ -138,6 +138,7 @@ fj_plot_bad_numbers)
   expect 1 "fj_plot: err.txt:1: the --yerr value times --yscale is not a finite number >= 0" "$build/fj_plot" err.txt t.png --yerr 3
   expect 1 "fj_plot: err.txt:1: fewer than 4 numbers" "$build/fj_plot" err.txt t.png --yerr 4
   expect 2 "fj_plot: --legend: middle not in {top-right,top-left,bottom-right}" "$build/fj_plot" err.txt t.png --legend middle
+  expect 2 "fj_plot: --headroom: Value 6 not in range 0.000000 to 5.000000" "$build/fj_plot" err.txt t.png --headroom 6
   absent t.png ;;
 fj_bounds_infinite_modulus)
   expect 2 "fj_bounds: E1: inf: allowed \(0, 1e\+15\] Pa \(a finite number\)" "$build/fj_bounds" inf 0.2 1e9 0.2

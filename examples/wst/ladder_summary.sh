@@ -138,7 +138,7 @@ plot() {  # OUT Y-COLUMN ERR-COLUMN FIT-Q YLABEL TITLE
   for p in "${tables[@]:1}"; do also+=(--also "$p"); done
   for p in "${fits[@]}"; do [ "$p" = --dashed ] || labels+=(--label "straight-line fit, $(echo "$p" | sed 's/fit_m\(.*\)_q.*/m = \1/')"); done
   "$build/fj_plot" "${tables[0]}" "$1" --x 1 --y "$2" --yerr "$3" "${also[@]}" "${fits[@]}" "${labels[@]}" \
-    --xlabel "mean sphere diameter D [mm]" --ylabel "$5" --title "$6" --legend top-left
+    --xlabel "mean sphere diameter D [mm]" --ylabel "$5" --title "$6" --legend top-left --headroom 0.45
 }
 plot gf_size.png 3 4 2 "G_f [J/m^2]" "WST fracture energy against sphere size (mean +- sd over packings)"
 plot b_size.png 5 6 4 "brittleness number B" "WST brittleness number against sphere size (mean +- sd over packings)"

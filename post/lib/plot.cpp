@@ -187,7 +187,7 @@ void render_png(const std::string& out, const std::function<void()>& draw) {
 }
 
 void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title, LegendAt where) {
+              const std::string& ylabel, const std::string& title, LegendAt where, double headroom) {
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   bool any = false;
   for (const Curve& c : curves)
@@ -202,6 +202,7 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
     }
   if (!any) throw std::runtime_error(out + ": nothing to plot");
   if (curves.front().shade) lo[1] = std::min(lo[1], 0.0);
+  hi[1] += headroom * (hi[1] - lo[1]);
   double x0, x1, y0, y1;
   limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
   limits(lo[1], hi[1], y0, y1, (out + ": y").c_str());

@@ -37,7 +37,8 @@ void plot_axes(double x0, double x1, double y0, double y1);
 // or when the file is not whole (a PNG ending in its IEND chunk). Constant data is drawn with a
 // padded range.
 void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title, LegendAt legend = LegendAt::top_right);
+              const std::string& ylabel, const std::string& title, LegendAt legend = LegendAt::top_right,
+              double headroom = 0);  // headroom: the y range grows by this fraction of the data's span above (room for the legend)
 
 // A histogram as filled bars [low_i, high_i] x [0, height_i] (light blue, outlined) under the
 // curves of `over` (e.g. a law's density); written like plot_png.
