@@ -159,6 +159,7 @@ run_tasks() {  # in order: a task starts when the one it waits for is done and i
     done
     for ((k = 0; k < n; ++k)); do   # start what may start, in order (no task passes one that waits for cores)
       [ "${state[k]}" = pending ] || continue
+      if is_done "${t_name[k]}"; then state[k]=done; continue; fi   # done meanwhile by another ladder on OUT
       dep=done
       [ "${t_dep[k]}" = - ] || dep=${state[$(dep_index "${t_dep[k]}")]}
       case $dep in
