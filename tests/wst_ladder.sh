@@ -126,6 +126,27 @@ check $? "m = 3: converged from 3,330 spheres ($(grep '^G_f, m = 3' out/ladder_s
 grep -q "^G_f, m = inf: moves by 5 % or more per doubling at the last step" out/ladder_summary.md
 check $? "m = inf: not converged (-14 % per doubling)"
 
+# (2b) a ladder whose coarsest size is off the line (its mean 2 above 2 + 3 D, packings -+0.1, pure
+#      error 8 x 0.01 on 4 degrees of freedom): over the four sizes the lack of fit is far above that
+#      scatter (p < 1e-4), so the coarsest is dropped, and the three finest, exactly on the line, give
+#      Q_0 = 2, a = 3, p = 1; the F tail itself against tabulated 5 % points
+mkdir -p lof && (
+  cd lof || exit 1
+  for n in 1665 3330 6660 13320; do
+    D=$(diam "$n") off=0; [ "$n" = 1665 ] && off=2
+    run "$n" 7 inf "$(awk -v d="$D" -v o="$off" 'BEGIN { printf "%.10g", 2 + 3 * d + o + 0.1 }')" 1 100 1
+    run "$n" 11 inf "$(awk -v d="$D" -v o="$off" 'BEGIN { printf "%.10g", 2 + 3 * d + o - 0.1 }')" 1 100 1
+  done
+  bash "$ex/ladder_summary.sh" out "$build" > summary.txt 2>&1 )
+f=$(grep "^| m = inf | G_f \[J/m^2\] |" lof/out/ladder_summary.md)
+[ "$(echo $(cell "$f" 3) | cut -d' ' -f1)" = 2 ] && [ "$(echo $(cell "$f" 4) | cut -d' ' -f1)" = 3 ] &&
+  [ "$(echo $(cell "$f" 7))" = "3330, 6660, 13320" ] && [ "$(echo $(cell "$f" 8))" = 1 ]
+check $? "a coarsest size off the line is dropped by the lack-of-fit test: Q_0 = 2, a = 3 over 3,330-13,320 ($f)"
+# the F tail against tabulated 5 % points: F(1, 10) = 4.965, F(2, 4) = 6.944, F(3, 20) = 3.098
+p=$(awk -f <(sed -n "/^function f_upper/,/^BEGIN { nq/p" "$ex/ladder_summary.sh" | sed '$d'; echo 'BEGIN { printf "%.4f %.4f %.4f", f_upper(4.965, 1, 10), f_upper(6.944, 2, 4), f_upper(3.098, 3, 20) }'))
+[ "$p" = "0.0500 0.0500 0.0500" ]
+check $? "the F distribution's upper tail at tabulated 5 % points: $p"
+
 # (3) a calibrated material from fjcalibrate's files (stored: the 3,330-sphere ladder size's calibrations on
 #     the 5,000-sphere tension specimen, two simulations each): the stage row's parameter and its simulation's E_ap and strength
 data=$here/post/data/ladder_cal

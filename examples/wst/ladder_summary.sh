@@ -4,7 +4,8 @@
 # up to the cut-off 0.15 F_H,max after the peak; G_f and B also with the cut-off 0.3), the change
 # of the mean G_f per doubling of the sphere count, a straight-line fit of each quantity against
 # the mean sphere diameter D over every run (Q = Q_0 + a D, the first-order discretisation error;
-# Q_0 the extrapolation to D -> 0, with its standard error), the cost in core-hours, and the plots
+# Q_0 the extrapolation to D -> 0, with its standard error; over the finest sizes it fits: the
+# coarsest dropped while a lack-of-fit F test against the packings' scatter gives p < 0.05), the cost in core-hours, and the plots
 # of G_f and B against D with error bars (one standard deviation over the packings).
 # Writes OUT/ladder_runs.txt, OUT/ladder_summary.md (also printed), OUT/gf_size.png, OUT/b_size.png.
 # usage: ladder_summary.sh OUT BUILD_DIR
@@ -54,17 +55,52 @@ function add(k, q, x) { S[k, q] += x; SS[k, q] += x * x }
 function mean(k, q) { return S[k, q] / N[k] }
 function sd(k, q,   v) { v = (SS[k, q] - S[k, q]^2 / N[k]) / (N[k] - 1); return v > 0 ? sqrt(v) : 0 }   # N[k] >= 2
 function pm(k, q, f, sc) { return N[k] < 2 ? sprintf(f " (one)", mean(k, q) * sc) : sprintf(f " +- " f, mean(k, q) * sc, sd(k, q) * sc) }
-function fit(m, q,   i, n, nd, seen, sx, sy, sxx, sxy, xb, yb, a, b, s2, r) {  # y = b + a x over the runs of material m
-  n = nd = 0; sx = sy = sxx = sxy = 0
-  for (i = 1; i <= R; ++i) if (rm[i] == m) { n++; sx += rx[i]; sy += ry[i, q]; if (!(rx[i] in seen)) { seen[rx[i]] = 1; nd++ } }
-  FIT0 = "nan"
+function fit_range(m, q, dmax,   i, n, nd, seen, sx, sy, sxx, sxy, xb, yb, a, b, sse, spe, r, ys, yn, d) {  # y = b + a x over the runs of m with D <= dmax
+  n = nd = 0; sx = sy = sxx = sxy = sse = spe = 0
+  for (i = 1; i <= R; ++i) if (rm[i] == m && rx[i] <= dmax) { n++; sx += rx[i]; sy += ry[i, q]; ys[rx[i]] += ry[i, q]; yn[rx[i]]++; if (!(rx[i] in seen)) { seen[rx[i]] = 1; nd++ } }
+  FIT0 = "nan"; FITK = nd; FITN = n; FITP = "nan"
   if (nd < 3 || n < 4) return   # a trend needs three sizes and a residual at least
   xb = sx / n; yb = sy / n
-  for (i = 1; i <= R; ++i) if (rm[i] == m) { sxx += (rx[i] - xb)^2; sxy += (rx[i] - xb) * (ry[i, q] - yb) }
-  a = sxy / sxx; b = yb - a * xb; s2 = 0
-  for (i = 1; i <= R; ++i) if (rm[i] == m) { r = ry[i, q] - b - a * rx[i]; s2 += r * r }
-  s2 /= n - 2
-  FIT0 = b; FITS = sqrt(s2 * (1 / n + xb^2 / sxx)); FITA = a; FITAS = sqrt(s2 / sxx)
+  for (i = 1; i <= R; ++i) if (rm[i] == m && rx[i] <= dmax) { sxx += (rx[i] - xb)^2; sxy += (rx[i] - xb) * (ry[i, q] - yb) }
+  a = sxy / sxx; b = yb - a * xb
+  for (i = 1; i <= R; ++i) if (rm[i] == m && rx[i] <= dmax) { r = ry[i, q] - b - a * rx[i]; sse += r * r; d = ry[i, q] - ys[rx[i]] / yn[rx[i]]; spe += d * d }
+  FIT0 = b; FITS = sqrt(sse / (n - 2) * (1 / n + xb^2 / sxx)); FITA = a; FITAS = sqrt(sse / (n - 2) / sxx)
+  # lack of fit against the scatter of the packings (pure error): F = (SS_lof / (k - 2)) / (SS_pe / (n - k))
+  if (n > nd && spe > 0) FITP = f_upper((sse - spe > 0 ? sse - spe : 0) / (nd - 2) / (spe / (n - nd)), nd - 2, n - nd)
+  else if (n > nd) FITP = sse - spe > 1e-12 * (sse + 1e-300) ? 0 : 1
+}
+# the straight line over the finest sizes that it fits: the coarsest dropped while the lack of fit has p < 0.05
+function fit(m, q,   j, nd, ds, i, t, seen) {
+  nd = 0; for (i = 1; i <= R; ++i) if (rm[i] == m && !(rx[i] in seen)) { seen[rx[i]] = 1; ds[++nd] = rx[i] }
+  for (i = 1; i <= nd; ++i) for (j = i + 1; j <= nd; ++j) if (ds[j] > ds[i]) { t = ds[i]; ds[i] = ds[j]; ds[j] = t }
+  FITWHY = "fewer than 3 sizes or 4 runs"
+  for (j = 1; j <= nd - 2; ++j) {
+    fit_range(m, q, ds[j])
+    if (FIT0 == "nan") return
+    if (FITP == "nan" || FITP >= 0.05) { FITDMAX = ds[j]; return }
+  }
+  FIT0 = "nan"; FITWHY = "not straight in D over any 3 or more finest sizes (lack of fit p < 0.05)"
+}
+# upper tail of the F distribution, P(F > f) = I_x(d2 / 2, d1 / 2), x = d2 / (d2 + d1 f) (Numerical Recipes 6.4)
+function f_upper(f, d1, d2) { return f <= 0 ? 1 : betai(d2 / 2, d1 / 2, d2 / (d2 + d1 * f)) }
+function gammln(x,   t, ser, y, j, cof) {  # ln Gamma(x), Lanczos (Numerical Recipes 6.1)
+  split("76.18009172947146 -86.50532032941677 24.01409824083091 -1.231739572450155 0.001208650973866179 -0.000005395239384953", cof, " ")
+  y = x; t = x + 5.5; t -= (x + 0.5) * log(t); ser = 1.000000000190015
+  for (j = 1; j <= 6; ++j) ser += cof[j] / ++y
+  return -t + log(2.5066282746310005 * ser / x)
+}
+function betai(a, b, x,   bt) {  # regularised incomplete beta I_x(a, b)
+  if (x <= 0) return 0; if (x >= 1) return 1
+  bt = exp(gammln(a + b) - gammln(a) - gammln(b) + a * log(x) + b * log(1 - x))
+  return x < (a + 1) / (a + b + 2) ? bt * betacf(a, b, x) / a : 1 - bt * betacf(b, a, 1 - x) / b
+}
+function betacf(a, b, x,   m, m2, aa, c, d, del, h) {  # its continued fraction (modified Lentz)
+  c = 1; d = 1 - (a + b) * x / (a + 1); if (d * d < 1e-60) d = 1e-30; d = 1 / d; h = d
+  for (m = 1; m <= 300; ++m) { m2 = 2 * m
+    aa = m * (b - m) * x / ((a - 1 + m2) * (a + m2)); d = 1 + aa * d; if (d * d < 1e-60) d = 1e-30; c = 1 + aa / c; if (c * c < 1e-60) c = 1e-30; d = 1 / d; h *= d * c
+    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + 1 + m2)); d = 1 + aa * d; if (d * d < 1e-60) d = 1e-30; c = 1 + aa / c; if (c * c < 1e-60) c = 1e-30; d = 1 / d; del = d * c; h *= del
+    if ((del - 1)^2 < 1e-24) break }
+  return h
 }
 BEGIN { nq = split("F_H,max [N]|G_f [J/m^2]|sigma_NT [MPa]|B|G_f, cut-off 0.3 [J/m^2]|B, G_f cut-off 0.3", Q, "|"); split("8 9 10 11 12 13", col, " ")
   k = split(cal, w, " "); for (i = 1; i <= k; ++i) { split(w[i], p, "="); calh[p[1]] = p[2] } }
@@ -108,18 +144,21 @@ END {
     at = ""; for (j = nsizes[m] - 1; j >= 1; --j) { if (step[m, j] == "nan") break; c = step[m, j] < 0 ? -step[m, j] : step[m, j]; if (c >= 0.05) break; at = from[m, j] }
     printf "G_f, m = %s: %s\n", m, at == "" ? "moves by 5 % or more per doubling at the last step: not converged within these sizes" : "every doubling from " at " spheres on moves it by less than 5 %"
   }
-  print "\n## Straight line against the sphere diameter over every run, Q = Q_0 + a D (Q_0: extrapolated to D -> 0; +- one standard error)\n"
-  print "| material | quantity | Q_0 | a [per mm] | slope / its standard error | runs |"
-  print "| --- | --- | --- | --- | --- | --- |"
+  print "\n## Straight line against the sphere diameter, Q = Q_0 + a D (Q_0: extrapolated to D -> 0; +- one standard error), over the finest sizes it fits\n"
+  print "(the coarsest size is dropped while the line misses the means by more than the packings scatter: lack-of-fit F test, p < 0.05)\n"
+  print "| material | quantity | Q_0 | a [per mm] | slope / its standard error | runs | sizes (spheres) used | lack of fit p |"
+  print "| --- | --- | --- | --- | --- | --- | --- | --- |"
   for (o = 1; o <= 2; ++o) { m = order[o]; if (!(m in mats)) continue
     nr = 0; for (i = 1; i <= R; ++i) if (rm[i] == m) nr++
     for (q = 1; q <= nq; ++q) { fit(m, q)
       sc = q == 3 ? 1e-6 : 1
-      if (FIT0 == "nan") { printf "| m = %s | %s | - (fewer than 3 sizes or 4 runs) | - | - | %d |\n", m, Q[q], nr; continue }
-      printf "| m = %s | %s | %.3g +- %.2g | %.3g +- %.2g | %s | %d |\n", m, Q[q], FIT0 * sc, FITS * sc, FITA * sc, FITAS * sc, (FITAS > 0 ? sprintf("%.1f", FITA / FITAS) : "- (no residual)"), nr
-      # the fit line from D = 0 to the largest D, in the columns of size_m*.txt (G_f in 3, B in 5)
-      if (q == 2) printf "0 0 %.6g 0 0 0\n%.6g 0 %.6g 0 0 0\n", FIT0, sizes[list[1]], FIT0 + FITA * sizes[list[1]] > ("fit_m" m "_q" q ".txt")
-      if (q == 4) printf "0 0 0 0 %.6g 0\n%.6g 0 0 0 %.6g 0\n", FIT0, sizes[list[1]], FIT0 + FITA * sizes[list[1]] > ("fit_m" m "_q" q ".txt")
+      if (FIT0 == "nan") { printf "| m = %s | %s | - (%s) | - | - | %d | - | - |\n", m, Q[q], FITWHY, nr; continue }
+      used = ""; for (i = ns; i >= 1; --i) if (sizes[list[i]] <= FITDMAX && (list[i] SUBSEP m) in N) used = list[i] (used == "" ? "" : ", ") used
+      printf "| m = %s | %s | %.3g +- %.2g | %.3g +- %.2g | %s | %d | %s | %s |\n", m, Q[q], FIT0 * sc, FITS * sc, FITA * sc, FITAS * sc,
+        (FITAS > 0 ? sprintf("%.1f", FITA / FITAS) : "- (no residual)"), FITN, used, FITP == "nan" ? "- (one packing per size)" : sprintf("%.2g", FITP)
+      # the fit line from D = 0 to the largest D it used, in the columns of size_m*.txt (G_f in 3, B in 5)
+      if (q == 2) printf "0 0 %.6g 0 0 0\n%.6g 0 %.6g 0 0 0\n", FIT0, FITDMAX, FIT0 + FITA * FITDMAX > ("fit_m" m "_q" q ".txt")
+      if (q == 4) printf "0 0 0 0 %.6g 0\n%.6g 0 0 0 %.6g 0\n", FIT0, FITDMAX, FIT0 + FITA * FITDMAX > ("fit_m" m "_q" q ".txt")
     }
   }
 }' ladder_runs.txt > ladder_summary.md.part
