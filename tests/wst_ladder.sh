@@ -126,6 +126,12 @@ check $? "m = 3: converged from 3,330 spheres ($(grep '^G_f, m = 3' out/ladder_s
 grep -q "^G_f, m = inf: moves by 5 % or more per doubling at the last step" out/ladder_summary.md
 check $? "m = inf: not converged (-14 % per doubling)"
 
+# a full disk (a 512-byte file limit): the summary fails, leaves no .part, keeps the whole earlier summary
+cp out/ladder_summary.md before.md
+(ulimit -f 1; bash "$ex/ladder_summary.sh" out "$build" > /dev/null 2>&1); st=$?
+[ "$st" -ne 0 ] && ! ls out/*.part > /dev/null 2>&1 && cmp -s before.md out/ladder_summary.md
+check $? "a full disk: the summary exits non-zero ($st), no half-written file, the earlier summary whole"
+
 # (2b) a ladder whose coarsest size is off the line (its mean 2 above 2 + 3 D, packings -+0.1, pure
 #      error 8 x 0.01 on 4 degrees of freedom): over the four sizes the lack of fit is far above that
 #      scatter (p < 1e-4), so the coarsest is dropped, and the three finest, exactly on the line, give

@@ -13,6 +13,7 @@ set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: ladder_summary.sh OUT BUILD_DIR" >&2; exit 2; }
 out=$1 build=$2
 cd "$out"
+trap 'rm -f ladder_runs.txt.part ladder_summary.md.part' EXIT   # a stopped summary leaves no half-written file
 value() { awk -v k="$2" '$1 == k { v = $2; exit } END { print v == "" ? "nan" : v }' "$1"; }   # nan: not there
 # one row per finished run; D = 2 x the mean radius 0.665 mm x s, s = (3330 / N)^(1/3) (make_wst_specimen.sh)
 {
@@ -27,7 +28,7 @@ value() { awk -v k="$2" '$1 == k { v = $2; exit } END { print v == "" ? "nan" : 
       "$(value "$d/fjpost.txt" brittleness_B) $(value "$d/fjpost_cut03.txt" G_f_J_per_m2) $(value "$d/fjpost_cut03.txt" brittleness_B)" \
       "$(value "$d/fjpost.txt" crack_spread_over_bond_radius) $s0 $e $ft"
   done | sort -k4,4 -k1,1n -k3,3n
-} > ladder_runs.txt
+} > ladder_runs.txt.part && mv ladder_runs.txt.part ladder_runs.txt   # whole or absent
 [ "$(grep -vc '^#' ladder_runs.txt)" -gt 0 ] || { echo "ladder_summary: no finished WST under $out" >&2; exit 1; }
 # a run with a value missing is left out, with a warning (ladder_runs_incomplete.txt lists it)
 awk '!/^#/ && (NF != 17 || /nan/)' ladder_runs.txt > ladder_runs_incomplete.txt
