@@ -25,6 +25,13 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6} mh15_strength=${FJ_MH15_STRENGTH:-6.5e6}
 mgo_start=${FJ_MGO_START:-6e6} mh15_start=${FJ_MH15_START:-6e6}
+# refused before the specimen is made (fjcalibrate would refuse them only after it)
+for v in "FJ_MGO_START $mgo_start" "FJ_MH15_START $mh15_start" "FJ_MH15_STRENGTH $mh15_strength" "FJ_AS_STRENGTH $as_strength"; do
+  read -r name value <<< "$v"
+  awk -v x="$value" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "calibration: $name $value: allowed (0, 1e12) Pa" >&2; exit 2; }
+done
+[[ ${FJ_NP:-1} =~ ^[1-9][0-9]*$ ]] || { echo "calibration: FJ_NP ${FJ_NP}: allowed an integer >= 1 (MPI ranks)" >&2; exit 2; }
+[[ $count =~ ^[1-9][0-9]*$ ]] || { echo "calibration: FJ_COUNT $count: allowed an integer >= 1 (spheres)" >&2; exit 2; }
 jobs=(--np "${FJ_NP:-1}")
 [ -z "${FJ_JOBS:-}" ] || jobs+=(--jobs "$FJ_JOBS")
 out=$(realpath -m "${FJ_OUT:-$here/out}")

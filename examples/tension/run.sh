@@ -19,6 +19,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
+[[ $np =~ ^[1-9][0-9]*$ ]] || { echo "tension: ranks '$np': allowed an integer >= 1" >&2; exit 2; }
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7} sigma0=${FJ_SIGMA0:-11.852e6}
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out}

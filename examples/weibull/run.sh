@@ -10,6 +10,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${FJ_BUILD:-$here/../../build}
 np=${1:-1}
+[[ $np =~ ^[1-9][0-9]*$ ]] || { echo "weibull: ranks '$np': allowed an integer >= 1" >&2; exit 2; }
 out=${FJ_OUT:-$here/out} sigma0=${FJ_SIGMA0:-11.852e6}
 awk -v x="$sigma0" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "weibull: FJ_SIGMA0 $sigma0: allowed (0, 1e12) Pa" >&2; exit 2; }
 mkdir -p "$out" && cd "$out"

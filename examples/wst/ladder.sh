@@ -115,7 +115,7 @@ is_done() {  # task name: its result is there
 }
 
 calibrate() {  # N MATERIAL...: calibrations on the tension specimen of N's sphere size -> cal_N/materials.txt
-  local n=$1 c m found; shift
+  local n=$1 c; shift
   FJ_COUNT=$(tension_count "$n") FJ_OUT="$out/cal_$n" FJ_NP=${ranks[$n]} FJ_JOBS=1 FJ_BUILD=$build \
     FJ_MGO_START=${cal_start[$n]%/*} FJ_MH15_START=${cal_start[$n]#*/} bash "$here/../calibration/run.sh" "$@"
   echo "${ranks[$n]}" > "$out/cal_$n/ranks.txt"   # for the cost in core-hours
