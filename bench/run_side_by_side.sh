@@ -28,18 +28,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 export OMPI_MCA_hwloc_base_binding_policy=none
 has() { [[ " $parts " == *" $1 "* ]]; }
 
-specimen() {  # specimen CELLS: lattice_N.data and its grown twin hertz_N.data
-  if [ "${FJ_SIDE_SPECIMEN:-lattice}" = pack ]; then
-    # (one atom type declared as two: the bench deck sets properties for two types)
-    [ -f "lattice_$1.data" ] || { "$build/fj_pack" "lattice_$1.data" --count "$1" --phi 0.63 --aspect 1 1 2.5 --force > /dev/null &&
-      sed -i 's/^1 atom types$/2 atom types/' "lattice_$1.data"; }
-  else
-    [ -f "lattice_$1.data" ] || "$build/fj_lattice" "lattice_$1.data" "$1" "$1" "$1" 0.001 > /dev/null
-  fi
-  # the diameter (3rd column of an atom line) + 6e-5 m + 1e-12: a pair overlaps iff its gap < 6e-5 m
-  [ -f "hertz_$1.data" ] || awk '/^Atoms/ { atoms = 1; print; next } atoms && NF >= 7 { $3 = sprintf("%.17g", $3 + 6e-5 + 1e-12) } { print }' \
-    "lattice_$1.data" > "hertz_$1.data"
-}
+. "$here/lib/specimen.sh"  # specimen CELLS: lattice_N.data and its same-pairs Hertz twin hertz_N.data
 deck() {  # deck RANKS CASE CELLS [ARGS...]: one run; prints its output (with MAXRSS_KB for 1 rank)
   local np=$1 c=$2 n=$3 data
   shift 3

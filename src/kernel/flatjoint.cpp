@@ -26,15 +26,14 @@ struct NewState {
   double fs[2 * Layout::kMaxElements];
 };
 
-// Sub-model 5: the interface sums as forces and moments on the two bodies (global frame).
+// Sub-model 5 (law/intact.inl): the interface sums as forces and moments on the two bodies.
 void assemble(const Kinematics& k, const law::InterfaceSums& s, Result& r) {
-  const Frame& f = k.f;
-  const Vec3 force2 = -s.fn * f.n + s.fsx * f.t1 + s.fsy * f.t2;
-  r.moment2 = -s.qy * f.t1 + s.qx * f.t2 + s.twist * f.n;
-  r.force2 = force2;
-  r.force1 = -force2;
-  r.torque2 = r.moment2 + (-k.c2 * f.n).cross(force2);
-  r.torque1 = -r.moment2 + (k.c1 * f.n).cross(r.force1);
+  const law::ForcesOf<double> f = law::forces_of<double>(k, s);
+  r.force1 = f.force1;
+  r.torque1 = f.torque1;
+  r.force2 = f.force2;
+  r.torque2 = f.torque2;
+  r.moment2 = f.moment2;
   r.normal_force = s.fn;
   r.gap = k.gap;
 }
@@ -46,11 +45,11 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
   const double rb = bp.rb, rb2 = rb * rb;
   // opening field u(rho) = dn + b.rho with b = (-theta_2, theta_1) = n.(theta x rho) per unit rho;
   // elements are stored on the unit disc: rho = R_b rho_u, so B = R_b b acts on unit positions
-  const law::Deformation d{k.dn, -k.theta.y() * rb, k.theta.x() * rb, k.du.x(), k.du.y(), k.dtwist * rb};
+  const law::Deformation d{k.dn, -k.theta.y() * rb, k.theta.x() * rb, k.du_x, k.du_y, k.dtwist * rb};
   std::uint32_t mt = b.tension_mask(), ms = b.shear_mask();
   const double ten = b.tensile_strength(), coh = b.cohesion();
   const double kq = bp.kn * rb2 * rb;
-  law::InterfaceSums sums;
+  law::InterfaceSums sums{};
   Result r;
   for (int e = 0; e < layout.size(); ++e) {
     const Element& el = layout[e];
@@ -152,17 +151,12 @@ int fail_remaining_in_tension(BondView b, const Layout& layout, long step) {
 // ------------------------------------------------------------------ parameters
 
 BondParams make_params(const Material& m, double r1, double r2) {
-  return make_params(m, std::tan(m.friction_angle * kPi / 180.0), r1, r2);
+  return make_params(m, tan_friction_angle(m), r1, r2);
 }
 
 BondParams make_params(const Material& m, double tan_phi, double r1, double r2) {
-  BondParams b;
-  b.kn = m.emod / (r1 + r2);  // k_n = E*/L, L = R1 + R2 (Potyondy 2012, emod/kratio method)
-  b.ks = b.kn / m.kratio;     // k_s = k_n / K*
-  b.rb = m.radius_multiplier * std::min(r1, r2);  // R_b = lambda min(R1, R2)
-  b.tan_phi = tan_phi;
-  b.mu = m.friction;
-  return b;
+  const double kn = law::normal_stiffness(m.emod, r1, r2);
+  return make_params(m, tan_phi, r1, r2, kn, law::shear_stiffness(kn, m.kratio));
 }
 
 Stiffness bond_stiffness(const BondParams& bp, double lever) {

@@ -27,6 +27,16 @@ namespace fj {
 
 BondParams make_params(const Material& m, double r1, double r2);
 BondParams make_params(const Material& m, double tan_phi, double r1, double r2);  // tan cached
+// ... with the stiffnesses per area k_n, k_s already made (four at once: the overload below)
+inline BondParams make_params(const Material& m, double tan_phi, double r1, double r2, double kn, double ks) {
+  BondParams b;
+  b.kn = kn;
+  b.ks = ks;
+  b.rb = m.radius_multiplier * (r1 < r2 ? r1 : r2);  // R_b = lambda min(R1, R2)
+  b.tan_phi = tan_phi;
+  b.mu = m.friction;
+  return b;
+}
 
 // True if the surface gap is within the installation gap.
 bool within_installation_gap(const Pair& p, double gap);

@@ -34,6 +34,11 @@ bool two_sided(const PropertySpec& s) { return s.lower.present && s.upper.presen
 
 }  // namespace
 
+double tan_friction_angle(const Material& m) {
+  constexpr double kPi = 3.14159265358979323846;
+  return std::tan(m.friction_angle * kPi / 180.0);
+}
+
 const std::vector<PropertySpec>& properties() {
   using M = Material;
   static const std::vector<PropertySpec> table = {

@@ -20,6 +20,9 @@ struct Material {          // per type pair, as the deck gives it
   double conductivity = 0;  // k: thermal conductivity of the bond's elements [W/(m K)] (fix flatjoint/conduction)
 };
 
+// tan(phi) of the pair's local friction angle (given in degrees).
+double tan_friction_angle(const Material& m);
+
 // Run settings that are one value (or one small vector) for the whole deck.
 struct Settings {
   int rings = 2, sectors = 8;      // flatjointElements (seed D3.1 Fig. 1: 2 x 8 = 16)

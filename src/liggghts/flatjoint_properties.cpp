@@ -18,7 +18,6 @@ namespace fjl {
 namespace {
 
 constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
-constexpr double kPi = 3.14159265358979323846;
 
 const char* style_word(fj::Style s) {
   return s == fj::Style::kPerTypePair ? "peratomtypepair"
@@ -129,7 +128,7 @@ DeckProperties read_properties(LAMMPS* lmp) {
       const std::string why = fj::check(law.m);
       if (!why.empty())
         refuse(lmp, std::string(kCaller) + ": " + why + " (atom types " + std::to_string(i) + " " + std::to_string(j) + ")");
-      law.tan_phi = std::tan(law.m.friction_angle * kPi / 180.0);
+      law.tan_phi = fj::tan_friction_angle(law.m);
     }
   return d;
 }

@@ -53,7 +53,7 @@ TEST_CASE("kinematics: a rigid rotation of the pair produces no slip and no rela
   p.x1 = mid + Eigen::AngleAxisd(a, Vec3::UnitZ()) * (f.p.x1 - mid);
   p.x2 = mid + Eigen::AngleAxisd(a, Vec3::UnitZ()) * (f.p.x2 - mid);
   const law::Kinematics k = law::kinematics(f.view(), p, dt, true);
-  CHECK(k.du.norm() < 1e-12 * R);
+  CHECK(k.du().norm() < 1e-12 * R);
   CHECK(std::fabs(k.theta.x()) + std::fabs(k.theta.y()) + std::fabs(k.theta.z()) < 1e-15);
   CHECK(k.dn == Approx(0).margin(1e-18));
 }
@@ -68,7 +68,7 @@ TEST_CASE("kinematics: a sliding sphere gives its displacement as slip, a spin a
   // du = slip of x2 - x1 minus the lever arms' rotation (c2 w2 x n), along t1/t2 of the frame
   const Vec3 slip_global = Vec3(0, 3e-9, 0);
   const Vec2 expected(slip_global.dot(k.f.t1), slip_global.dot(k.f.t2));
-  CHECK((k.du - expected).norm() < 1e-3 * 3e-9);
+  CHECK((k.du() - expected).norm() < 1e-3 * 3e-9);
   CHECK(k.dtwist == Approx(2.0 * dt).epsilon(1e-6));
   CHECK(k.c1 == Approx(k.c2));
 }
@@ -214,7 +214,7 @@ TEST_CASE("intact screen: the closed form equals the element sums and bounds eve
   // the same sums element by element
   double fs[2 * Layout::kMaxElements];
   law::element_shears_of_intact(f.view(), bp, f.layout, fs);
-  const law::Deformation d{k.dn, in.bx, in.by, k.du.x(), k.du.y(), k.dtwist * R};
+  const law::Deformation d{k.dn, in.bx, in.by, k.du_x, k.du_y, k.dtwist * R};
   double fn = 0, fsx = 0, fsy = 0, sigma_max = -1e300, tau_max = 0;
   for (int e = 0; e < f.layout.size(); ++e) {
     const law::ElementTrial t = law::element_trial(f.layout[e], bp, R * R, d, fs + 2 * e);

@@ -9,8 +9,10 @@
 
 #include "../layout.h"
 #include "../pair.h"
+#include "number.h"
 
 namespace fj::law {
+#include "element.inl"
 
 // The opening field of the interface, u(rho) = dn + B.rho_u on unit-disc positions rho_u, with
 // B = R_b (-theta_2, theta_1), and the step's tangential increments (centre slip, twist x R_b).
@@ -50,7 +52,7 @@ enum class Failure { kNone, kTension, kShear };
 inline Failure failure_mode(const ElementTrial& t, const BondParams& bp, double tensile, double cohesion) {
   const double sigma = bp.kn * t.u_c;
   if (sigma >= tensile && sigma > 0) return Failure::kTension;
-  const double strength = cohesion - sigma * bp.tan_phi;
+  const double strength = shear_strength(sigma, cohesion, bp.tan_phi);
   const double fs2 = t.fsx * t.fsx + t.fsy * t.fsy;
   if (strength < 0 || (fs2 > 0 && fs2 >= strength * strength * t.area * t.area)) return Failure::kShear;
   return Failure::kNone;
