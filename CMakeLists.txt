@@ -23,7 +23,7 @@ fj_generate_contact_style_headers("${LIGGGHTS_INCLUDE_DIR}" "${CMAKE_BINARY_DIR}
 set(FJ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 
 # ---------------------------------------------------------------- physics kernel (no LIGGGHTS)
-add_library(fj_kernel STATIC src/kernel/layout.cpp src/kernel/properties.cpp src/kernel/flatjoint.cpp src/kernel/flatjoint_batch.cpp src/kernel/weibull.cpp
+add_library(fj_kernel STATIC src/kernel/layout.cpp src/kernel/law/softening.cpp src/kernel/properties.cpp src/kernel/flatjoint.cpp src/kernel/flatjoint_batch.cpp src/kernel/weibull.cpp
             src/kernel/conduction.cpp src/kernel/bond_store.cpp)
 target_include_directories(fj_kernel PUBLIC src/kernel src/common)
 target_compile_definitions(fj_kernel PUBLIC FJ_MAX_ELEMENTS=${FJ_MAX_ELEMENTS})

@@ -2,10 +2,15 @@
 // it goes through (kernel, adapter, computes, tests).
 //
 // A state is two blocks: the core (slots kFlag..kDistPrev, kCore doubles, what every bond
-// needs) and the element shear forces (2 per element, what a bond needs only once an element
-// has failed: while intact they follow from the slip and the twist). Stored contiguously
-// (BondView(h): the core then the shears) or apart (BondView(core, shears): the add-on's bond
-// table, bond_store.h, gives a damaged bond a shear block and an intact one none).
+// needs) and the element block, what a bond needs only once an element is damaged (while intact
+// the shear forces follow from the slip and the twist): the element shear forces (2 per element)
+// and, in a deck with softening elements (flatjointFractureEnergy), the shear force of each
+// element's damaged part (2 per element) and its damage D (1 per element). Stored contiguously
+// (BondView(h): the core then the block) or apart (BondView(core, block): the add-on's bond
+// table, bond_store.h, gives a damaged bond a block and an intact one none).
+//
+// An element's state is in the two masks: bonded (neither bit), softening (both bits: 0 < D < 1),
+// separated in tension (tension bit alone) or in shear (shear bit alone).
 //
 // All slots are stored in the canonical orientation (body 1 = lower atom tag), so none flips
 // sign when the pair is seen from the other atom.
@@ -28,23 +33,27 @@ enum : int {
   kT1 = 2,            // interface frame first axis t1 (global, 3 slots)
   kNormal = 5,        // normal at the last update (global, 3 slots)
   kTheta = 8,         // relative rotation of body 2 w.r.t. 1 in (t1,t2,n) [rad] (3 slots)
-  kMaskTension = 11,  // bit e set: element e failed in tension
-  kMaskShear = 12,    // bit e set: element e failed in shear
-  kStepFirst = 13,    // time step of the first element failure (-1: none)
-  kStepLast = 14,     // time step of the last element failure (-1: none)
+  kMaskTension = 11,  // bit e alone: element e separated in tension (with kMaskShear's: softening)
+  kMaskShear = 12,    // bit e alone: element e separated in shear (with kMaskTension's: softening)
+  kStepFirst = 13,    // time step of the first damage of an element, softening or separation (-1: none)
+  kStepLast = 14,     // time step of the last one (-1: none)
   kTensile = 15,      // local tensile strength t of this bond [Pa]
   kCohesion = 16,     // local cohesion c of this bond [Pa]
   kSlip = 17,         // intact bond: accumulated tangential displacement U in (t1,t2) [m] (2 slots)
   kDistPrev = 19,     // centre distance at the last update [m] (with kNormal: x2 - x1 then)
   kCore = 20,         // doubles of the core block
-  kShear = 20,        // contiguous form: once an element failed, element shear forces on body 2
-                      // in (t1,t2) [N] (2 per element); while intact they follow from kSlip and the twist
-  kSize = kShear + 2 * Layout::kMaxElements  // contiguous form at the element cap
+  kShear = 20,        // contiguous form: once an element is damaged, the element block: shear forces on
+                      // body 2 in (t1,t2) [N] (2 per element; while intact they follow from kSlip and the
+                      // twist), then with softening the damaged parts' shear forces [N] (2 per element)
+                      // and the damage D of each element [-]
+  kSize = kShear + 5 * Layout::kMaxElements  // contiguous form at the element cap, with softening
 };
 }  // namespace slot
 
+// Doubles of an element block: 2 per element (shear forces), 5 with softening (and the damaged parts).
+inline int block_size(const Layout& l, bool softening) { return (softening ? 5 : 2) * l.size(); }
 // Doubles of a contiguous state with this layout (<= slot::kSize when the layout fits).
-inline int history_size(const Layout& l) { return slot::kShear + 2 * l.size(); }
+inline int history_size(const Layout& l, bool softening = false) { return slot::kShear + block_size(l, softening); }
 
 // Named access to one bond's history. D = double (BondView) or const double (ConstBondView);
 // the setters exist only for the former. Views are a pointer: pass them by value.
@@ -60,10 +69,10 @@ public:
 
   D* core() const { return h_; }
   D* shears() const { return s_; }
-  // The contiguous form (history_size(l) doubles) of this state.
-  void copy_to(double* out, const Layout& l) const {
+  // The contiguous form (history_size(l, softening) doubles) of this state.
+  void copy_to(double* out, const Layout& l, bool softening = false) const {
     for (int k = 0; k < slot::kCore; ++k) out[k] = h_[k];
-    for (int k = 0; k < 2 * l.size(); ++k) out[slot::kShear + k] = s_[k];
+    for (int k = 0; k < block_size(l, softening); ++k) out[slot::kShear + k] = s_[k];
   }
 
   // ---- read
@@ -79,16 +88,24 @@ public:
   std::uint32_t tension_mask() const { return static_cast<std::uint32_t>(h_[slot::kMaskTension]); }
   std::uint32_t shear_mask() const { return static_cast<std::uint32_t>(h_[slot::kMaskShear]); }
   bool intact() const { return (tension_mask() | shear_mask()) == 0; }
+  std::uint32_t softening_mask() const { return tension_mask() & shear_mask(); }
   double step_first_failure() const { return h_[slot::kStepFirst]; }  // -1: none
   double step_last_failure() const { return h_[slot::kStepLast]; }
   const double* element_shears() const { return s_; }  // 2 per element, (t1, t2)
-  int failed_tension() const { return __builtin_popcount(tension_mask()); }
-  int failed_shear() const { return __builtin_popcount(shear_mask()); }
-  int bonded_elements(const Layout& l) const { return l.size() - failed_tension() - failed_shear(); }
+  // softening elements (n: the layout's elements): the damaged part's shear force (t1, t2) and D
+  const double* damaged_shears(int n) const { return s_ + 2 * n; }
+  double damage(int e, int n) const { return s_[4 * n + e]; }
+  int failed_tension() const { return __builtin_popcount(tension_mask() & ~shear_mask()); }  // separated
+  int failed_shear() const { return __builtin_popcount(shear_mask() & ~tension_mask()); }
+  int softening() const { return __builtin_popcount(softening_mask()); }
+  int bonded_elements(const Layout& l) const {  // undamaged
+    return l.size() - __builtin_popcount(tension_mask() | shear_mask());
+  }
+  int separated_elements() const { return failed_tension() + failed_shear(); }
 
   // ---- write (BondView only)
   template <bool W = kWritable, class = std::enable_if_t<W>>
-  void clear(const Layout& l) const {
+  void clear(const Layout& l) const {  // (the core and the shear forces; nothing reads the rest while intact)
     for (int k = 0; k < slot::kCore; ++k) h_[k] = 0.0;
     for (int k = 0; k < 2 * l.size(); ++k) s_[k] = 0.0;
   }
@@ -141,6 +158,11 @@ public:
   void set_element_shear(int e, double fx, double fy) const {
     s_[2 * e] = fx;
     s_[2 * e + 1] = fy;
+  }
+  // the softening part of the block: the damaged parts' shear forces (2 per element), then D per element
+  template <bool W = kWritable, class = std::enable_if_t<W>>
+  void set_softening(const double* damaged_shears_then_damage, int n_elements) const {
+    for (int k = 0; k < 3 * n_elements; ++k) s_[2 * n_elements + k] = damaged_shears_then_damage[k];
   }
 
 private:

@@ -5,7 +5,7 @@
 namespace fj {
 
 const double* BondStore::zeros() {
-  static const double z[2 * Layout::kMaxElements] = {};
+  static const double z[5 * Layout::kMaxElements] = {};
   return z;
 }
 

@@ -1,8 +1,8 @@
 // The add-on's bond table: every bond state of one rank, compact (plain C++, no LIGGGHTS types).
 //
 // A record is a bond's core state (slot::kCore doubles) and the tags of its two atoms; a bond
-// with a failed element also gets a block of 2 x elements shear forces (an intact bond none:
-// its shears follow from the slip). LIGGGHTS' contact history keeps only a handle (record + 1)
+// with a damaged element also gets an element block (bond_state.h: 2 x elements shear forces, 5 x
+// elements with softening; an intact bond none: its shears follow from the slip). LIGGGHTS' contact history keeps only a handle (record + 1)
 // per neighbour entry; the LIGGGHTS side (fix_flatjoint_bonds) migrates records with their
 // atoms and writes them to restart files, and after every neighbour-list build re-makes the
 // table in the order the pair loop visits it (rebuild), which also drops what nobody refers
@@ -22,8 +22,9 @@ class BondStore {
 public:
   static constexpr int kCore = slot::kCore;
 
-  // shear doubles per damaged bond: 2 x the layout's elements (set before the first record)
-  void set_elements(int n_elements) { shear_doubles_ = 2 * n_elements; }
+  // block doubles per damaged bond: 2 x the layout's elements, 5 x with softening (bond_state.h; set
+  // before the first record)
+  void set_elements(int n_elements, bool softening = false) { shear_doubles_ = (softening ? 5 : 2) * n_elements; }
   int shear_doubles() const { return shear_doubles_; }
 
   int size() const { return static_cast<int>(tags_.size() / 2); }
@@ -100,7 +101,7 @@ private:
   std::vector<double> shears_;
   std::unordered_map<std::uint64_t, int> arrivals_;
   std::unique_ptr<BondStore> old_;  // during a rebuild
-  double scratch_[2 * Layout::kMaxElements] = {};
+  double scratch_[5 * Layout::kMaxElements] = {};
 };
 
 }  // namespace fj

@@ -6,6 +6,7 @@
 #include "law/element.h"
 #include "law/intact.h"
 #include "law/kinematics.h"
+#include "law/softening.h"
 #include "law/thermal.h"
 
 namespace fj {
@@ -23,7 +24,9 @@ struct NewState {
   Vec2 slip;
   bool elements;         // the element loop ran: masks and element shears below are the state
   std::uint32_t tension_mask, shear_mask;
+  bool softening;        // an element softened before or after the step: soft below is the state too
   double fs[2 * Layout::kMaxElements];
+  double soft[3 * Layout::kMaxElements];  // damaged parts' shear forces (2 per element), then D per element
 };
 
 // Sub-model 5 (law/intact.inl): the interface sums as forces and moments on the two bodies.
@@ -38,8 +41,8 @@ void assemble(const Kinematics& k, const law::InterfaceSums& s, Result& r) {
   r.gap = k.gap;
 }
 
-// The element loop of a bond that has, or may now get, failed elements: trial forces, failure
-// criterion, post-failure law per element, summed into the interface forces.
+// The element loop of a bond that has, or may now get, damaged elements: trial forces, failure
+// criterion, softening or post-failure law per element, summed into the interface forces.
 Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, const Layout& layout,
                     const double* fs_before, bool with_energy, NewState& s) {
   const double rb = bp.rb, rb2 = rb * rb;
@@ -47,18 +50,64 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
   // elements are stored on the unit disc: rho = R_b rho_u, so B = R_b b acts on unit positions
   const law::Deformation d{k.dn, -k.theta.y() * rb, k.theta.x() * rb, k.du_x, k.du_y, k.dtwist * rb};
   std::uint32_t mt = b.tension_mask(), ms = b.shear_mask();
+  const std::uint32_t softening_before = mt & ms;
   const double ten = b.tensile_strength(), coh = b.cohesion();
+  // elements of a pair with a fracture energy soften; without strength there is nothing to soften
+  const bool may_soften = bp.soft && ten > 0 && coh > 0;
+  const int n = layout.size();
   const double kq = bp.kn * rb2 * rb;
   law::InterfaceSums sums{};
   Result r;
-  for (int e = 0; e < layout.size(); ++e) {
+  for (int e = 0; e < n; ++e) {
     const Element& el = layout[e];
     const std::uint32_t bit = 1u << e;
     law::ElementTrial t = law::element_trial(el, bp, rb2, d, fs_before + 2 * e);
-    bool carries_normal = true;
-    if (!((mt | ms) & bit)) {  // bonded: truncated Mohr-Coulomb check
-      const law::Failure f = law::failure_mode(t, bp, ten, coh);
-      if (f != law::Failure::kNone) {
+    double weight = 1;  // of the element's normal force and moment
+    double held_shear = -1;  // the element's shear strain energy when it is not that of t's force [J]
+    s.soft[2 * e] = s.soft[2 * e + 1] = s.soft[2 * n + e] = 0;
+    const bool bonded = !((mt | ms) & bit), softening = (mt & ms) & bit;
+    law::Failure f = bonded ? law::failure_mode(t, bp, ten, coh) : law::Failure::kNone;
+    if ((bonded && f != law::Failure::kNone && may_soften) || softening) {  // softening, or its onset
+      const double d_old = softening ? b.damage(e, n) : 0.0;
+      const law::SoftStep st = law::soften(t, d_old, b.damaged_shears(n) + 2 * e, bp, ten, coh);
+      r.snap_back += st.snap_back;
+      r.fracture_I += st.fracture_I;
+      r.fracture_II += st.fracture_II;
+      r.released += st.fracture_I + st.fracture_II;
+      r.friction += st.friction;
+      if (st.damage >= 1) {  // separated: a failed element of the mode of its ray's branch
+        if (st.tension) {
+          mt |= bit;
+          ms &= ~bit;
+          ++r.new_tension;
+        } else {
+          ms |= bit;
+          mt &= ~bit;
+          ++r.new_shear;
+        }
+      } else if (st.damage > 0) {
+        if (bonded) ++r.new_softening;
+        mt |= bit;
+        ms |= bit;
+        s.soft[2 * e] = st.fdx;
+        s.soft[2 * e + 1] = st.fdy;
+        s.soft[2 * n + e] = st.damage;
+        held_shear = (1 - st.damage) * law::shear_energy(t, bp) +
+                     st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp.ks * t.area);
+      }
+      weight = st.weight;
+      if (st.damage > 0) {  // (an onset a round-off short of the envelope stays bonded and elastic)
+        // the undamaged part's force is the state of a softening element, the damaged part's of a separated one
+        s.fs[2 * e] = st.damage >= 1 ? st.fdx : t.fsx;
+        s.fs[2 * e + 1] = st.damage >= 1 ? st.fdy : t.fsy;
+        t.fsx = st.fsx;
+        t.fsy = st.fsy;
+      } else {
+        s.fs[2 * e] = t.fsx;
+        s.fs[2 * e + 1] = t.fsy;
+      }
+    } else {
+      if (f != law::Failure::kNone) {  // bonded, brittle: the truncated Mohr-Coulomb check failed it
         const double before = law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy);
         if (f == law::Failure::kTension) {
           mt |= bit;
@@ -67,35 +116,37 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
           ms |= bit;
           ++r.new_shear;
         }
-        carries_normal = law::fail(t, f, bp);
-        const double after = carries_normal ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy)
-                                             : law::shear_energy(t, bp);
+        weight = law::fail(t, f, bp) ? 1 : 0;
+        const double after = weight ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy)
+                                    : law::shear_energy(t, bp);
         r.released += before - after;
+        (f == law::Failure::kTension ? r.fracture_I : r.fracture_II) += before - after;
+      } else if (!bonded && !law::closed(t)) {  // failed and open: no force
+        weight = 0;
+        law::open_joint(t);
+      } else if (!bonded) {  // failed and closed: Coulomb friction |fs| <= mu |fn|
+        r.friction += law::coulomb_slide(t, bp);
       }
-    } else if (!law::closed(t)) {  // failed and open: no force
-      carries_normal = false;
-      law::open_joint(t);
-    } else {  // failed and closed: Coulomb friction |fs| <= mu |fn|
-      r.friction += law::coulomb_slide(t, bp);
+      s.fs[2 * e] = t.fsx;
+      s.fs[2 * e + 1] = t.fsy;
     }
-    if (carries_normal) {
-      sums.fn += t.fn;
+    if (weight > 0) {
+      sums.fn += weight * t.fn;
       // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (docs/cohesion_flatjoint.md)
-      sums.qx += kq * (d.dn * el.first_moment.x() + el.ixx * d.bx + el.ixy * d.by);
-      sums.qy += kq * (d.dn * el.first_moment.y() + el.ixy * d.bx + el.iyy * d.by);
+      sums.qx += weight * (kq * (d.dn * el.first_moment.x() + el.ixx * d.bx + el.ixy * d.by));
+      sums.qy += weight * (kq * (d.dn * el.first_moment.y() + el.ixy * d.bx + el.iyy * d.by));
     }
     if (with_energy)
-      r.stored += (carries_normal ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) : 0.0) +
-                  law::shear_energy(t, bp);
+      r.stored += (weight > 0 ? weight * law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) : 0.0) +
+                  (held_shear >= 0 ? held_shear : law::shear_energy(t, bp));
     sums.fsx += t.fsx;
     sums.fsy += t.fsy;
     sums.twist += rb * (el.centroid.x() * t.fsy - el.centroid.y() * t.fsx);
-    s.fs[2 * e] = t.fsx;
-    s.fs[2 * e + 1] = t.fsy;
   }
   s.elements = true;
   s.tension_mask = mt;
   s.shear_mask = ms;
+  s.softening = (softening_before | (mt & ms)) != 0;
   assemble(k, sums, r);
   return r;
 }
@@ -124,9 +175,10 @@ void commit(BondView b, const Kinematics& k, const NewState& s, const Result& r,
   b.set_frame(k.f.t1, k.f.n, k.theta, k.dist);
   if (s.intact_on_entry) b.set_slip(s.slip.x(), s.slip.y());  // the slip advances while intact
   if (!s.elements) return;
-  if (r.new_tension + r.new_shear > 0) b.record_failure(step);
+  if (r.new_tension + r.new_shear + r.new_softening > 0) b.record_failure(step);
   b.set_masks(s.tension_mask, s.shear_mask);
   b.set_element_shears(s.fs, n_elements);
+  if (s.softening) b.set_softening(s.soft, n_elements);
 }
 
 // Marks every still-bonded element failed in tension; returns how many.

@@ -35,6 +35,7 @@ inline BondParams make_params(const Material& m, double tan_phi, double r1, doub
   b.rb = m.radius_multiplier * (r1 < r2 ? r1 : r2);  // R_b = lambda min(R1, R2)
   b.tan_phi = tan_phi;
   b.mu = m.friction;
+  b.soft = softens(m) ? &m : nullptr;
   return b;
 }
 

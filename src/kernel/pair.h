@@ -6,12 +6,15 @@
 
 namespace fj {
 
+struct Material;
+
 struct BondParams {
   double kn;       // normal stiffness per area k_n = E*/(R1+R2) [Pa/m]  (Potyondy 2012 "emod" method)
   double ks;       // shear stiffness per area k_s = k_n / K* [Pa/m]
   double rb;       // interface radius R_b = lambda min(R1,R2) [m]
   double tan_phi;  // tan(phi)
   double mu;       // residual friction coefficient
+  const Material* soft = nullptr;  // the type pair's softening law (fracture energies), nullptr: brittle elements
 };
 
 // Relative translation is taken from the positions (x2 - x1 now and at the last update), so it
@@ -32,10 +35,15 @@ struct Result {
   Vec3 moment2 = Vec3::Zero();  // moment on body 2 about the interface centre
   double normal_force = 0;      // sum of element normal forces, tension positive [N]
   double gap = 0;               // surface gap of the pair, |x2 - x1| - R1 - R2 [m]
-  int new_tension = 0;          // elements that failed in tension in this update
-  int new_shear = 0;            // elements that failed in shear in this update
-  double released = 0;          // strain energy released by those failures [J]
+  int new_tension = 0;          // elements that failed (separated) in tension in this update
+  int new_shear = 0;            // elements that failed (separated) in shear in this update
+  int new_softening = 0;        // elements that started to soften in this update
+  double released = 0;          // energy dissipated by fracture in this update [J]: the strain energy brittle
+                                // failures released and what softening elements dissipated, = fracture_I + fracture_II
+  double fracture_I = 0;        // ... of it in mode I (tensile failures; the opening share of softening) [J]
+  double fracture_II = 0;       // ... in mode II (shear failures; the sliding share of softening) [J]
   double friction = 0;          // energy dissipated by friction in this update [J]
+  int snap_back = 0;            // elements whose softening law would snap back (the set-up refuses such decks)
   double stored = 0;            // strain energy in the bond after the update [J] (when asked)
   double motion = 0;            // relative motion over the step at the interface: centre
                                 // displacement + R_b x rotation [m] (0 when not advanced)

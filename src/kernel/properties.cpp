@@ -74,6 +74,18 @@ const std::vector<PropertySpec>& properties() {
       // heat flow k a_e (T2 - T1) / L through each conducting element (conduction.h)
       {"flatjointThermalConductivity", Style::kPerTypePair, 1, "k", "W/(m K)", false, 0, at_least(0), none(), false,
        "thermal conductivity of the bond's elements (used by fix flatjoint/conduction)", &M::conductivity},
+      // softening elements: a traction-separation law in opening with a fracture energy (law/softening.h)
+      {"flatjointFractureEnergy", Style::kPerTypePair, 1, "G_I", "J/m^2", false, 0, at_least(0), none(), false,
+       "mode I fracture energy of an element; 0: brittle elements (PFC's flat joint)", &M::fracture_energy,
+       "flatjointShearFractureEnergy"},
+      {"flatjointShearFractureEnergy", Style::kPerTypePair, 1, "G_II", "J/m^2", false, 0, at_least(0), none(), false,
+       "mode II fracture energy of an element (shear at zero normal stress)", &M::shear_fracture_energy,
+       "flatjointFractureEnergy"},
+      {"flatjointSoftening", Style::kPerTypePair, 1, "-", "-", false, 1, at_least(1), at_most(2), true,
+       "shape of the softening law: 1 linear, 2 exponential", &M::softening, "flatjointFractureEnergy"},
+      {"flatjointModeMixExponent", Style::kPerTypePair, 1, "eta", "-", false, 1, above(0), at_most(10), false,
+       "Benzeggagh-Kenane exponent of the mixed-mode fracture energy", &M::mode_mix_exponent,
+       "flatjointFractureEnergy"},
   };
   return table;
 }
@@ -101,7 +113,7 @@ std::string allowed_text(const PropertySpec& s) {
 std::string default_text(const PropertySpec& s) {
   if (s.required) return "required";
   if (s.needs && s.style == Style::kScalar) return std::string("with ") + s.needs;
-  if (s.needs) return "none";
+  if (s.needs && s.style == Style::kPerType) return "none";
   if (s.style == Style::kVector && std::string(s.name) == "flatjointElements") {
     const Settings d;
     return std::to_string(d.rings) + " " + std::to_string(d.sectors);
@@ -122,6 +134,9 @@ std::string check(const Material& m) {
     const std::string why = check_value(s, m.*(s.field));
     if (!why.empty()) return why;
   }
+  if ((m.fracture_energy > 0) != (m.shear_fracture_energy > 0))
+    return "flatjointFractureEnergy " + fmt(m.fracture_energy) + " with flatjointShearFractureEnergy " +
+           fmt(m.shear_fracture_energy) + ": give both > 0 (softening elements) or both 0 (brittle elements)";
   return "";
 }
 

@@ -18,7 +18,14 @@ struct Material {          // per type pair, as the deck gives it
   double radius_multiplier = 1;  // lambda [-]
   double gap = 0;          // installation gap g_i [m]
   double conductivity = 0;  // k: thermal conductivity of the bond's elements [W/(m K)] (fix flatjoint/conduction)
+  double fracture_energy = 0;        // G_I: mode I fracture energy of an element [J/m^2] (0: brittle)
+  double shear_fracture_energy = 0;  // G_II: mode II fracture energy (shear at zero normal stress) [J/m^2]
+  double softening = 1;              // shape of the softening law: 1 linear, 2 exponential
+  double mode_mix_exponent = 1;      // eta of the Benzeggagh-Kenane mixed-mode energy [-]
 };
+
+// Whether the pair's elements soften with a fracture energy (else they fail brittle, as PFC's).
+inline bool softens(const Material& m) { return m.fracture_energy > 0; }
 
 // tan(phi) of the pair's local friction angle (given in degrees).
 double tan_friction_angle(const Material& m);

@@ -25,6 +25,7 @@ struct Deformation {
 // An element's forces before the failure check.
 struct ElementTrial {
   double fsx, fsy;  // shear force on body 2 in (t1, t2) [N]
+  double dfx, dfy;  // its decrease in this step, k_s A (du + dtwist n x rho) [N]
   double u_c;       // mean opening (at the centroid) [m], tension positive
   double area;      // element area R_b^2 A_e [m^2]
   double fn;        // normal force k_n A u_c [N], tension positive
@@ -36,8 +37,10 @@ inline ElementTrial element_trial(const Element& el, const BondParams& bp, doubl
                                   const double* fs_before) {
   ElementTrial t;
   const double ka = bp.ks * rb2 * el.area;
-  t.fsx = fs_before[0] - ka * (d.dux - d.dtwist * el.centroid.y());
-  t.fsy = fs_before[1] - ka * (d.duy + d.dtwist * el.centroid.x());
+  t.dfx = ka * (d.dux - d.dtwist * el.centroid.y());
+  t.dfy = ka * (d.duy + d.dtwist * el.centroid.x());
+  t.fsx = fs_before[0] - t.dfx;
+  t.fsy = fs_before[1] - t.dfy;
   t.u_c = d.dn + d.bx * el.centroid.x() + d.by * el.centroid.y();
   t.area = rb2 * el.area;
   t.fn = bp.kn * rb2 * el.area * t.u_c;
