@@ -46,6 +46,7 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_adapter.cpp
   src/liggghts/flatjoint_properties.cpp
   src/liggghts/flatjoint_timestep.cpp
+  src/liggghts/flatjoint_snap_back.cpp
   src/liggghts/fix_flatjoint_ledger.cpp
   src/liggghts/fix_flatjoint_continuation.cpp
   src/liggghts/fix_flatjoint_bonds.cpp

@@ -11,7 +11,8 @@ catch_discover_tests(fj_kernel_tests TEST_PREFIX "kernel: ")
 # ---- in-process LIGGGHTS decks (same library and registration as liggghts-fj)
 set(FJ_TEST_DATA "${CMAKE_CURRENT_BINARY_DIR}/data")
 add_executable(fj_liggghts_tests liggghts/main.cpp liggghts/test_two_spheres.cpp liggghts/test_extreme.cpp
-                                 liggghts/test_weibull.cpp liggghts/test_damping.cpp liggghts/test_lattice.cpp)
+                                 liggghts/test_weibull.cpp liggghts/test_damping.cpp liggghts/test_lattice.cpp
+                                 liggghts/test_softening.cpp)
 target_link_libraries(fj_liggghts_tests PRIVATE fj_liggghts Catch2::Catch2)
 target_compile_definitions(fj_liggghts_tests PRIVATE FJ_TEST_DECKS="${CMAKE_CURRENT_SOURCE_DIR}/decks"
                                                      FJ_TEST_DATA="${FJ_TEST_DATA}")
@@ -77,6 +78,17 @@ add_test(NAME "bad input: thermal expansion missing for a type"
          COMMAND liggghts-fj -log none -echo none -var alphas 1 -var frac2 0.3 -in "${FJ_DECKS}/thermal.in")
 set_tests_properties("bad input: thermal expansion missing for a type" PROPERTIES PASS_REGULAR_EXPRESSION
   "property flatjointThermalExpansion must be peratomtype with 2 values")
+# softening elements (docs/cohesion_flatjoint.md, Softening)
+fj_bad_input("fracture energy without the shear one" "property flatjointFractureEnergy needs flatjointShearFractureEnergy" -var soft 1)
+fj_bad_input("shear fracture energy without the tensile one" "property flatjointShearFractureEnergy needs flatjointFractureEnergy" -var soft 2)
+fj_bad_input("fracture energy negative" "flatjointFractureEnergy -1: must be >= 0 \\(atom types 1 1\\)" -var soft 3 -var gI -1)
+fj_bad_input("one fracture energy zero" "flatjointFractureEnergy 20 with flatjointShearFractureEnergy 0: give both > 0 \\(softening elements\\) or both 0 \\(brittle elements\\) \\(atom types 1 1\\)" -var soft 3 -var gII 0)
+fj_bad_input("softening shape not 1 or 2" "flatjointSoftening 3: allowed 1 or 2 \\(atom types 1 1\\)" -var soft 4 -var shape 3)
+fj_bad_input("mode-mix exponent zero" "flatjointModeMixExponent 0: allowed \\(0, 10\\] \\(atom types 1 1\\)" -var soft 5 -var eta 0)
+fj_bad_input("softening shape without fracture energies" "property flatjointSoftening needs flatjointFractureEnergy" -var soft 7 -var gI 0)
+fj_bad_input("softening removed after installation" "the bonds were installed at step 0 with softening elements \\(flatjointFractureEnergy\\); without it they would be brittle" -var soft 6)
+# snap-back: t = 6 MPa, E* 78 GPa, L = 2 mm need G_I > t^2 L / (2 E*) = 0.46 J/m^2; G_I = 1e-4 allows L < 4.3e-7 m
+fj_bad_input("softening law that would snap back" "the softening law of atom types 1 1 would snap back: a bond of L = R1 \\+ R2 = 0.002 m with t = 6e\\+06 Pa, c = 6e\\+07 Pa, E\\* = 7.8e\\+10 Pa, G_I = 0.0001 J/m\\^2, G_II = 100 J/m\\^2 holds more strain energy per area at its onset than it can dissipate .*; the largest L allowed is 4.3333[0-9]*e-07 m" -var soft 3 -var gI 1e-4)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart
@@ -115,12 +127,19 @@ function(fj_deck_script name script work)
 endfunction()
 # ---- energy of undamped bonded assemblies at 0.9 dt_crit: spinning pair, random pair, 13-sphere cluster
 fj_deck_script("energy: no drift at 0.9 dt_crit, spin about the bond axis included" energy.sh energy)
+# ---- the energy ledger of compute flatjoint against the work of the load in a tension test (softening elements)
+fj_deck_script("ledger: the work of the load = kinetic + stored + fracture + friction + damping in a tension test" ledger.sh ledger)
 # ---- faults: pair_style again, bonds displaced out of range between runs, blow-up, the suggested step
 fj_deck_script("faults: refused, counted or stopped with a message" faults.sh faults)
 # ---- thermal expansion: free and periodic closed forms, 1 vs 2 ranks, restart in a ramp
 fj_deck_script("thermal: expansion closed forms, 1 vs 2 ranks and restart in a ramp" thermal.sh thermal)
 # ---- fracture reproduced bit for bit: 1, 2, 4 ranks, a split run, a restart
 fj_deck_script("reproduce: fracture bit for bit on 1, 2, 4 ranks, split and restarted" reproduce.sh reproduce)
+add_test(NAME "reproduce: softening elements part-way, bit for bit on 1, 2, 4 ranks, split and restarted"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/reproduce.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/reproduce_softening" softening)
+set_tests_properties("reproduce: softening elements part-way, bit for bit on 1, 2, 4 ranks, split and restarted"
+                     PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 # ---- bond states that travel with their atoms: every atom changes rank, restart on another rank count
 fj_deck_script("migration: bond states travel with their atoms bit for bit on 1, 2, 4 ranks and a restart" migration.sh migration)
 include(reference.cmake OPTIONAL)   # the stored-reference tier (issue 13)

@@ -16,10 +16,10 @@ enum : int {
   kNormalX,           // unit normal from the lower to the higher tag (3 columns)
   kNormalY,
   kNormalZ,
-  kIntact,            // elements still bonded
+  kIntact,            // elements still bonded, undamaged
   kFailedTension,     // elements failed in tension
   kFailedShear,       // elements failed in shear
-  kState,             // 0 intact, 1 partly damaged, 2 broken
+  kState,             // 0 intact, 1 partly damaged (softening or separated elements), 2 broken
   kStepFirst,         // step of the first element failure (-1 none)
   kStepLast,          // step of the last element failure (-1 none)
   kTensileStrength,   // local tensile strength t of the bond [Pa]
@@ -29,6 +29,8 @@ enum : int {
   kShearForce,        // magnitude of the shear force [N]
   kType1,             // atom type of the lower tag (phase pairs: matrix, interface, inclusion)
   kType2,             // atom type of the higher tag
+  kSoftening,         // elements softening (0 < D < 1; flatjointFractureEnergy)
+  kDamage,            // the elements' damage, area-weighted (softening: D, separated: 1)
   kCount
 };
 
@@ -37,7 +39,7 @@ inline constexpr const char* kNames[kCount] = {
     "tag1",   "tag2",           "centre_x",       "centre_y",       "centre_z",
     "normal_x", "normal_y",     "normal_z",       "intact",         "failed_tension",
     "failed_shear", "state",    "step_first",     "step_last",      "tensile_strength",
-    "cohesion", "radius",       "normal_force",   "shear_force", "type1", "type2"};
+    "cohesion", "radius",       "normal_force",   "shear_force", "type1", "type2", "softening", "damage"};
 
 // The dump-local column header of column c for compute ID `id`: "c_fjl[3]" for kCentreX.
 inline std::string dump_name(const std::string& id, int c) {

@@ -102,6 +102,22 @@ public:
     return l.size() - __builtin_popcount(tension_mask() | shear_mask());
   }
   int separated_elements() const { return failed_tension() + failed_shear(); }
+  // 0 intact (no element damaged), 1 partly damaged, 2 broken (every element separated)
+  int damage_state(const Layout& l) const {
+    return intact() ? 0 : (separated_elements() == l.size() ? 2 : 1);
+  }
+  // the elements' damage, area-weighted: softening ones their D, separated ones 1
+  double mean_damage(const Layout& l) const {
+    double d = 0, a = 0;
+    const std::uint32_t mt = tension_mask(), ms = shear_mask();
+    for (int e = 0; e < l.size(); ++e) {
+      const std::uint32_t bit = 1u << e;
+      a += l[e].area;
+      if ((mt & ms) & bit) d += l[e].area * damage(e, l.size());
+      else if ((mt | ms) & bit) d += l[e].area;
+    }
+    return d / a;
+  }
 
   // ---- write (BondView only)
   template <bool W = kWritable, class = std::enable_if_t<W>>

@@ -56,20 +56,30 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
   const bool may_soften = bp.soft && ten > 0 && coh > 0;
   const int n = layout.size();
   const double kq = bp.kn * rb2 * rb;
+  // the opening field at the step's start (its rest length taken as now): for the softening's midpoint rule
+  const law::Deformation d0{b.last_distance() - (k.dist - k.dn), -b.theta().y() * rb, b.theta().x() * rb, 0, 0, 0};
   law::InterfaceSums sums{};
   Result r;
   for (int e = 0; e < n; ++e) {
     const Element& el = layout[e];
     const std::uint32_t bit = 1u << e;
     law::ElementTrial t = law::element_trial(el, bp, rb2, d, fs_before + 2 * e);
-    double weight = 1;  // of the element's normal force and moment
+    double weight = 1;   // of the element's normal force and moment from its linear opening field
+    double contact = 0;  // of its closed crack faces' normal force at the centroid (softening pairs)
     double held_shear = -1;  // the element's shear strain energy when it is not that of t's force [J]
     s.soft[2 * e] = s.soft[2 * e + 1] = s.soft[2 * n + e] = 0;
     const bool bonded = !((mt | ms) & bit), softening = (mt & ms) & bit;
     law::Failure f = bonded ? law::failure_mode(t, bp, ten, coh) : law::Failure::kNone;
     if ((bonded && f != law::Failure::kNone && may_soften) || softening) {  // softening, or its onset
       const double d_old = softening ? b.damage(e, n) : 0.0;
-      const law::SoftStep st = law::soften(t, d_old, b.damaged_shears(n) + 2 * e, bp, ten, coh);
+      const double own_bending = law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) - 0.5 * t.fn * t.u_c;
+      law::PartBefore before;
+      const double u_before = d0.dn + d0.bx * el.centroid.x() + d0.by * el.centroid.y();
+      before.sigma = bp.kn * u_before;
+      before.tau = std::sqrt(fs_before[2 * e] * fs_before[2 * e] + fs_before[2 * e + 1] * fs_before[2 * e + 1]) / t.area;
+      before.own_bending = law::element_energy(el, rb, bp, d0.dn, d0.bx, d0.by, 0, 0) -
+                           0.5 * bp.kn * t.area * u_before * u_before;
+      const law::SoftStep st = law::soften(t, d_old, b.damaged_shears(n) + 2 * e, bp, ten, coh, own_bending, before);
       r.snap_back += st.snap_back;
       r.fracture_I += st.fracture_I;
       r.fracture_II += st.fracture_II;
@@ -95,7 +105,10 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
         held_shear = (1 - st.damage) * law::shear_energy(t, bp) +
                      st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp.ks * t.area);
       }
-      weight = st.weight;
+      // the undamaged part (1 - D) keeps the linear field; the damaged part's closed faces touch at the centroid
+      weight = st.damage >= 1 ? 0.0 : 1 - st.damage;
+      contact = law::closed(t) ? std::min(st.damage, 1.0) : 0.0;
+      if (!(st.damage > 0)) weight = 1, contact = 0;
       if (st.damage > 0) {  // (an onset a round-off short of the envelope stays bonded and elastic)
         // the undamaged part's force is the state of a softening element, the damaged part's of a separated one
         s.fs[2 * e] = st.damage >= 1 ? st.fdx : t.fsx;
@@ -121,11 +134,22 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
                                     : law::shear_energy(t, bp);
         r.released += before - after;
         (f == law::Failure::kTension ? r.fracture_I : r.fracture_II) += before - after;
-      } else if (!bonded && !law::closed(t)) {  // failed and open: no force
-        weight = 0;
-        law::open_joint(t);
-      } else if (!bonded) {  // failed and closed: Coulomb friction |fs| <= mu |fn|
-        r.friction += law::coulomb_slide(t, bp);
+      } else if (!bonded) {  // failed: open, no force; closed, Coulomb friction |fs| <= mu |fn|
+        const double trial_x = t.fsx, trial_y = t.fsy;
+        double slide = 0;
+        if (!law::closed(t)) {
+          weight = 0;
+          law::open_joint(t);
+        } else {
+          slide = law::coulomb_slide(t, bp);
+        }
+        if (!bp.soft) {
+          r.friction += slide;
+        } else {  // a softening pair: its faces touch at the centroid, its friction is the step's work
+          if (weight > 0) weight = 0, contact = 1;
+          r.friction += law::friction_work(fs_before[2 * e], fs_before[2 * e + 1], trial_x, trial_y, t.fsx, t.fsy,
+                                           bp.ks * t.area);
+        }
       }
       s.fs[2 * e] = t.fsx;
       s.fs[2 * e + 1] = t.fsy;
@@ -136,8 +160,14 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
       sums.qx += weight * (kq * (d.dn * el.first_moment.x() + el.ixx * d.bx + el.ixy * d.by));
       sums.qy += weight * (kq * (d.dn * el.first_moment.y() + el.ixy * d.bx + el.iyy * d.by));
     }
+    if (contact > 0) {  // closed crack faces of a softening pair: k_n A u_c at the centroid
+      sums.fn += contact * t.fn;
+      sums.qx += contact * (kq * t.u_c * el.first_moment.x());
+      sums.qy += contact * (kq * t.u_c * el.first_moment.y());
+    }
     if (with_energy)
       r.stored += (weight > 0 ? weight * law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) : 0.0) +
+                  (contact > 0 ? contact * 0.5 * t.fn * t.u_c : 0.0) +
                   (held_shear >= 0 ? held_shear : law::shear_energy(t, bp));
     sums.fsx += t.fsx;
     sums.fsy += t.fsy;
@@ -181,15 +211,15 @@ void commit(BondView b, const Kinematics& k, const NewState& s, const Result& r,
   if (s.softening) b.set_softening(s.soft, n_elements);
 }
 
-// Marks every still-bonded element failed in tension; returns how many.
+// Marks every still-bonded or softening element failed (separated) in tension; returns how many.
 int fail_remaining_in_tension(BondView b, const Layout& layout, long step) {
-  std::uint32_t mt = b.tension_mask();
-  const std::uint32_t ms = b.shear_mask();
+  std::uint32_t mt = b.tension_mask(), ms = b.shear_mask();
   int n = 0;
   for (int e = 0; e < layout.size(); ++e) {
     const std::uint32_t bit = 1u << e;
-    if ((mt | ms) & bit) continue;
+    if ((mt ^ ms) & bit) continue;  // separated already
     mt |= bit;
+    ms &= ~bit;
     ++n;
     b.set_element_shear(e, 0, 0);
   }
@@ -257,6 +287,7 @@ Result break_remaining(BondView b, const Pair& p, const BondParams& bp, const La
   Result after = evaluate(b, p, bp, layout);
   after.new_tension = n;
   after.released = before.stored - after.stored;
+  after.fracture_I = after.released;  // (opened past the range: mode I)
   return after;
 }
 
@@ -271,6 +302,7 @@ Result retire(BondView b, const BondParams& bp, const Layout& layout, long step)
   Result r;
   r.new_tension = fail_remaining_in_tension(b, layout, step);
   r.released = held.stored;  // out of range, every face is open: all it held is released
+  r.fracture_I = r.released;
   b.forget();
   return r;
 }

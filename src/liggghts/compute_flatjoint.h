@@ -5,6 +5,9 @@
 //  4 partly damaged bonds              9 energy released by element failures (cumulative) [J]
 //  5 fully broken bonds               10 energy dissipated by friction (cumulative) [J]
 // 11 critical time step found at the last run's setup [s]
+// 12, 13 energy dissipated by fracture in mode I, mode II (cumulative; 12 + 13 = 9) [J]
+// 14 elements softening now     15 elements that started to soften (cumulative)
+// 16 energy dissipated by fix damping/local (cumulative) [J]
 #pragma once
 
 #include "compute.h"
@@ -19,7 +22,7 @@ public:
   void compute_vector() override;
 
 private:
-  double values_[11];
+  double values_[16];
 };
 
 }  // namespace fjl

@@ -53,7 +53,7 @@ void ComputeFlatJointLocal::compute_local() {
     out[col::kIntact] = intact;
     out[col::kFailedTension] = b.failed_tension();
     out[col::kFailedShear] = b.failed_shear();
-    out[col::kState] = intact == layout.size() ? 0 : (intact > 0 ? 1 : 2);
+    out[col::kState] = b.damage_state(layout);
     out[col::kStepFirst] = b.step_first_failure();
     out[col::kStepLast] = b.step_last_failure();
     out[col::kTensileStrength] = b.tensile_strength();
@@ -64,6 +64,8 @@ void ComputeFlatJointLocal::compute_local() {
     const bool i_lower = atom->tag[i] < atom->tag[j];
     out[col::kType1] = atom->type[i_lower ? i : j];
     out[col::kType2] = atom->type[i_lower ? j : i];
+    out[col::kSoftening] = b.softening();
+    out[col::kDamage] = b.mean_damage(layout);
   });
 }
 

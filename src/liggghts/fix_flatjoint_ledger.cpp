@@ -11,7 +11,7 @@
 namespace fjl {
 
 namespace {
-constexpr int kRestartDoubles = 5 + FixFlatJointLedger::kTotals;  // flag, step, nr, nal, weibull, totals
+constexpr int kRestartDoubles = 6 + FixFlatJointLedger::kTotals;  // flag, step, nr, nal, weibull, softening, totals
 }
 
 FixFlatJointLedger::FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
@@ -20,8 +20,10 @@ FixFlatJointLedger::FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** 
   restart_global = 1;
 }
 
-void FixFlatJointLedger::mark_installed(long step, int n_rings, int n_sectors, double weibull_signature) {
+void FixFlatJointLedger::mark_installed(long step, int n_rings, int n_sectors, double weibull_signature,
+                                        bool softening) {
   weibull_ = weibull_signature;
+  softening_ = softening;
   installed_ = 1;
   install_step_ = step;
   rings_ = n_rings;
@@ -48,7 +50,8 @@ void FixFlatJointLedger::write_restart(FILE* fp) {
   list[2] = rings_;
   list[3] = sectors_;
   list[4] = weibull_;
-  totals(list + 5);
+  list[5] = softening_;
+  totals(list + 6);
   if (comm->me == 0) {
     int size = kRestartDoubles * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -63,8 +66,9 @@ void FixFlatJointLedger::restart(char* buf) {
   rings_ = static_cast<int>(list[2]);
   sectors_ = static_cast<int>(list[3]);
   weibull_ = list[4];
+  softening_ = static_cast<int>(list[5]);
   for (int k = 0; k < kTotals; ++k) {
-    base_[k] = list[5 + k];
+    base_[k] = list[6 + k];
     local_[k] = 0;
   }
 }

@@ -13,7 +13,10 @@ constexpr const char* kLedgerId = "FJ_LEDGER";
 
 class FixFlatJointLedger : public LAMMPS_NS::Fix {
 public:
-  enum Total { kInstalled = 0, kFailedTension, kFailedShear, kReleased, kFriction, kTotals };
+  // kReleased: the energy dissipated by fracture (brittle failures' release and softening), = kFractureI +
+  // kFractureII; kSoftened: elements that started to soften
+  enum Total { kInstalled = 0, kFailedTension, kFailedShear, kReleased, kFriction, kFractureI, kFractureII, kSoftened,
+               kTotals };
 
   FixFlatJointLedger(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
   int setmask() override { return LAMMPS_NS::FixConst::PRE_NEIGHBOR; }
@@ -29,12 +32,14 @@ public:
 
   bool installed() const { return installed_ != 0; }
   long install_step() const { return install_step_; }
-  void mark_installed(long step, int n_rings, int n_sectors, double weibull_signature);
+  void mark_installed(long step, int n_rings, int n_sectors, double weibull_signature, bool softening);
   // Parameters of the fix flatjoint/weibull the bonds were installed with (0: none).
   double weibull_signature() const { return weibull_; }
   // Layout of the installed bonds: 0 if none installed yet.
   int rings() const { return rings_; }
   int sectors() const { return sectors_; }
+  // Whether the bonds were installed with softening elements (element blocks of 5 doubles per element).
+  bool softening() const { return softening_ != 0; }
 
   void add(Total what, double value) { local_[what] += value; }
   // Global totals (collective: every rank must call it).
@@ -45,9 +50,10 @@ private:
   long install_step_ = -1;
   int rings_ = 0, sectors_ = 0;
   double weibull_ = 0;
+  int softening_ = 0;
   long owner_ = 0;
-  double base_[kTotals] = {0, 0, 0, 0, 0};   // from a restart file
-  double local_[kTotals] = {0, 0, 0, 0, 0};  // this rank, since creation
+  double base_[kTotals] = {};   // from a restart file
+  double local_[kTotals] = {};  // this rank, since creation
 };
 
 }  // namespace fjl

@@ -99,9 +99,11 @@ void FlatJointBond::connectToProperties(PropertyRegistry&) {
   layout_ = fj::Layout(deck_.settings.rings, deck_.settings.sectors);
   law_signature_ = property_signature(lmp, deck_);
   timestep_.configure(lmp, deck_.settings.timestep_fraction);
+  softening_ = false;
+  for (const Law& law : deck_.laws.all()) softening_ = softening_ || fj::softens(law.m);
   attach_ledger();
   bonds_ = bonds_fix(lmp);
-  bonds_->store().set_elements(layout_.size());
+  bonds_->store().set_elements(layout_.size(), softening_);
   attach_thermal();
   claim_ledger();
   find_weibull();
@@ -128,6 +130,11 @@ void FlatJointBond::attach_ledger() {
     refuse(lmp, std::string(kCaller) + ": flatjointElements " + std::to_string(layout_.rings()) + " " +
                     std::to_string(layout_.sectors()) + " differs from the layout " + std::to_string(ledger_->rings()) +
                     " " + std::to_string(ledger_->sectors()) + " the bonds were installed with");
+  if (ledger_->installed() && ledger_->softening() != softening_)
+    refuse(lmp, std::string(kCaller) + ": the bonds were installed at step " + std::to_string(ledger_->install_step()) +
+                    (softening_ ? " with brittle elements; flatjointFractureEnergy now makes them soften"
+                                : " with softening elements (flatjointFractureEnergy); without it they would be brittle") +
+                    ": keep the fracture energies given (or not) from the first run on (their values may change)");
 }
 
 void FlatJointBond::attach_thermal() {
@@ -237,6 +244,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   if (installing_) bonds_->store().reserve_more(installation_candidates());
   if (installing_ && weibull_) weibull_->begin_installation();
   if (setup_pass_) timestep_.begin(atom->nlocal);
+  if (setup_pass_) snap_back_.begin();
   // the bonds in a loop of their own; the pair style's loop is shown the unbonded entries alone
   own_loop_ = own_loop_allowed() && bonds_->hide_bonded_entries();
   if (own_loop_) advance_all(sidata);
@@ -250,13 +258,14 @@ void FlatJointBond::endPass(SurfacesIntersectData&) {
   if (installing_) {
     ledger_->add(FixFlatJointLedger::kInstalled, static_cast<double>(installed_here_));
     ledger_->mark_installed(update->ntimestep, layout_.rings(), layout_.sectors(),
-                            weibull_ ? weibull_->signature() : 0.0);
+                            weibull_ ? weibull_->signature() : 0.0, softening_);
     report_installation();
     if (weibull_) weibull_->report_installation();
     installing_ = false;
     bonds_->rebuild(offset_);  // the new bonds out of the pair style's loop from the next pass on
   }
   if (setup_pass_) critical_dt_ = timestep_.finish(lmp);
+  if (setup_pass_ && softening_) snap_back_.finish(lmp);
   setup_pass_ = false;
 }
 
@@ -370,6 +379,13 @@ void FlatJointBond::non_finite(int a, int b) {
                      " (check the time step and the positions); the run stopped here");
 }
 
+void FlatJointBond::snapped_back(int a, int b) {
+  stop_here(lmp, "flatjoint: the softening law of the bond between atoms " + std::to_string(atom->tag[a]) + " and " +
+                     std::to_string(atom->tag[b]) + " snaps back at step " + std::to_string(update->ntimestep) +
+                     " (its spheres grew past the largest L the set-up allowed, by thermal expansion?); the run "
+                     "stopped here (docs/cohesion_flatjoint.md, Softening)");
+}
+
 void FlatJointBond::blow_up(int a, int tag_b, const std::string& what) {
   stop_here(lmp, "flatjoint: blow-up at step " + std::to_string(update->ntimestep) + ": the bond between atoms " +
                      std::to_string(atom->tag[a]) + " and " + std::to_string(tag_b) + " " + what +
@@ -383,6 +399,9 @@ void FlatJointBond::count_failures(const fj::Result& r) {
   ledger_->add(FixFlatJointLedger::kFailedShear, r.new_shear);
   ledger_->add(FixFlatJointLedger::kReleased, r.released);
   ledger_->add(FixFlatJointLedger::kFriction, r.friction);
+  ledger_->add(FixFlatJointLedger::kFractureI, r.fracture_I);
+  ledger_->add(FixFlatJointLedger::kFractureII, r.fracture_II);
+  ledger_->add(FixFlatJointLedger::kSoftened, r.new_softening);
 }
 
 void FlatJointBond::deliver(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces, bool opposite) {
@@ -508,8 +527,12 @@ void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pa
   if (commit) store.keep_shears(rec);  // a bond whose first element failed gets its shear block
   if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
     non_finite(i, j);
-  if (commit && (r.new_tension || r.new_shear || r.friction > 0) && is_owner_copy(i, j)) count_failures(r);
+  if (r.snap_back && !setup_pass_) snapped_back(i, j);  // (the set-up's own check names the worst bond)
+  if (commit && (r.new_tension || r.new_shear || r.new_softening || r.friction > 0 || r.released > 0) &&
+      is_owner_copy(i, j))
+    count_failures(r);
   if (setup_pass_) timestep_.add(s.i_first ? i : j, s.i_first ? j : i, atom->nlocal, p, bp);
+  if (setup_pass_ && bp.soft) snap_back_.add(p, bp, bond.tensile_strength(), bond.cohesion(), atom->type[i], atom->type[j]);
   // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
   // contact of the deck's models, and LIGGGHTS drops the history at the next build
   if (s.retire) bond.forget();

@@ -13,6 +13,7 @@
 #include "exact_sum.h"
 #include "flatjoint.h"
 #include "flatjoint_properties.h"
+#include "flatjoint_snap_back.h"
 #include "flatjoint_timestep.h"
 #include "pointers.h"
 
@@ -79,6 +80,8 @@ public:
   // critical time step found at the last setup [s] (0 before the first run or with no bond)
   double critical_time_step() const { return critical_dt_; }
   bool exact_sums() const { return deck_.settings.exact_sums; }
+  // whether a type pair's elements soften (their bonds' element blocks hold the damage)
+  bool softening() const { return softening_; }
   const DeckProperties& deck() const { return deck_; }  // the properties read at the last init
   // signature of the bond laws and layout read at the last init
   double law_signature() const { return law_signature_; }
@@ -104,6 +107,7 @@ private:
   // between atoms a and tag_b (what: "moved by X m in one step, more than ..." or "left ...").
   [[noreturn]] void non_finite(int a, int b);
   [[noreturn]] void blow_up(int a, int tag_b, const std::string& what);
+  [[noreturn]] void snapped_back(int a, int b);  // a softening law snapped back within a run
   void deliver(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
                LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
   void flush_sums();
@@ -129,6 +133,8 @@ private:
   bool scales_set_ = false;
   int retired_at_setup_ = 0;
   TimeStepCheck timestep_;
+  SnapBackCheck snap_back_;
+  bool softening_ = false;  // a type pair's elements soften (flatjointFractureEnergy)
   FixFlatJointLedger* ledger_ = nullptr;
   FixFlatJointBonds* bonds_ = nullptr;  // the bond table (created with the ledger)
   FixFlatJointWeibull* weibull_ = nullptr;  // optional strength scatter, used at installation

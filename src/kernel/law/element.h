@@ -89,6 +89,16 @@ inline double coulomb_slide(ElementTrial& t, const BondParams& bp) {
   return limit * (trial - limit) / (bp.ks * t.area);
 }
 
+// The energy one step of a frictional shear force dissipates: the work of the step's mean force over its
+// slip, less the change of its strain energy |F|^2 / (2 k_s A), from the force before (fb), the trial
+// (fb less the step's increment) and the force after (f): (fb + f).(trial - f) / (2 k_s A) -- zero for an
+// elastic step, limit x slip for a slide at a constant limit, the strain energy given up when the faces
+// open. (The trapezoidal work the integrator does on the bond: softening pairs' ledger, docs.)
+inline double friction_work(double fbx, double fby, double trial_x, double trial_y, double fx, double fy,
+                            double ka) {
+  return ((fbx + fx) * (trial_x - fx) + (fby + fy) * (trial_y - fy)) / (2.0 * ka);
+}
+
 // The element's state right after failing in mode f: a tensile failure opens it (no force);
 // a shear failure keeps the normal force only in compression, with the shear force cut to
 // its friction limit. Returns whether it still carries normal force.

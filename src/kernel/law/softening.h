@@ -142,17 +142,28 @@ struct SoftStep {
   double damage = 0;      // D after the step (1: separated)
   bool tension = true;    // the ray meets the envelope on the tension cut-off: a separation is a tensile failure
   bool snap_back = false; // the law of this ray snaps back (the deck's set-up refuses such elements)
-  double weight = 1;      // factor on the element's normal force and moment: 1 - D open, 1 closed
   double fsx = 0, fsy = 0;  // the element's shear force, (1 - D) f_u + D f_d (separated: f_d) [N]
   double fdx = 0, fdy = 0;  // the damaged part's shear force f_d after the step [N]
   double fracture_I = 0, fracture_II = 0;  // dissipated by damage in the step, opening and sliding shares [J]
   double friction = 0;    // dissipated by the damaged part's Coulomb slide [J]
 };
 
+// The undamaged part at the start of the step (for the dissipation's midpoint rule).
+struct PartBefore {
+  double sigma = 0, tau = 0;  // its stresses k_n u_c, |f_u| / A [Pa]
+  double own_bending = 0;     // the element's normal strain energy beyond that of its mean opening [J]
+};
+
 // t: the element's trial, its shear force that of the undamaged part f_u; fd_before: the damaged part's
 // shear force before the step (d_old > 0). bp.soft: the law (nullptr: the damage stays as it is).
+// own_bending: the element's normal strain energy beyond that of its mean opening now, k_n int (u - u_c)^2 dA / 2
+// (its own bending, which the law of the mean opening does not see) [J]: lost with the area damaged, whose
+// closed faces touch at the element's centroid only (flatjoint.cpp).
+// The damage is that of the ray now; the energy dissipated from D_old to D_new is taken on the ray of the
+// step's midpoint (the mean of the stresses before and after): exact when the ray does not turn (a pull
+// along one ray telescopes to G_c A), second order in the step when it does.
 inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_before, const BondParams& bp,
-                       double tensile, double cohesion) {
+                       double tensile, double cohesion, double own_bending, const PartBefore& before) {
   SoftStep r;
   // the damaged part slides as a failed element does, on the element's own contact (Alfano and Sacco 2006
   // eq. 11); it starts from the undamaged part's state (no slip of its own yet)
@@ -161,13 +172,14 @@ inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_bef
     dp.fsx = fd_before[0] - t.dfx;
     dp.fsy = fd_before[1] - t.dfy;
   }
-  double slide = 0;
+  const double trial_x = dp.fsx, trial_y = dp.fsy;
   if (closed(dp)) {
-    slide = coulomb_slide(dp, bp);
+    coulomb_slide(dp, bp);
   } else {
     open_joint(dp);
   }
-  r.friction = d_old * slide;
+  if (d_old > 0) r.friction = d_old * friction_work(fd_before[0], fd_before[1], trial_x, trial_y, dp.fsx, dp.fsy,
+                                                    bp.ks * t.area);
   r.fdx = dp.fsx;
   r.fdy = dp.fsy;
   r.damage = d_old;
@@ -181,11 +193,18 @@ inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_bef
       r.snap_back = !s.stable();
       const double d_new = s.damage(ray.delta);
       if (d_new > d_old && !r.snap_back) {
-        // the energy the ray's law dissipates from D_old to D_new, less what the damaged part now holds in the
-        // area it gained (the damage's driving energy is psi_undamaged - psi_damaged: Alfano and Sacco eq. 15)
+        // the energy the law dissipates from D_old to D_new on the midpoint's ray, less what the damaged part
+        // now holds in the area it gained (the damage's driving energy is psi_undamaged - psi_damaged:
+        // Alfano and Sacco eq. 15), and with the own bending the area takes along while open
+        const Ray mid = ray_of(0.5 * (before.sigma + bp.kn * t.u_c), 0.5 * (before.tau + tau), bp.kn, bp.ks, tensile,
+                               cohesion, bp.tan_phi, law);
+        const Softening sm = mid.delta > 0 && mid.delta0 < HUGE_VAL && Softening(mid, bp.kn, law.shape).stable()
+                                 ? Softening(mid, bp.kn, law.shape) : s;
         const double held = 0.5 * (dp.fsx * dp.fsx + dp.fsy * dp.fsy) / (bp.ks * t.area);
-        const double e = t.area * (s.dissipated(d_new) - s.dissipated(d_old)) - (std::min(d_new, 1.0) - d_old) * held;
-        r.fracture_I = (1 - ray.mix) * e;
+        const double gained = std::min(d_new, 1.0) - d_old;
+        const double e = t.area * (sm.dissipated(d_new) - sm.dissipated(d_old)) - gained * held;
+        const double bending = gained * 0.5 * (own_bending + before.own_bending);
+        r.fracture_I = (1 - ray.mix) * e + bending;
         r.fracture_II = ray.mix * e;
         r.damage = std::min(d_new, 1.0);
       }
@@ -193,11 +212,9 @@ inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_bef
   }
   const double d = r.damage;
   if (d >= 1) {  // separated: a failed element from now on
-    r.weight = closed(t) ? 1 : 0;
     r.fsx = r.fdx;
     r.fsy = r.fdy;
   } else {
-    r.weight = closed(t) ? 1 : 1 - d;
     r.fsx = (1 - d) * t.fsx + d * r.fdx;
     r.fsy = (1 - d) * t.fsy + d * r.fdy;
   }
