@@ -11,7 +11,9 @@
 # YADE (JCFpm, one thread, its peak memory) runs on the same spheres and pairs when `yade` is installed (Debian: apt-get
 # install yade; not a set-up requirement).
 #   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
-#   FJ_SIDE_PARTS="pairs ranks elements sizes yade" (default: all), FJ_SIDE_SIZES="11 17 27 37"
+#   FJ_SIDE_PARTS="pairs ranks elements sizes yade softening" (default: all), FJ_SIDE_SIZES="11 17 27 37"
+#   part softening: the failing case (c) with brittle elements and with softening ones (G_I 5, G_II 25
+#   J/m^2; bench.in -var soft 1), interleaved: time, peak memory, bytes per damaged bond
 #   FJ_SIDE_SPECIMEN=pack: a dense random packing (fj_pack, R 0.5-0.83 mm, solid fraction 0.63,
 #   box 1 x 1 x 2.5) of CELLS spheres instead of the lattice (e.g. CELLS=20000)
 set -euo pipefail
@@ -20,7 +22,7 @@ build=$(cd "${1:-$here/../build}" && pwd)
 cells=${2:-17}
 steps=${3:-500}
 rounds=${4:-5}
-parts=${FJ_SIDE_PARTS:-pairs ranks elements sizes yade}
+parts=${FJ_SIDE_PARTS:-pairs ranks elements sizes yade softening}
 sizes=${FJ_SIDE_SIZES:-11 17 27 37}
 work=${FJ_BENCH_DIR:-$here/out/side_by_side}
 mkdir -p "$work" && cd "$work"
@@ -77,6 +79,30 @@ if has pairs; then
     printf "median of the per-round ratios (%s) / (a): %.3f\n" "$([ $c = 1 ] && echo b || echo c)" \
       "$(awk -v c=$c '{ print $(1 + 5 * c) / $1 }' pairs.txt | median)"
   done | tee -a pairs_table.txt
+fi
+
+# ---- failing with brittle elements against failing with softening ones, same pairs, interleaved
+if has softening; then
+  specimen "$cells"
+  : > softening.txt
+  for r in $(seq "$rounds"); do
+    deck 1 2 "$cells" > "brittle.r$r.log"
+    deck 1 2 "$cells" -var soft 1 > "softening.r$r.log"
+    echo "$(summary "brittle.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "brittle.r$r.log") $(summary "softening.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "softening.r$r.log")" >> softening.txt
+  done
+  # per round: loop atoms bonds failures rss damaged softening (brittle), the same (softening)
+  awk -v steps="$steps" '
+    { for (c = 0; c < 2; c++) { t = $(1 + 7 * c); if (NR == 1 || t < best[c]) best[c] = t; if ($(5 + 7 * c) > rss[c]) rss[c] = $(5 + 7 * c)
+        atoms = $2; fail[c] = $(4 + 7 * c); dam[c] = $(6 + 7 * c); soft[c] = $(7 + 7 * c) }
+      }
+    END {
+      printf "failing, brittle against softening elements: %d spheres, %d steps, best of %d rounds\n", atoms, steps, NR
+      printf "  brittle:   %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures\n", best[0] / steps / atoms * 1e6, rss[0] / 1024, dam[0], fail[0]
+      printf "  softening: %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures, %d elements softening\n", best[1] / steps / atoms * 1e6, rss[1] / 1024, dam[1], fail[1], soft[1]
+      printf "  softening / brittle: %.3f (bests)", best[1] / best[0]
+    }' softening.txt | tee softening_table.txt
+  printf ", %.3f (median of the per-round ratios)\n" "$(awk '{ print $8 / $1 }' softening.txt | median)" | tee -a softening_table.txt
+  echo "  a damaged bond's element block: 2 x 16 doubles (256 bytes) brittle, 5 x 16 (640 bytes) softening; intact bonds none" | tee -a softening_table.txt
 fi
 
 # ---- 2 ranks against 1 (intact and failing), interleaved

@@ -37,6 +37,23 @@ read -r tc tr < <(awk -v c1="$col" -v r1="$row" -v c2="$col2" -v r2="$row2" 'BEG
 python3 "$here/lib/png_pixel.py" map/crack_map.png "$tc" "$tr" 1 | awk '$1 < 80 && $2 < 80 && $3 < 80 { dark++ } END { exit !(dark > 0) }' ||
   { echo "FAIL: no black notch-tip line near pixel ($tc, $tr)"; exit 1; }
 echo "the notch tip outline is at pixel row $tr, where the mapping puts y = 15.4 mm"
+# softening bonds (column 22: elements softening, none separated) drawn apart: a grid of intact bonds,
+# 3 softening ones and a lone softening bond at (5, 20) mm in amber (240, 170, 40), counted apart
+awk 'BEGIN { print "ITEM: TIMESTEP\n1000\nITEM: NUMBER OF ENTRIES\n148\nITEM: BOX BOUNDS ff ff ff\n0 0.024\n0 0.024\n0 0.012"
+  printf "ITEM: ENTRIES"; for (k = 1; k <= 23; k++) if (k != 16 && k != 18 && k != 19) printf " c_fjl[%d]", k; print ""
+  t = 1
+  for (i = 0; i < 12; i++) for (j = 0; j < 12; j++) {
+    x = 0.001 + 0.002 * i; y = 0.001 + 0.002 * j
+    printf "%d %d %.6g %.6g 0.006 1 0 0 16 0 0 0 -1 -1 6e6 1e-4 1 1 0 0\n", t, t + 1, x, y; t += 2 }
+  for (k = 0; k < 3; k++) printf "%d %d 0.012 %.6g 0.006 1 0 0 12 0 0 1 100 100 6e6 1e-4 1 1 4 0.1\n", t + 2 * k, t + 2 * k + 1, 0.002 + 0.004 * k
+  printf "%d %d 0.005 0.02 0.006 1 0 0 10 0 0 1 100 100 6e6 1e-4 1 1 6 0.2\n", t + 6, t + 7 }' > softening.dump
+"$build/fjpost" softening.dump --out soft > report_soft.txt
+[ "$(awk '$1 == "map_softening" { print $2 }' report_soft.txt)" = 4 ] || { echo "FAIL: map_softening $(awk '$1 == "map_softening" { print $2 }' report_soft.txt), not 4"; exit 1; }
+read -r scol srow < <(awk -F, '$1 == 0.005 && $2 == 0.02 && $5 == 3 { print $3, $4 }' soft/crack_map.csv)
+[ -n "${scol:-}" ] || { echo "FAIL: the softening bond at (5, 20) mm is not in crack_map.csv as mode 3"; exit 1; }
+python3 "$here/lib/png_pixel.py" soft/crack_map.png "$scol" "$srow" 0 | grep -q "^240 170 40$" ||
+  { echo "FAIL: pixel ($scol, $srow) of the softening bond is not amber: $(python3 "$here/lib/png_pixel.py" soft/crack_map.png "$scol" "$srow" 0)"; exit 1; }
+echo "softening bonds: 4 counted apart (map_softening), the lone one drawn in amber at pixel ($scol, $srow)"
 # --map-normal: the same bonds seen along x
 "$build/fjpost" "$data/wst_map.dump" --out mapx --map-normal x > reportx.txt
 [ "$(awk '$1 == "map_normal_axis" { print $2 }' reportx.txt)" = 0 ] || { echo "FAIL: --map-normal x"; exit 1; }

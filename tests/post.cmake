@@ -69,6 +69,10 @@ fjpost_case("shock series" "element_failures +40\n +half_failures_at_s +0.3\n +f
 # retained strength 1, 0.969, 0.375, 0.3125, 0.25 at dT 0, 10, 20, 40, 80 K: dT_c in (10, 20] K, a drop of 0.594 at 20 K
 fjpost_case("retained strength" "dT_c_above_K +10\n +dT_c_below_K +20\n +largest_drop +0.59375\n +largest_drop_at_K +20\n +retained_at_largest_dT +0.25"
             "${FJ_POST_DATA}/retained_series.txt" --no-png)
+# the bonds' dissipation against G_f b h = 61.375 J/m^2 x 0.1 m x 0.08 m = 0.491 J: (0.3 + 0.04) / 0.491
+fjpost_case("wst bond dissipation against G_f times the ligament area"
+            "bond_fracture_energy_at_cutoff_J +0.3\n.*bond_friction_energy_at_cutoff_J +0.04\n.*G_f_times_ligament_area_J +0.491\n.*bond_dissipation_over_G_f_area +0.69246"
+            "${FJ_POST_DATA}/triangle_wst_energy.txt" --no-png)
 fjpost_case("option beats file metadata" "sigma_NT_Pa +250000" "${FJ_POST_DATA}/triangle_wst.txt" --lever 0)
 fjpost_case("two inputs, one output name" "two inputs would both write .*stress_strain.csv"
             "${FJ_POST_DATA}/bilinear_series.txt" "${FJ_POST_DATA}/bilinear_series.txt")

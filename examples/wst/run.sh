@@ -19,6 +19,10 @@
 #   FJ_FT      apparent tensile strength f_t of the tension specimen [Pa] for Hillerborg's
 #              l_ch,t = E G_f / f_t^2 (a column beside fjpost's l_ch = E G_f / sigma_NT^2), the
 #              same forms                            ["inf=6.472e6 3=6.437e6"]
+#   FJ_GI      > 0: softening elements of this mode I fracture energy [J/m^2] (docs/cohesion_flatjoint.md,
+#              Softening)                                                             [0: brittle]
+#   FJ_GII     their mode II fracture energy [J/m^2]                                   [5 FJ_GI]
+#   FJ_SHAPE   their law: 1 linear, 2 exponential                                     [1]
 #   FJ_SEED    packing seed                                                           [7]
 #   FJ_WSEED   Weibull seed                                                           [15485863]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
@@ -30,6 +34,7 @@ build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
 np=${1:-1}
 count=${FJ_COUNT:-3330} rate=${FJ_RATE:-0.005} cases=${FJ_CASES:-inf 3} seed=${FJ_SEED:-7}
 wseed=${FJ_WSEED:-15485863}
+gI=${FJ_GI:-0} shape=${FJ_SHAPE:-1}
 # the calibrated materials (examples/calibration/README.md): sigma_0, E_ap and apparent strength of
 # the 5,000-sphere tension specimen per case; FJ_SIGMA0, FJ_E, FJ_FT override them
 sigma0_def="inf=11.852e6 3=16.922e6" e_def="inf=57.04e9 3=56.05e9" ft_def="inf=6.472e6 3=6.437e6"
@@ -57,6 +62,11 @@ for m in $cases; do
   done
 done
 [[ $wseed =~ ^[1-9][0-9]*$ ]] || bad "FJ_WSEED '$wseed': allowed an integer > 0"
+awk -v x="$gI" 'BEGIN { exit !(x + 0 == x && x >= 0) }' || bad "FJ_GI $gI: allowed >= 0 J/m^2"
+gII=${FJ_GII:-$(awk -v g="$gI" 'BEGIN { print 5 * g }')}
+awk -v x="$gII" -v g="$gI" 'BEGIN { exit !(x + 0 == x && (g > 0 ? x > 0 : x == 0)) }' ||
+  bad "FJ_GII $gII: allowed > 0 J/m^2 with FJ_GI > 0, else 0"
+[ "$shape" = 1 ] || [ "$shape" = 2 ] || bad "FJ_SHAPE $shape: allowed 1 (linear) or 2 (exponential)"
 source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
 read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data 2> pack.txt)
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
@@ -67,7 +77,8 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   # the opening grows linearly to at most in.wst's maxopen 1e-4 m; the run stops after the peak
   progress_start "wst m = $1" wst_series.txt opening 1e-4 fh 1 N "it stops after the peak, at 0.15 of it" 0.15
   mpirun -np "$np" "$build/liggghts-fj" -log log.wst -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
-    -var gap "$gap" -var rate "$rate" -var sigma0 "${s0[$1]}" -var E "${emod[$1]}" -in "$here/in.wst" > screen.wst 2>&1 || {
+    -var gap "$gap" -var rate "$rate" -var sigma0 "${s0[$1]}" -var E "${emod[$1]}" -var gI "$gI" -var gII "$gII" \
+    -var shape "$shape" -in "$here/in.wst" > screen.wst 2>&1 || {
     tail -n 15 screen.wst >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/log.wst" >&2; return 1; }
   end=$(date +%s.%N)
   progress_stop

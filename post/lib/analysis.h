@@ -81,8 +81,10 @@ struct CrackResult {
 };
 struct BondRow {
   double x[3];
-  int state, tension, shear;
+  int state, tension, shear;  // 0 intact, 1 partly damaged, 2 broken; elements separated in tension, shear
   double radius;
+  int softening = 0;          // elements softening (partly open; flatjointFractureEnergy), 0 in older dumps
+  double damage = 0;          // the elements' area-weighted damage (softening D, separated 1)
 };
 CrackResult analyse_cracks(const std::vector<BondRow>& bonds, int axis, const double* plane);
 

@@ -15,12 +15,14 @@ constexpr double kMm = 1e3;  // map axes in mm (docs/fjpost.md: lengths in mm, o
 
 // Colour map 0 slots of the map: [broken][mode] -> index; set in set_mode_colours.
 constexpr PLINT kSlot[2][3] = {{4, 5, 6}, {1, 2, 3}};
+constexpr PLINT kSoftening = 7;
 
 void set_mode_colours() {
   plscol0(1, 200, 30, 30), plscol0(4, 245, 175, 175);   // tension: red, damaged light red
   plscol0(2, 30, 60, 200), plscol0(5, 170, 190, 245);   // shear: blue, damaged light blue
   plscol0(3, 20, 140, 40), plscol0(6, 165, 220, 170);   // mixed: green, damaged light green
   plscol0(8, 110, 110, 110);                             // the specimen frame: grey
+  plscol0(kSoftening, 240, 170, 40);                     // softening, partly open: amber
 }
 
 void extent(const std::vector<BondRow>& bonds, int axis, double& lo, double& hi) {
@@ -36,10 +38,21 @@ void draw_polyline(const std::vector<std::array<double, 2>>& p, PLINT colour, PL
   plline(static_cast<PLINT>(x.size()), x.data(), y.data());
 }
 
+void draw_softening(const CrackMap& map) {
+  std::vector<PLFLT> x, y;
+  for (const MapPoint& p : map.points)
+    if (p.softening) x.push_back(p.u * kMm), y.push_back(p.v * kMm);
+  if (x.empty()) return;
+  plcol0(kSoftening);
+  plssym(0, 1.1);
+  plpoin(static_cast<PLINT>(x.size()), x.data(), y.data(), 17);
+  plssym(0, 1);
+}
+
 void draw_points(const CrackMap& map, bool broken, FailureMode mode) {
   std::vector<PLFLT> x, y;
   for (const MapPoint& p : map.points)
-    if (p.broken == broken && p.mode == mode) x.push_back(p.u * kMm), y.push_back(p.v * kMm);
+    if (!p.softening && p.broken == broken && p.mode == mode) x.push_back(p.u * kMm), y.push_back(p.v * kMm);
   if (x.empty()) return;
   plcol0(kSlot[broken][static_cast<int>(mode)]);
   plssym(0, broken ? 1.8 : 1.4);
@@ -56,6 +69,10 @@ void map_legend(const CrackMap& map) {
                      std::to_string(map.count[broken][m]));
       colour.push_back(kSlot[broken][m]);
     }
+  if (map.softening > 0) {
+    text.push_back("softening " + std::to_string(map.softening));
+    colour.push_back(kSoftening);
+  }
   const PLINT n = static_cast<PLINT>(text.size());
   std::vector<PLINT> opt(n, PL_LEGEND_COLOR_BOX), tcol(n, 15), zero(n, 0), one(n, 1);
   std::vector<PLFLT> fone(n, 1.0), fzero(n, 0.0), half(n, 0.6);
@@ -139,9 +156,20 @@ MapFrame map_frame(const std::vector<BondRow>& bonds, int normal) {
 CrackMap crack_map(const std::vector<BondRow>& bonds, int normal) {
   CrackMap map;
   map.frame = map_frame(bonds, normal);
+  for (const BondRow& b : bonds) {  // softening only, drawn first
+    if (b.state < 1 || b.tension + b.shear > 0 || b.softening == 0) continue;
+    MapPoint p;
+    p.u = b.x[map.frame.axes[0]], p.v = b.x[map.frame.axes[1]];
+    const auto px = map.frame.pixel(p.u, p.v);
+    p.column = px[0], p.row = px[1];
+    p.softening = true;
+    ++map.softening;
+    map.points.push_back(p);
+  }
   for (int broken : {0, 1})  // damaged first: the broken ones are drawn over them
     for (const BondRow& b : bonds) {
       if (b.state < 1 || (b.state >= 2) != static_cast<bool>(broken)) continue;
+      if (b.tension + b.shear == 0 && b.softening > 0) continue;  // (drawn above)
       MapPoint p;
       p.u = b.x[map.frame.axes[0]], p.v = b.x[map.frame.axes[1]];
       const auto px = map.frame.pixel(p.u, p.v);
@@ -164,6 +192,7 @@ void crack_map_png(const std::string& out, const CrackMap& map, const WstOutline
     plcol0(15);
     plot_axes(f.u0 * kMm, f.u1 * kMm, f.v0 * kMm, f.v1 * kMm);
     pllab(ul.c_str(), vl.c_str(), title.c_str());
+    draw_softening(map);
     for (int broken : {0, 1})
       for (int m = 0; m < 3; ++m) draw_points(map, broken, static_cast<FailureMode>(m));
     draw_polyline({{f.bu0, f.bv0}, {f.bu1, f.bv0}, {f.bu1, f.bv1}, {f.bu0, f.bv1}, {f.bu0, f.bv0}}, 8, 1);

@@ -42,6 +42,7 @@ struct MapPoint {
   int column = 0, row = 0;
   FailureMode mode = FailureMode::tension;
   bool broken = false;
+  bool softening = false;  // no element separated, some softening: partly open, drawn apart
 };
 
 // The map's geometry: the frame (bond extent, padded), the page and the viewport with equal scales
@@ -59,10 +60,12 @@ MapFrame map_frame(const std::vector<BondRow>& bonds, int normal);
 
 struct CrackMap {
   MapFrame frame;
-  std::vector<MapPoint> points;  // damaged first, then broken (drawing order)
-  long count[2][3] = {};         // [broken][mode]
+  std::vector<MapPoint> points;  // softening first, then damaged, then broken (drawing order)
+  long count[2][3] = {};         // [broken][mode] of the bonds with a separated element
+  long softening = 0;            // bonds whose damaged elements all soften (none separated yet)
 };
-// The failed bonds (state >= 1) of `bonds` projected along `normal`.
+// The damaged bonds (state >= 1) of `bonds` projected along `normal`: those with a separated element by
+// mode and state, those with softening elements only apart.
 CrackMap crack_map(const std::vector<BondRow>& bonds, int normal);
 
 // The PNG: the specimen outline (the bond centres' extent, grey), the WST cut when given, the points by mode and state,

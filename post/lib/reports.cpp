@@ -109,17 +109,18 @@ void add_crack_map(const std::vector<BondRow>& rows, const PostOptions& o, Repor
     for (int m = 0; m < 3; ++m)
       r.count(std::string("map_") + (broken ? "broken_" : "damaged_") + mode_name(static_cast<FailureMode>(m)),
               map.count[broken][m]);
-  r.notes.push_back(std::string("crack map: failed bonds projected along ") + "xyz"[normal] +
+  r.count("map_softening", map.softening);
+  r.notes.push_back(std::string("crack map: damaged bonds projected along ") + "xyz"[normal] +
                     (o.map_normal == "auto" ? " (the thinnest axis of the bonds' extent)" : " (--map-normal)") +
                     (o.outline.set ? "; WST groove and notch outlined" : ""));
   std::vector<double> u, v, col, row, mode, state;
   for (const MapPoint& p : map.points)
     u.push_back(p.u), v.push_back(p.v), col.push_back(p.column), row.push_back(p.row),
-        mode.push_back(static_cast<int>(p.mode)), state.push_back(p.broken ? 2 : 1);
-  out.text("crack_map.csv", csv({"u_m", "v_m", "pixel_column", "pixel_row", "mode_tension0_shear1_mixed2", "state"},
+        mode.push_back(p.softening ? 3 : static_cast<int>(p.mode)), state.push_back(p.broken ? 2 : 1);
+  out.text("crack_map.csv", csv({"u_m", "v_m", "pixel_column", "pixel_row", "mode_tension0_shear1_mixed2_softening3", "state"},
                                 {&u, &v, &col, &row, &mode, &state}));
   const std::string png = out.path("crack_map.png");
-  crack_map_png(png, map, o.outline, "crack map: " + std::to_string(map.points.size()) + " failed bonds projected along " + "xyz"[normal]);
+  crack_map_png(png, map, o.outline, "crack map: " + std::to_string(map.points.size()) + " damaged bonds projected along " + "xyz"[normal]);
   out.written.push_back(png);
 }
 
@@ -241,6 +242,27 @@ Report cyclic(const Series& s, const PostOptions& o, Outputs& out) {
   return r;
 }
 
+// The energy the bonds dissipated (compute flatjoint 9 fracture + 10 friction: the series' columns
+// bond_fracture_energy, bond_friction_energy) at the G_f cut-off, against G_f b h, the load's work
+// there: what of it the cracks took, the rest still stored, damped or in the load train.
+void add_bond_energy(const Series& s, const std::vector<double>& d, const WstResult& w, const WstGeometry& g,
+                     Report& r) {
+  if (!s.has("bond_fracture_energy")) return;
+  const auto& fr = s.column("bond_fracture_energy");
+  const std::vector<double> none(fr.size(), 0.0);
+  const auto& fc = s.has("bond_friction_energy") ? s.column("bond_friction_energy") : none;
+  size_t k = 0;  // the last row within the cut-off opening
+  for (size_t i = 0; i < d.size(); ++i)
+    if (d[i] <= w.cutoff_opening) k = i;
+  const double area = g.ligament_width * g.ligament_height, work = w.gf * area;
+  r.add("bond_fracture_energy_at_cutoff_J", fr[k]);
+  r.add("bond_friction_energy_at_cutoff_J", fc[k]);
+  r.add("G_f_times_ligament_area_J", work);
+  if (work > 0) r.add("bond_dissipation_over_G_f_area", (fr[k] + fc[k]) / work);
+  r.add("bond_fracture_energy_at_end_J", fr.back());
+  r.notes.push_back("bond dissipation: fracture + friction in the bonds at the cut-off, against G_f b h (the load's work there)");
+}
+
 Report wst(const Series& s, const PostOptions& o, Outputs& out) {
   Report r{s.path, "wst", {}, {}};
   WstGeometry g = o.wst;
@@ -288,6 +310,7 @@ Report wst(const Series& s, const PostOptions& o, Outputs& out) {
   else r.notes.push_back("no Young's modulus (--E or '# @youngs_modulus'): l_ch and B not computed");
   r.notes.push_back("G_f integrates F_H d(opening) up to F_H = " + num(g.cutoff) + " F_max after the peak" +
                     (w.reached_cutoff ? "" : " (not reached: G_f is a lower bound)"));
+  add_bond_energy(s, d, w, g, r);
   out.text("fh_opening.csv", csv({"opening_m", "F_H_N"}, {&d, &fh}));
   if (!o.no_png) {
     Curve area{{}, {}, "G_f area", true, false, false};  // openings in um (one unit across the plots)
@@ -398,10 +421,12 @@ Report bonds(const std::string& path, const PostOptions& o, Outputs& out) {
   const int cx = col(bc::kCentreX), cy = col(bc::kCentreY), cz = col(bc::kCentreZ), cst = col(bc::kState);
   const int ct = col(bc::kFailedTension), cs = col(bc::kFailedShear), cfirst = col(bc::kStepFirst);
   const int crad = last.index(name(bc::kRadius)), cstr = last.index(name(bc::kTensileStrength));
+  const int csoft = last.index(name(bc::kSoftening)), cdam = last.index(name(bc::kDamage));  // (optional)
   std::vector<BondRow> rows(last.rows);
   for (size_t i = 0; i < last.rows; ++i)
     rows[i] = {{last.at(i, cx), last.at(i, cy), last.at(i, cz)}, static_cast<int>(last.at(i, cst)),
-               static_cast<int>(last.at(i, ct)), static_cast<int>(last.at(i, cs)), crad >= 0 ? last.at(i, crad) : 0};
+               static_cast<int>(last.at(i, ct)), static_cast<int>(last.at(i, cs)), crad >= 0 ? last.at(i, crad) : 0,
+               csoft >= 0 ? static_cast<int>(last.at(i, csoft)) : 0, cdam >= 0 ? last.at(i, cdam) : 0.0};
   const int axis = o.crack_axis[0] - 'x';
   const CrackResult c = analyse_cracks(rows, axis, o.have_plane ? &o.plane : nullptr);
   r.count("snapshot_step", static_cast<long>(last.step));

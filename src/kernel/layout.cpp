@@ -18,6 +18,7 @@ Element make_element(double r1, double r2, double a1, double a2) {
   const double m1 = (r2 * r2 * r2 - r1 * r1 * r1) / 3.0;  // int r^2 dr
   e.first_moment = Vec2(m1 * (std::sin(a2) - std::sin(a1)), m1 * (std::cos(a1) - std::cos(a2)));
   e.centroid = e.first_moment / e.area;
+  e.inv_area = 1.0 / e.area;
   const double m3 = (std::pow(r2, 4) - std::pow(r1, 4)) / 4.0;  // int r^3 dr
   const double s2 = (std::sin(2 * a2) - std::sin(2 * a1)) / 4.0;
   e.ixx = m3 * (0.5 * da + s2);

@@ -20,6 +20,7 @@ struct Element {
   Vec2 first_moment;  // integral of rho dA over the element (= area * centroid)
   Vec2 centroid;      // element centroid in the interface frame
   double ixx, ixy, iyy;  // integral of rho rho^T dA, about the disc centre
+  double inv_area;    // 1 / area (softening elements' stresses, without a division per step)
 };
 
 #ifndef FJ_MAX_ELEMENTS

@@ -131,7 +131,7 @@ std::vector<double> sphere_rows(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bon
   return rows;
 }
 
-// tag_lo, tag_hi, BondParams (5), history (history_size)
+// tag_lo, tag_hi, BondParams (5), whether the pair softens, history (history_size with softening blocks)
 std::vector<double> bond_rows(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, int hs) {
   std::vector<double> rows;
   LAMMPS_NS::Atom* atom = lmp->atom;
@@ -141,10 +141,10 @@ std::vector<double> bond_rows(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond,
     const fj::BondParams bp = bond.params(atom->type[lo], atom->type[hi], atom->radius[lo], atom->radius[hi]);
     rows.push_back(atom->tag[lo]);
     rows.push_back(atom->tag[hi]);
-    rows.insert(rows.end(), {bp.kn, bp.ks, bp.rb, bp.tan_phi, bp.mu});
+    rows.insert(rows.end(), {bp.kn, bp.ks, bp.rb, bp.tan_phi, bp.mu, bp.soft ? 1.0 : 0.0});
     const size_t at = rows.size();
     rows.resize(at + hs);
-    b.copy_to(rows.data() + at, bond.layout());
+    b.copy_to(rows.data() + at, bond.layout(), bond.softening());
   });
   return rows;
 }
@@ -178,7 +178,14 @@ fjs::Cell build_cell(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, const st
     index[s.tag] = static_cast<int>(k);
     c.spheres.push_back(s);
   }
-  const int width = 7 + hs;
+  const int width = 8 + hs;
+  // a softening pair's law (its damage does not grow here: the tangent takes the strengths out of reach);
+  // marks the pair, whose closed faces touch at the elements' centroids
+  static const fj::Material softening_pair = [] {
+    fj::Material m;
+    m.fracture_energy = m.shear_fracture_energy = 1;
+    return m;
+  }();
   const size_t nb = bonds.size() / width;
   std::vector<size_t> border(nb);
   for (size_t b = 0; b < nb; ++b) border[b] = b;
@@ -191,8 +198,8 @@ fjs::Cell build_cell(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, const st
     fjs::Bond b;
     b.i = index.at(static_cast<long>(r[0]));
     b.j = index.at(static_cast<long>(r[1]));
-    b.params = fj::BondParams{r[2], r[3], r[4], r[5], r[6]};
-    b.history.assign(r + 7, r + 7 + hs);
+    b.params = fj::BondParams{r[2], r[3], r[4], r[5], r[6], r[7] != 0 ? &softening_pair : nullptr};
+    b.history.assign(r + 8, r + 8 + hs);
     fj::Vec3 dx = c.spheres[b.j].x - c.spheres[b.i].x;
     for (int a = 0; a < 3; ++a)
       if (c.box.periodic[a]) dx[a] -= c.box.length[a] * std::round(dx[a] / c.box.length[a]);  // minimum image
@@ -225,7 +232,7 @@ void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   if (o.thermal && !bond->thermal())
     bad(lmp, "thermal yes needs thermal expansion (property flatjointThermalExpansion)");
   if (o.thermal && o.tension) bad(lmp, "thermal yes is for periodic moduli, not with tension");
-  const int hs = fj::history_size(bond->layout());
+  const int hs = fj::history_size(bond->layout(), bond->softening());
   long mine = 0, total = 0;
   for_each_bond(lmp, *bond, [&](int, int, fj::ConstBondView) { ++mine; });
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, lmp->world);

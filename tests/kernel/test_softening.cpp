@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <vector>
 
 #include "flatjoint.h"
@@ -408,10 +409,11 @@ TEST_CASE("softening: no NaN at zero opening, zero stress or a vanishing interfa
   CHECK(b.last.normal_force == 0);
   CHECK(b.state().softening() == 16);
   // the ray of a stress-free point: no onset, no NaN
-  const law::Ray ray = law::ray_of(0, 0, 3.9e13, 1.95e13, 6e6, 12e6, 0.5, law::softening_law(m));
-  CHECK(ray.delta == 0);
-  CHECK(!(ray.delta0 < HUGE_VAL));
-  CHECK(std::isfinite(ray.gc));
+  const law::Ray ray = law::ray_of(0, 0, 3.9e13, 1.95e13, 6e6, 12e6, 0.5);
+  CHECK(ray.e2 == 0);
+  CHECK(!ray.stressed());
+  CHECK(!(ray.delta0(3.9e13) < HUGE_VAL));
+  CHECK(std::isfinite(ray.gc(law::softening_law(m))));
   // a bond of a tiny interface (lambda 1e-6): finite forces and energies through its softening
   Material tiny = m;
   tiny.radius_multiplier = 1e-6;
@@ -451,12 +453,35 @@ TEST_CASE("softening: the largest L without snap-back, pure modes in closed form
     for (int k = 0; k <= 2000; ++k) {  // onset points on the Mohr-Coulomb line, then on the cut-off
       const double sig = t * k / 2000.0, tau_mc = c - sig * tan_phi, tau_cut = tau_corner * k / 2000.0;
       for (const auto& pt : {std::make_pair(sig, tau_mc), std::make_pair(t, tau_cut)}) {
-        const law::Ray ray = law::ray_of(pt.first, pt.second, kn, kn / m.kratio, t, c, tan_phi, sl);
-        unstable += ray.delta0 < HUGE_VAL && !law::Softening(ray, kn, law::Shape::kLinear).stable();
+        const law::Ray ray = law::ray_of(pt.first, pt.second, kn, kn / m.kratio, t, c, tan_phi);
+        unstable += ray.stressed() && !law::Softening(ray, sl).stable();
       }
     }
     INFO("L = " << f << " x " << lmax << " m");
     if (f < 1) CHECK(unstable == 0);
     else CHECK(unstable > 0);
   }
+}
+
+TEST_CASE("softening: the division-free growth test agrees with the law's damage", "[softening]") {
+  // may_grow(ray, law, D) against Softening(ray, law).damage(load) > D on random rays, damages and energies,
+  // both shapes and mixed-mode exponents (the linear law with eta = 1 and compressed rays take the
+  // division-free form): never a growth missed by more than round-off
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0, missed = 0;
+  for (int k = 0; k < 200000; ++k) {
+    law::SofteningLaw sl{1 + 40 * u(rng), 1 + 200 * u(rng), k % 3 ? 1.0 : 0.5 + 2 * u(rng),
+                         k % 5 ? law::Shape::kLinear : law::Shape::kExponential};
+    const double kn = 3.9e13 * (0.5 + u(rng)), sigma = 12e6 * (u(rng) - 0.2), tau = 10e6 * u(rng);
+    const law::Ray ray = law::ray_of(sigma, tau, kn, kn / 2, 6e6, 12e6, 0.577);
+    if (!ray.stressed()) continue;
+    const law::Softening s(ray, sl);
+    if (!s.stable()) continue;
+    const double d = u(rng), grown = s.damage(ray.load);
+    ++checked;
+    if (grown > d * (1 + 1e-12) + 1e-15 && !law::Softening::may_grow(ray, sl, d)) ++missed;
+  }
+  CHECK(checked > 50000);
+  CHECK(missed == 0);
 }

@@ -41,95 +41,126 @@ struct SofteningLaw {
 constexpr double kExponentialResidual = 1e-3;
 
 // The ray of an element's undamaged part: where it is, where it started to soften, what it dissipates.
+// With delta the effective opening now and delta_0 at the ray's onset: load = delta / delta_0, and the
+// part's strain energy per area k_n delta^2 / 2 = e2 / 2, so k_n delta_0^2 = e2 / load^2.
 struct Ray {
-  double delta = 0;   // effective opening now [m]
-  double delta0 = 0;  // effective opening at the onset on this ray [m] (+inf: unstressed)
-  double gc = 0;      // fracture energy of this ray [J/m^2]
-  double mix = 0;     // shear share of the ray's energy, G_II / (G_I + G_II) [-]
+  double load = 0;      // delta / delta_0: the stress point as a multiple of its onset on the envelope
+  double e2 = 0;        // k_n delta^2 = sigma^2 / k_n (open) + tau^2 / k_s [J/m^2]
+  double es = 0;        // its shear part tau^2 / k_s [J/m^2]
+  double strength = 0;  // compressed: the Mohr-Coulomb strength over c, 1 - sigma tan(phi) / c; 0 on the tension side
   bool tension = true;  // the ray meets the envelope on the tension cut-off (else the Mohr-Coulomb line)
+  bool stressed() const { return load > 0; }
+  double delta(double kn) const { return std::sqrt(e2 / kn); }                     // [m]
+  double delta0(double kn) const { return stressed() ? delta(kn) / load : HUGE_VAL; }  // [m]
+  // shear share of the ray's energy, G_II / (G_I + G_II) [-] (1 compressed)
+  double mix() const { return strength > 0 ? 1.0 : (e2 > 0 ? es / e2 : 0.0); }
+  // fracture energy of this ray [J/m^2]: Benzeggagh-Kenane 1996 eq. 5; compressed, that of pure shear
+  // scaled with the strength
+  double gc(const SofteningLaw& law) const {
+    if (strength > 0) return law.g2 * strength * strength;
+    return law.g1 + (law.g2 - law.g1) * (law.eta == 1 ? mix() : std::pow(mix(), law.eta));
+  }
+  // gc e2, without a division where eta = 1 [J^2/m^4]
+  double gc_e2(const SofteningLaw& law) const {
+    if (strength == 0 && law.eta == 1) return law.g1 * e2 + (law.g2 - law.g1) * es;
+    return gc(law) * e2;
+  }
 };
 
-// sigma = k_n u, tau = k_s |s|: the undamaged part's stresses [Pa]; t, c > 0 the element's strengths.
-inline Ray ray_of(double sigma, double tau, double kn, double ks, double t, double c, double tan_phi,
-                  const SofteningLaw& law) {
+// The reciprocals the rays of one bond share.
+struct RayScales {
+  double inv_kn = 0, inv_ks = 0, inv_t = 0, inv_c = 0, tan_phi = 0, inv_rb2 = 0;
+  RayScales() = default;  // (a bond without softening elements needs none)
+  RayScales(double kn, double ks, double t, double c, double tp, double rb = 1)
+      : inv_kn(1 / kn), inv_ks(1 / ks), inv_t(1 / t), inv_c(1 / c), tan_phi(tp), inv_rb2(1 / (rb * rb)) {}
+};
+
+// sigma = k_n u, tau = k_s |s|: the undamaged part's stresses [Pa]; the strengths t, c > 0.
+inline Ray ray_of(double sigma, double tau, const RayScales& k) {
   Ray r;
-  const double en = sigma > 0 ? sigma * sigma / kn : 0.0;  // 2 x normal strain energy per area
-  const double es = tau * tau / ks;                          // 2 x shear strain energy per area
-  r.delta = std::sqrt((en + es) / kn);
-  double load;  // the ray's stress point as a multiple of its onset point on the envelope
+  const double en = sigma > 0 ? sigma * sigma * k.inv_kn : 0.0;  // 2 x normal strain energy per area
+  r.es = tau * tau * k.inv_ks;                                      // 2 x shear strain energy per area
+  r.e2 = en + r.es;
   if (sigma >= 0) {
-    const double lt = sigma / t, ls = (tau + sigma * tan_phi) / c;  // cut-off, Mohr-Coulomb (seed D3.1 Fig. 2)
-    load = std::max(lt, ls);
+    const double lt = sigma * k.inv_t, ls = (tau + sigma * k.tan_phi) * k.inv_c;  // cut-off, Mohr-Coulomb (seed D3.1 Fig. 2)
+    r.load = std::max(lt, ls);
     r.tension = lt >= ls;
-    r.mix = en + es > 0 ? es / (en + es) : 0.0;
-    r.gc = law.g1 + (law.g2 - law.g1) * std::pow(r.mix, law.eta);  // Benzeggagh-Kenane 1996 eq. 5
   } else {
-    const double strength = c - sigma * tan_phi;  // the Mohr-Coulomb line at this compression
-    load = tau / strength;
+    r.strength = 1 - sigma * k.tan_phi * k.inv_c;  // the Mohr-Coulomb line at this compression, over c
+    r.load = tau * k.inv_c / r.strength;
     r.tension = false;
-    r.mix = 1;
-    r.gc = law.g2 * (strength / c) * (strength / c);
   }
-  r.delta0 = load > 0 ? r.delta / load : HUGE_VAL;
   return r;
 }
+inline Ray ray_of(double sigma, double tau, double kn, double ks, double t, double c, double tan_phi) {
+  return ray_of(sigma, tau, RayScales(kn, ks, t, c, tan_phi));
+}
 
-// The law along a ray: traction-free at separation, the effective traction T(kappa) = (1 - D) k_n kappa
-// on the softening branch. Linear: T falls from k_n delta_0 to 0 at delta_f = 2 G_c / (k_n delta_0).
-// Exponential: T = k_n delta_0 exp(-(kappa - delta_0) / delta_s), cut at kExponentialResidual.
+// The law along a ray in the ratio lambda = kappa / delta_0 of the largest effective opening kappa to the
+// onset's, with r = 2 G_c / (k_n delta_0^2), the law's reserve: G_c over the strain energy per area at the
+// onset. The effective traction is T = (1 - D) k_n kappa. Linear: T falls from k_n delta_0 to 0 at
+// lambda = r (delta_f = 2 G_c / (k_n delta_0)), D = r (lambda - 1) / (lambda (r - 1)). Exponential:
+// T = k_n delta_0 exp(-a (lambda - 1)), a = delta_0 / delta_s = 2 (1 - rho) / (r - 1) so that the work up to
+// the cut at T = rho k_n delta_0 (rho = kExponentialResidual) is G_c: D = 1 - exp(-a (lambda - 1)) / lambda.
 class Softening {
 public:
-  Softening(const Ray& r, double kn, Shape shape) : d0_(r.delta0), kn_(kn), gc_(r.gc), shape_(shape) {
+  Softening(const Ray& ray, const SofteningLaw& law) : shape_(law.shape), gc_(ray.gc(law)) {
+    r_ = 2 * gc_ * ray.load * ray.load / ray.e2;  // 2 G_c / (k_n delta_0^2)
     if (shape_ == Shape::kLinear) {
-      df_ = 2.0 * gc_ / (kn_ * d0_);
+      end_ = r_;
     } else {
-      ds_ = (gc_ - 0.5 * kn_ * d0_ * d0_) / (kn_ * d0_ * (1.0 - kExponentialResidual));
-      df_ = d0_ + std::log(1.0 / kExponentialResidual) * ds_;  // the cut
+      a_ = 2 * (1 - kExponentialResidual) / (r_ - 1);
+      end_ = 1 + std::log(1 / kExponentialResidual) / a_;  // the cut
     }
   }
   // Whether the law is a function of the opening (no snap-back): G_c > k_n delta_0^2 / 2.
-  bool stable() const { return df_ > d0_; }
-  double onset() const { return d0_; }
-  double separation() const { return df_; }  // end of the law (linear) or its cut (exponential) [m]
-
-  // Damage at the largest effective opening kappa (1 from the separation on).
-  double damage(double kappa) const {
-    if (!(kappa > d0_)) return 0.0;
-    if (kappa >= df_) return 1.0;
-    if (shape_ == Shape::kLinear) return df_ * (kappa - d0_) / (kappa * (df_ - d0_));
-    return 1.0 - d0_ * std::exp(-(kappa - d0_) / ds_) / kappa;
+  bool stable() const { return r_ > 1; }
+  // Whether the ray's damage may exceed d, decided without a division for the linear law with eta = 1 or a
+  // compressed ray (a stable law's damage(load) > d is load (r - d (r - 1)) > r; times e2^2, with
+  // r e2^2 = Q = 2 load^2 G_c e2); true for the others (and for a law that would snap back, r <= 1, which
+  // the caller reports). Round-off can only turn a growth of an ulp into none.
+  static bool may_grow(const Ray& ray, const SofteningLaw& law, double d) {
+    if (law.shape != Shape::kLinear || (law.eta != 1 && ray.strength == 0) || !(ray.load > 1)) return ray.load > 1;
+    const double e2sq = ray.e2 * ray.e2;
+    const double q = 2 * ray.load * ray.load * ray.gc_e2(law);
+    return !(q > e2sq) || ray.load * (q - d * (q - e2sq)) > q;
   }
-  // Energy per area dissipated on this ray up to damage D < 1 [J/m^2] (G_c at separation): the
-  // work along the law to kappa(D) less the strain energy (1 - D) k_n kappa^2 / 2 still held.
+
+  // Damage at the largest opening lambda = kappa / delta_0 (1 from the separation on).
+  double damage(double lambda) const {
+    if (!(lambda > 1)) return 0.0;
+    if (lambda >= end_) return 1.0;
+    if (shape_ == Shape::kLinear) return r_ * (lambda - 1) / (lambda * (r_ - 1));
+    return 1.0 - std::exp(-a_ * (lambda - 1)) / lambda;
+  }
+  // Energy per area dissipated on this ray up to damage D [J/m^2] (G_c at separation): the work along the
+  // law to lambda(D) less the strain energy (1 - D) k_n kappa^2 / 2 still held.
   double dissipated(double d) const {
     if (!(d > 0)) return 0.0;
     if (d >= 1) return gc_;
-    const double kappa = opening(d);
-    if (shape_ == Shape::kLinear) return 0.5 * kn_ * d0_ * kappa * d;  // = work - held, in closed form
-    const double x = (kappa - d0_) / ds_;
-    const double work = 0.5 * kn_ * d0_ * d0_ + kn_ * d0_ * ds_ * (1.0 - std::exp(-x));
-    return work - 0.5 * (1.0 - d) * kn_ * kappa * kappa;
+    const double y = opening(d), scale = 2 * gc_ / r_;  // k_n delta_0^2
+    if (shape_ == Shape::kLinear) return 0.5 * scale * y * d;  // = work - held: k_n delta_0 kappa D / 2
+    const double work = 0.5 * scale * (1 + 2 * (1 - std::exp(-a_ * (y - 1))) / a_);
+    return work - 0.5 * (1 - d) * scale * y * y;
   }
-  // The largest effective opening kappa of damage D in [0, 1) on this ray [m].
+  // lambda = kappa / delta_0 at damage D in [0, 1).
   double opening(double d) const {
-    if (shape_ == Shape::kLinear) return d0_ * df_ / (df_ - d * (df_ - d0_));
-    // (1 - D) kappa = delta_0 exp(-(kappa - delta_0) / delta_s) for y = kappa / delta_0, a = delta_0 / delta_s:
-    // f(y) = ln y + a (y - 1) + ln(1 - D) = 0, f increasing and concave: Newton from y = 1 (f <= 0) rises
-    // monotonically to the root, quadratically near it
-    const double a = d0_ / ds_, l = std::log1p(-d);
+    if (shape_ == Shape::kLinear) return r_ / (r_ - d * (r_ - 1));
+    // (1 - D) y = exp(-a (y - 1)): f(y) = ln y + a (y - 1) + ln(1 - D) = 0, f increasing and concave:
+    // Newton from y = 1 (f <= 0) rises monotonically to the root, quadratically near it
+    const double l = std::log1p(-d);
     double y = 1.0;
     for (int it = 0; it < 100; ++it) {
-      const double step = -(std::log(y) + a * (y - 1.0) + l) / (1.0 / y + a);
+      const double step = -(std::log(y) + a_ * (y - 1.0) + l) / (1.0 / y + a_);
       y += step;
       if (!(std::fabs(step) > 1e-16 * y)) break;
     }
-    return d0_ * y;
+    return y;
   }
 
 private:
-  double d0_, kn_, gc_;
   Shape shape_;
-  double df_ = 0, ds_ = 0;
+  double gc_, r_ = 0, a_ = 0, end_ = 0;
 };
 
 inline SofteningLaw softening_law(const Material& m) {
@@ -152,18 +183,22 @@ struct SoftStep {
 struct PartBefore {
   double sigma = 0, tau = 0;  // its stresses k_n u_c, |f_u| / A [Pa]
   double own_bending = 0;     // the element's normal strain energy beyond that of its mean opening [J]
+  double own_bending_now = 0; // the same at the end of the step [J]
 };
 
 // t: the element's trial, its shear force that of the undamaged part f_u; fd_before: the damaged part's
 // shear force before the step (d_old > 0). bp.soft: the law (nullptr: the damage stays as it is).
-// own_bending: the element's normal strain energy beyond that of its mean opening now, k_n int (u - u_c)^2 dA / 2
-// (its own bending, which the law of the mean opening does not see) [J]: lost with the area damaged, whose
-// closed faces touch at the element's centroid only (flatjoint.cpp).
+// before(): the PartBefore of the step, asked for only when the damage grows. Its own bending, the
+// element's normal strain energy beyond that of its mean opening, k_n int (u - u_c)^2 dA / 2 (which the law
+// of the mean opening does not see) [J], is lost with the area damaged, whose closed faces touch at the
+// element's centroid only (flatjoint.cpp).
 // The damage is that of the ray now; the energy dissipated from D_old to D_new is taken on the ray of the
 // step's midpoint (the mean of the stresses before and after): exact when the ray does not turn (a pull
 // along one ray telescopes to G_c A), second order in the step when it does.
-inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_before, const BondParams& bp,
-                       double tensile, double cohesion, double own_bending, const PartBefore& before) {
+// scales: the bond's RayScales (its stiffnesses and strengths, t, c > 0); inv_area = 1 / t.area.
+template <class Before>
+inline SoftStep soften(const ElementTrial& t, double inv_area, double d_old, const double* fd_before,
+                       const BondParams& bp, const RayScales& scales, Before before_step) {
   SoftStep r;
   // the damaged part slides as a failed element does, on the element's own contact (Alfano and Sacco 2006
   // eq. 11); it starts from the undamaged part's state (no slip of its own yet)
@@ -178,34 +213,34 @@ inline SoftStep soften(const ElementTrial& t, double d_old, const double* fd_bef
   } else {
     open_joint(dp);
   }
-  if (d_old > 0) r.friction = d_old * friction_work(fd_before[0], fd_before[1], trial_x, trial_y, dp.fsx, dp.fsy,
-                                                    bp.ks * t.area);
+  if (d_old > 0 && (fd_before[0] != 0 || fd_before[1] != 0 || dp.fsx != 0 || dp.fsy != 0))  // (open: no work)
+    r.friction = d_old * friction_work(fd_before[0], fd_before[1], trial_x, trial_y, dp.fsx, dp.fsy, bp.ks * t.area);
   r.fdx = dp.fsx;
   r.fdy = dp.fsy;
   r.damage = d_old;
   if (bp.soft) {
     const SofteningLaw law = softening_law(*bp.soft);
-    const double tau = std::sqrt(t.fsx * t.fsx + t.fsy * t.fsy) / t.area;
-    const Ray ray = ray_of(bp.kn * t.u_c, tau, bp.kn, bp.ks, tensile, cohesion, bp.tan_phi, law);
+    const double tau = std::sqrt(t.fsx * t.fsx + t.fsy * t.fsy) * inv_area;
+    const Ray ray = ray_of(bp.kn * t.u_c, tau, scales);
     r.tension = ray.tension && t.u_c > 0;
-    if (ray.delta > 0 && ray.delta0 < HUGE_VAL) {
-      const Softening s(ray, bp.kn, law.shape);
+    if (ray.stressed() && Softening::may_grow(ray, law, d_old)) {  // (else on the damaged secant: nothing grows)
+      const Softening s(ray, law);
       r.snap_back = !s.stable();
-      const double d_new = s.damage(ray.delta);
+      const double d_new = s.damage(ray.load);
       if (d_new > d_old && !r.snap_back) {
         // the energy the law dissipates from D_old to D_new on the midpoint's ray, less what the damaged part
         // now holds in the area it gained (the damage's driving energy is psi_undamaged - psi_damaged:
-        // Alfano and Sacco eq. 15), and with the own bending the area takes along while open
-        const Ray mid = ray_of(0.5 * (before.sigma + bp.kn * t.u_c), 0.5 * (before.tau + tau), bp.kn, bp.ks, tensile,
-                               cohesion, bp.tan_phi, law);
-        const Softening sm = mid.delta > 0 && mid.delta0 < HUGE_VAL && Softening(mid, bp.kn, law.shape).stable()
-                                 ? Softening(mid, bp.kn, law.shape) : s;
-        const double held = 0.5 * (dp.fsx * dp.fsx + dp.fsy * dp.fsy) / (bp.ks * t.area);
+        // Alfano and Sacco eq. 15), and with the own bending the area takes along
+        const PartBefore before = before_step();
+        const Ray mid = ray_of(0.5 * (before.sigma + bp.kn * t.u_c), 0.5 * (before.tau + tau), scales);
+        const Softening sm = mid.stressed() && Softening(mid, law).stable() ? Softening(mid, law) : s;
+        const double held = 0.5 * (dp.fsx * dp.fsx + dp.fsy * dp.fsy) * scales.inv_ks * inv_area;
         const double gained = std::min(d_new, 1.0) - d_old;
         const double e = t.area * (sm.dissipated(d_new) - sm.dissipated(d_old)) - gained * held;
-        const double bending = gained * 0.5 * (own_bending + before.own_bending);
-        r.fracture_I = (1 - ray.mix) * e + bending;
-        r.fracture_II = ray.mix * e;
+        const double bending = gained * 0.5 * (before.own_bending_now + before.own_bending);
+        const double mix = ray.mix();
+        r.fracture_I = (1 - mix) * e + bending;
+        r.fracture_II = mix * e;
         r.damage = std::min(d_new, 1.0);
       }
     }
