@@ -41,186 +41,154 @@ void assemble(const Kinematics& k, const law::InterfaceSums& s, Result& r) {
   r.gap = k.gap;
 }
 
-// How an element enters the interface sums after its step.
-struct ElementOut {
-  double weight = 1;       // of its normal force and moment from its linear opening field
-  double contact = 0;      // of its closed crack faces' normal force at the centroid (softening pairs)
-  double held_shear = -1;  // its shear strain energy when it is not that of its trial's force [J]
-  bool state_set = false;  // its shear force state was set (else it is its trial's)
-};
-
 // The element loop of a bond that has, or may now get, damaged elements: trial forces, failure
-// criterion, softening or post-failure law per element, summed into the interface forces.
-class ElementLoop {
-public:
-  ElementLoop(ConstBondView b, const Kinematics& k, const BondParams& bp, const Layout& layout, const double* fs_before,
-              NewState& s)
-      : b_(b), bp_(bp), layout_(layout), fs_before_(fs_before), s_(s), n_(layout.size()),
-        // opening field u(rho) = dn + b.rho with b = (-theta_2, theta_1) = n.(theta x rho) per unit rho;
-        // elements are stored on the unit disc: rho = R_b rho_u, so B = R_b b acts on unit positions
-        d_{k.dn, -k.theta.y() * bp.rb, k.theta.x() * bp.rb, k.du_x, k.du_y, k.dtwist * bp.rb},
-        // the field at the step's start (its rest length taken as now): the softening's midpoint rule
-        d0_{b.last_distance() - (k.dist - k.dn), -b.theta().y() * bp.rb, b.theta().x() * bp.rb, 0, 0, 0},
-        mt_(b.tension_mask()), ms_(b.shear_mask()), softening_before_(mt_ & ms_), ten_(b.tensile_strength()),
-        coh_(b.cohesion()),
-        // elements of a pair with a fracture energy soften; without strength there is nothing to soften
-        may_soften_(bp.soft && ten_ > 0 && coh_ > 0),
-        scales_(may_soften_ || softening_before_ ? law::RayScales(bp.kn, bp.ks, ten_, coh_, bp.tan_phi, bp.rb)
-                                                 : law::RayScales()) {}
-
-  Result run(const Kinematics& k, bool with_energy) {
-    const double rb = bp_.rb, rb2 = rb * rb, kq = bp_.kn * rb2 * rb;
-    law::InterfaceSums sums{};
-    for (int e = 0; e < n_; ++e) {
-      const Element& el = layout_[e];
-      const std::uint32_t bit = 1u << e;
-      law::ElementTrial t = law::element_trial(el, bp_, rb2, d_, fs_before_ + 2 * e);
-      s_.soft[2 * e] = s_.soft[2 * e + 1] = s_.soft[2 * n_ + e] = 0;
-      const bool bonded = !((mt_ | ms_) & bit), softening = (mt_ & ms_) & bit;
-      const law::Failure f = bonded ? law::failure_mode(t, bp_, ten_, coh_) : law::Failure::kNone;
-      ElementOut o;
-      if ((f != law::Failure::kNone && may_soften_) || softening) o = soften(e, t, bonded);
-      else if (f != law::Failure::kNone) o = fail(e, t, f);
-      else if (!bonded) o = failed(e, t);
-      if (!o.state_set) {
-        s_.fs[2 * e] = t.fsx;
-        s_.fs[2 * e + 1] = t.fsy;
-      }
-      if (o.weight > 0) {
-        sums.fn += o.weight * t.fn;
-        // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (docs/cohesion_flatjoint.md)
-        sums.qx += o.weight * (kq * (d_.dn * el.first_moment.x() + el.ixx * d_.bx + el.ixy * d_.by));
-        sums.qy += o.weight * (kq * (d_.dn * el.first_moment.y() + el.ixy * d_.bx + el.iyy * d_.by));
-      }
-      if (o.contact > 0) {  // closed crack faces of a softening pair: k_n A u_c at the centroid
-        sums.fn += o.contact * t.fn;
-        sums.qx += o.contact * (kq * t.u_c * el.first_moment.x());
-        sums.qy += o.contact * (kq * t.u_c * el.first_moment.y());
-      }
-      if (with_energy)
-        r_.stored += (o.weight > 0 ? o.weight * law::element_energy(el, rb, bp_, d_.dn, d_.bx, d_.by, 0, 0) : 0.0) +
-                     (o.contact > 0 ? o.contact * 0.5 * t.fn * t.u_c : 0.0) +
-                     (o.held_shear >= 0 ? o.held_shear : law::shear_energy(t, bp_));
-      sums.fsx += t.fsx;
-      sums.fsy += t.fsy;
-      sums.twist += rb * (el.centroid.x() * t.fsy - el.centroid.y() * t.fsx);
-    }
-    s_.elements = true;
-    s_.tension_mask = mt_;
-    s_.shear_mask = ms_;
-    s_.softening = (softening_before_ | (mt_ & ms_)) != 0;
-    assemble(k, sums, r_);
-    return r_;
-  }
-
-private:
-  // A bonded element that reached the envelope, brittle: it fails in mode f (seed D3.1 Fig. 2).
-  ElementOut fail(int e, law::ElementTrial& t, law::Failure f) {
-    const Element& el = layout_[e];
-    const double before = law::element_energy(el, bp_.rb, bp_, d_.dn, d_.bx, d_.by, t.fsx, t.fsy);
-    (f == law::Failure::kTension ? mt_ : ms_) |= 1u << e;
-    ++(f == law::Failure::kTension ? r_.new_tension : r_.new_shear);
-    ElementOut o;
-    o.weight = law::fail(t, f, bp_) ? 1 : 0;
-    const double after = o.weight ? law::element_energy(el, bp_.rb, bp_, d_.dn, d_.bx, d_.by, t.fsx, t.fsy)
-                                  : law::shear_energy(t, bp_);
-    r_.released += before - after;
-    (f == law::Failure::kTension ? r_.fracture_I : r_.fracture_II) += before - after;
-    return o;
-  }
-
-  // A failed (separated) element: open, no force; closed, Coulomb friction |fs| <= mu |fn|.
-  ElementOut failed(int e, law::ElementTrial& t) {
-    ElementOut o;
-    const double trial_x = t.fsx, trial_y = t.fsy;
-    double slide = 0;
-    if (!law::closed(t)) {
-      o.weight = 0;
-      law::open_joint(t);
-    } else {
-      slide = law::coulomb_slide(t, bp_);
-    }
-    if (!bp_.soft) {
-      r_.friction += slide;
-    } else {  // a softening pair: its faces touch at the centroid, its friction is the step's work
-      if (o.weight > 0) o.weight = 0, o.contact = 1;
-      r_.friction += law::friction_work(fs_before_[2 * e], fs_before_[2 * e + 1], trial_x, trial_y, t.fsx, t.fsy,
-                                        bp_.ks * t.area);
-    }
-    return o;
-  }
-
-  // A softening element, or a bonded one of a softening pair that reached the envelope (law/softening.h).
-  ElementOut soften(int e, law::ElementTrial& t, bool bonded) {
-    const Element& el = layout_[e];
-    const std::uint32_t bit = 1u << e;
-    const double d_old = bonded ? 0.0 : b_.damage(e, n_);
-    auto before = [&] {  // (only when the damage grows)
-      law::PartBefore p;
-      const double u_before = d0_.dn + d0_.bx * el.centroid.x() + d0_.by * el.centroid.y();
-      const double* fb = fs_before_ + 2 * e;
-      p.sigma = bp_.kn * u_before;
-      p.tau = std::sqrt(fb[0] * fb[0] + fb[1] * fb[1]) / t.area;
-      p.own_bending = law::element_energy(el, bp_.rb, bp_, d0_.dn, d0_.bx, d0_.by, 0, 0) -
-                      0.5 * bp_.kn * t.area * u_before * u_before;
-      p.own_bending_now = law::element_energy(el, bp_.rb, bp_, d_.dn, d_.bx, d_.by, 0, 0) - 0.5 * t.fn * t.u_c;
-      return p;
-    };
-    const law::SoftStep st =
-        law::soften(t, scales_.inv_rb2 * el.inv_area, d_old, b_.damaged_shears(n_) + 2 * e, bp_, scales_, before);
-    r_.snap_back += st.snap_back;
-    r_.fracture_I += st.fracture_I;
-    r_.fracture_II += st.fracture_II;
-    r_.released += st.fracture_I + st.fracture_II;
-    r_.friction += st.friction;
-    ElementOut o;
-    if (!(st.damage > 0)) return o;  // an onset a round-off short of the envelope stays bonded and elastic
-    if (st.damage >= 1) {            // separated: a failed element of the mode of its ray's branch
-      (st.tension ? mt_ : ms_) |= bit;
-      (st.tension ? ms_ : mt_) &= ~bit;
-      ++(st.tension ? r_.new_tension : r_.new_shear);
-    } else {
-      if (bonded) ++r_.new_softening;
-      mt_ |= bit;
-      ms_ |= bit;
-      s_.soft[2 * e] = st.fdx;
-      s_.soft[2 * e + 1] = st.fdy;
-      s_.soft[2 * n_ + e] = st.damage;
-      o.held_shear = (1 - st.damage) * law::shear_energy(t, bp_) +
-                     st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp_.ks * t.area);
-    }
-    // the undamaged part (1 - D) keeps the linear field; the damaged part's closed faces touch at the centroid
-    o.weight = st.damage >= 1 ? 0.0 : 1 - st.damage;
-    o.contact = law::closed(t) ? std::min(st.damage, 1.0) : 0.0;
-    // the state: the undamaged part's shear force while softening, the damaged part's once separated
-    s_.fs[2 * e] = st.damage >= 1 ? st.fdx : t.fsx;
-    s_.fs[2 * e + 1] = st.damage >= 1 ? st.fdy : t.fsy;
-    o.state_set = true;
-    t.fsx = st.fsx;
-    t.fsy = st.fsy;
-    return o;
-  }
-
-  ConstBondView b_;
-  const BondParams& bp_;
-  const Layout& layout_;
-  const double* fs_before_;
-  NewState& s_;
-  const int n_;
-  const law::Deformation d_, d0_;
-  std::uint32_t mt_, ms_;
-  const std::uint32_t softening_before_;
-  const double ten_, coh_;
-  const bool may_soften_;
-  const law::RayScales scales_;
-  Result r_;
-};
-
+// criterion, softening or post-failure law per element, summed into the interface forces. (One
+// function on locals: as a class whose methods share members it ran 10-50 % slower, the members
+// reloaded after every store: bench/kernel_bench.cpp.)
 Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, const Layout& layout,
                     const double* fs_before, bool with_energy, NewState& s) {
-  return ElementLoop(b, k, bp, layout, fs_before, s).run(k, with_energy);
+  const double rb = bp.rb, rb2 = rb * rb;
+  // opening field u(rho) = dn + b.rho with b = (-theta_2, theta_1) = n.(theta x rho) per unit rho;
+  // elements are stored on the unit disc: rho = R_b rho_u, so B = R_b b acts on unit positions
+  const law::Deformation d{k.dn, -k.theta.y() * rb, k.theta.x() * rb, k.du_x, k.du_y, k.dtwist * rb};
+  std::uint32_t mt = b.tension_mask(), ms = b.shear_mask();
+  const std::uint32_t softening_before = mt & ms;
+  const double ten = b.tensile_strength(), coh = b.cohesion();
+  // elements of a pair with a fracture energy soften; without strength there is nothing to soften
+  const bool may_soften = bp.soft && ten > 0 && coh > 0;
+  const law::RayScales scales = may_soften || softening_before ? law::RayScales(bp.kn, bp.ks, ten, coh, bp.tan_phi, rb)
+                                                               : law::RayScales();
+  const int n = layout.size();
+  const double kq = bp.kn * rb2 * rb;
+  // the opening field at the step's start (its rest length taken as now): for the softening's midpoint rule
+  const law::Deformation d0{b.last_distance() - (k.dist - k.dn), -b.theta().y() * rb, b.theta().x() * rb, 0, 0, 0};
+  law::InterfaceSums sums{};
+  Result r;
+  for (int e = 0; e < n; ++e) {
+    const Element& el = layout[e];
+    const std::uint32_t bit = 1u << e;
+    law::ElementTrial t = law::element_trial(el, bp, rb2, d, fs_before + 2 * e);
+    double weight = 1;   // of the element's normal force and moment from its linear opening field
+    double contact = 0;  // of its closed crack faces' normal force at the centroid (softening pairs)
+    double held_shear = -1;  // the element's shear strain energy when it is not that of t's force [J]
+    s.soft[2 * e] = s.soft[2 * e + 1] = s.soft[2 * n + e] = 0;
+    const bool bonded = !((mt | ms) & bit), softening = (mt & ms) & bit;
+    law::Failure f = bonded ? law::failure_mode(t, bp, ten, coh) : law::Failure::kNone;
+    if ((bonded && f != law::Failure::kNone && may_soften) || softening) {  // softening, or its onset
+      const double d_old = softening ? b.damage(e, n) : 0.0;
+      auto before = [&] {  // (only when the damage grows)
+        law::PartBefore p;
+        const double u_before = d0.dn + d0.bx * el.centroid.x() + d0.by * el.centroid.y();
+        p.sigma = bp.kn * u_before;
+        p.tau = std::sqrt(fs_before[2 * e] * fs_before[2 * e] + fs_before[2 * e + 1] * fs_before[2 * e + 1]) / t.area;
+        p.own_bending =
+            law::element_energy(el, rb, bp, d0.dn, d0.bx, d0.by, 0, 0) - 0.5 * bp.kn * t.area * u_before * u_before;
+        p.own_bending_now = law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) - 0.5 * t.fn * t.u_c;
+        return p;
+      };
+      const law::SoftStep st =
+          law::soften(t, scales.inv_rb2 * el.inv_area, d_old, b.damaged_shears(n) + 2 * e, bp, scales, before);
+      r.snap_back += st.snap_back;
+      r.fracture_I += st.fracture_I;
+      r.fracture_II += st.fracture_II;
+      r.released += st.fracture_I + st.fracture_II;
+      r.friction += st.friction;
+      if (st.damage >= 1) {  // separated: a failed element of the mode of its ray's branch
+        if (st.tension) {
+          mt |= bit;
+          ms &= ~bit;
+          ++r.new_tension;
+        } else {
+          ms |= bit;
+          mt &= ~bit;
+          ++r.new_shear;
+        }
+      } else if (st.damage > 0) {
+        if (bonded) ++r.new_softening;
+        mt |= bit;
+        ms |= bit;
+        s.soft[2 * e] = st.fdx;
+        s.soft[2 * e + 1] = st.fdy;
+        s.soft[2 * n + e] = st.damage;
+        held_shear = (1 - st.damage) * law::shear_energy(t, bp) +
+                     st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp.ks * t.area);
+      }
+      if (st.damage > 0) {  // (an onset a round-off short of the envelope stays bonded and elastic)
+        // the undamaged part (1 - D) keeps the linear field; the damaged part's closed faces touch at the centroid
+        weight = st.damage >= 1 ? 0.0 : 1 - st.damage;
+        contact = law::closed(t) ? std::min(st.damage, 1.0) : 0.0;
+        // the state: the undamaged part's shear force while softening, the damaged part's once separated
+        s.fs[2 * e] = st.damage >= 1 ? st.fdx : t.fsx;
+        s.fs[2 * e + 1] = st.damage >= 1 ? st.fdy : t.fsy;
+        t.fsx = st.fsx;
+        t.fsy = st.fsy;
+      } else {
+        s.fs[2 * e] = t.fsx;
+        s.fs[2 * e + 1] = t.fsy;
+      }
+    } else {
+      if (f != law::Failure::kNone) {  // bonded, brittle: the truncated Mohr-Coulomb check failed it
+        const double before = law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy);
+        if (f == law::Failure::kTension) {
+          mt |= bit;
+          ++r.new_tension;
+        } else {
+          ms |= bit;
+          ++r.new_shear;
+        }
+        weight = law::fail(t, f, bp) ? 1 : 0;
+        const double after = weight ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy)
+                                    : law::shear_energy(t, bp);
+        r.released += before - after;
+        (f == law::Failure::kTension ? r.fracture_I : r.fracture_II) += before - after;
+      } else if (!bonded) {  // failed: open, no force; closed, Coulomb friction |fs| <= mu |fn|
+        const double trial_x = t.fsx, trial_y = t.fsy;
+        double slide = 0;
+        if (!law::closed(t)) {
+          weight = 0;
+          law::open_joint(t);
+        } else {
+          slide = law::coulomb_slide(t, bp);
+        }
+        if (!bp.soft) {
+          r.friction += slide;
+        } else {  // a softening pair: its faces touch at the centroid, its friction is the step's work
+          if (weight > 0) weight = 0, contact = 1;
+          r.friction += law::friction_work(fs_before[2 * e], fs_before[2 * e + 1], trial_x, trial_y, t.fsx, t.fsy,
+                                           bp.ks * t.area);
+        }
+      }
+      s.fs[2 * e] = t.fsx;
+      s.fs[2 * e + 1] = t.fsy;
+    }
+    if (weight > 0) {
+      sums.fn += weight * t.fn;
+      // Q = int sigma rho dA = k_n (dn S + I b), exact for the linear field (docs/cohesion_flatjoint.md)
+      sums.qx += weight * (kq * (d.dn * el.first_moment.x() + el.ixx * d.bx + el.ixy * d.by));
+      sums.qy += weight * (kq * (d.dn * el.first_moment.y() + el.ixy * d.bx + el.iyy * d.by));
+    }
+    if (contact > 0) {  // closed crack faces of a softening pair: k_n A u_c at the centroid
+      sums.fn += contact * t.fn;
+      sums.qx += contact * (kq * t.u_c * el.first_moment.x());
+      sums.qy += contact * (kq * t.u_c * el.first_moment.y());
+    }
+    if (with_energy)
+      r.stored += (weight > 0 ? weight * law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) : 0.0) +
+                  (contact > 0 ? contact * 0.5 * t.fn * t.u_c : 0.0) +
+                  (held_shear >= 0 ? held_shear : law::shear_energy(t, bp));
+    sums.fsx += t.fsx;
+    sums.fsy += t.fsy;
+    sums.twist += rb * (el.centroid.x() * t.fsy - el.centroid.y() * t.fsx);
+  }
+  s.elements = true;
+  s.tension_mask = mt;
+  s.shear_mask = ms;
+  s.softening = (softening_before | (mt & ms)) != 0;
+  assemble(k, sums, r);
+  return r;
 }
 
+// The bond's response to kinematics k, and the state it leaves in s.
 // The bond's response to kinematics k, and the state it leaves in s.
 Result respond(ConstBondView b, const Kinematics& k, const BondParams& bp, const Layout& layout, bool with_energy,
                NewState& s) {

@@ -38,12 +38,12 @@ struct Result {
   int new_tension = 0;          // elements that failed (separated) in tension in this update
   int new_shear = 0;            // elements that failed (separated) in shear in this update
   int new_softening = 0;        // elements that started to soften in this update
+  int snap_back = 0;            // elements whose softening law would snap back (the set-up refuses such decks)
   double released = 0;          // energy dissipated by fracture in this update [J]: the strain energy brittle
                                 // failures released and what softening elements dissipated, = fracture_I + fracture_II
   double fracture_I = 0;        // ... of it in mode I (tensile failures; the opening share of softening) [J]
   double fracture_II = 0;       // ... in mode II (shear failures; the sliding share of softening) [J]
   double friction = 0;          // energy dissipated by friction in this update [J]
-  int snap_back = 0;            // elements whose softening law would snap back (the set-up refuses such decks)
   double stored = 0;            // strain energy in the bond after the update [J] (when asked)
   double motion = 0;            // relative motion over the step at the interface: centre
                                 // displacement + R_b x rotation [m] (0 when not advanced)

@@ -57,3 +57,17 @@ TEST_CASE("two spheres with softening: the force follows the law, the ledger dis
     }
   }
 }
+
+TEST_CASE("two spheres with softening: the critical time step is that of the intact bond", "[deck][softening]") {
+  // softening only lowers stiffnesses (the closed faces keep k_n): the set-up's critical step is the
+  // brittle deck's, to the last digit printed
+  auto dt_crit = [](bool softening) {
+    Sim s({"motion index 1", "vx index 0", "steps index 0", "gI index " + std::string(softening ? "20" : "0"),
+           "gII index 100", "ten index 6e6", "coh index 12e6"});
+    s.deck("two_spheres.in");
+    return s.equal("c_fjc[11]");
+  };
+  const double brittle = dt_crit(false), softening = dt_crit(true);
+  CHECK(brittle > 0);
+  CHECK(softening == brittle);
+}

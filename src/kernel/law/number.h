@@ -7,7 +7,7 @@
 #include "../layout.h"
 
 // the law's templates in namespace fj::law (one bond, and whatever else includes these headers)
-#define FJ_LAW_INLINE inline
+#define FJ_LAW_INLINE inline __attribute__((always_inline))
 namespace fj::law {
 #include "number.inl"
 }  // namespace fj::law
