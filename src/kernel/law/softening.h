@@ -5,18 +5,18 @@
 // An element of area A that reaches the truncated Mohr-Coulomb envelope softens with a scalar
 // damage D (0 intact, 1 separated) instead of failing at once. Its undamaged part (1 - D) A is
 // elastic in tension, compression and shear; its damaged part D A carries contact in compression
-// and Coulomb friction (Alfano and Sacco 2006, Int. J. Numer. Meth. Eng. 68, eq. 9-12):
+// and Coulomb friction (Alfano and Sacco 2006, Int. J. Numer. Meth. Eng. 68):
 //   sigma = (1 - D) k_n u (u > 0),  k_n u (u <= 0);   tau = (1 - D) k_s s + D tau_d, |tau_d| <= mu |sigma|.
 // D follows the largest effective opening of the undamaged part,
-//   delta = sqrt(<u>^2 + (k_s / k_n) s^2)                 (Camanho and Davila 2002, NASA/TM-2002-211737, eq. 12,
+//   delta = sqrt(<u>^2 + (k_s / k_n) s^2)                 (Camanho and Davila 2002, NASA/TM-2002-211737,
 // with the shear weighted by the stiffness ratio, so that k_n delta^2 / 2 is the part's strain energy per area),
 // along the ray of the current (u, s): the onset delta_0 is where that ray meets the envelope, and the
 // ray dissipates the fracture energy G_c of its mode mix m = G_II / (G_I + G_II) (its shear share of
-// the strain energy), by Benzeggagh and Kenane (1996, Compos. Sci. Technol. 56, eq. 5):
+// the strain energy), by Benzeggagh and Kenane (1996, Compos. Sci. Technol. 56):
 //   G_c = G_I + (G_II - G_I) m^eta.
 // Under compression the envelope's shear strength is c - sigma tan(phi) and the softening is that of pure
 // shear scaled with it, G_c = G_II (tau_0 / c)^2 (the mode II toughness of rock rising linearly with the
-// confinement: Rao et al. 2003, Int. J. Rock Mech. Min. Sci. 40, Fig. 9). D never decreases.
+// confinement: Rao et al. 2003, Int. J. Rock Mech. Min. Sci. 40). D never decreases.
 #pragma once
 
 #include <algorithm>
@@ -54,7 +54,7 @@ struct Ray {
   double delta0(double kn) const { return stressed() ? delta(kn) / load : HUGE_VAL; }  // [m]
   // shear share of the ray's energy, G_II / (G_I + G_II) [-] (1 compressed)
   double mix() const { return strength > 0 ? 1.0 : (e2 > 0 ? es / e2 : 0.0); }
-  // fracture energy of this ray [J/m^2]: Benzeggagh-Kenane 1996 eq. 5; compressed, that of pure shear
+  // fracture energy of this ray [J/m^2]: Benzeggagh-Kenane 1996; compressed, that of pure shear
   // scaled with the strength
   double gc(const SofteningLaw& law) const {
     if (strength > 0) return law.g2 * strength * strength;
@@ -200,8 +200,8 @@ template <class Before>
 inline SoftStep soften(const ElementTrial& t, double inv_area, double d_old, const double* fd_before,
                        const BondParams& bp, const RayScales& scales, Before before_step) {
   SoftStep r;
-  // the damaged part slides as a failed element does, on the element's own contact (Alfano and Sacco 2006
-  // eq. 11); it starts from the undamaged part's state (no slip of its own yet)
+  // the damaged part slides as a failed element does, on the element's own contact (Alfano and Sacco
+  // 2006); it starts from the undamaged part's state (no slip of its own yet)
   ElementTrial dp = t;
   if (d_old > 0) {
     dp.fsx = fd_before[0] - t.dfx;
@@ -230,7 +230,7 @@ inline SoftStep soften(const ElementTrial& t, double inv_area, double d_old, con
       if (d_new > d_old && !r.snap_back) {
         // the energy the law dissipates from D_old to D_new on the midpoint's ray, less what the damaged part
         // now holds in the area it gained (the damage's driving energy is psi_undamaged - psi_damaged:
-        // Alfano and Sacco eq. 15), and with the own bending the area takes along
+        // Alfano and Sacco 2006), and with the own bending the area takes along
         const PartBefore before = before_step();
         const Ray mid = ray_of(0.5 * (before.sigma + bp.kn * t.u_c), 0.5 * (before.tau + tau), scales);
         const Softening sm = mid.stressed() && Softening(mid, law).stable() ? Softening(mid, law) : s;
