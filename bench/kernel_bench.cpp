@@ -2,7 +2,8 @@
 // 16-element bond, intact (one at a time, advance()), and damaged ones through the element loop:
 // brittle elements failed and closed (friction), half of them failed, and softening elements
 // (flatjointFractureEnergy) on their damaged secant and loading along their law; the same
-// bonds side by side in interleaved rounds.      usage: fj_kernel_bench [ROUNDS=5]
+// bonds side by side in interleaved rounds.      usage: fj_kernel_bench [ROUNDS=5 [CASE]]
+// (CASE: the index of one case to run alone, 0-4, e.g. under perf record)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -82,6 +83,7 @@ double sweep(Case& c, int sweeps, double& sink) {
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 5;
+  const int only = argc > 2 ? std::atoi(argv[2]) : -1;  // one case alone (its index), e.g. for perf record
   const double u0 = 6e6 * 2e-3 / 78e9;  // tensile onset t L / E* [m]
   std::vector<Case> cases;
   cases.push_back(make("intact", false, 0.3 * u0, 0.3 * u0, 0.01 * u0));
@@ -89,9 +91,11 @@ int main(int argc, char** argv) {
   cases.push_back(make("brittle, 16 failed, open", false, 3 * u0, 2 * u0, 0.01 * u0));
   cases.push_back(make("softening, 16 on the secant", true, 4 * u0, 2 * u0, 0.01 * u0));
   cases.push_back(make("softening, 16 loading along the law", true, 4 * u0, 4 * u0, 0.0));
+  for (Case& c : cases) c.bp = make_params(c.m, 1e-3, 1e-3);  // (BondParams point at their material: here now)
   double sink = 0;
   for (int r = 0; r < rounds; ++r)
     for (Case& c : cases) {
+      if (only >= 0 && &c != &cases[only]) continue;
       if (c.wiggle == 0) {  // loading: every sweep opens a little more (a fresh copy per round)
         const Layout layout(2, 8);
         const int hs = history_size(layout, true);
@@ -112,7 +116,8 @@ int main(int argc, char** argv) {
   printf("kernel: ns per 16-element bond update, best of %d interleaved rounds (%d bonds; checksum %g)\n", rounds, kBonds,
          sink);
   for (const Case& c : cases)
-    printf("  %-40s %8.1f ns  x %.2f intact  x %.2f brittle closed\n", c.name.c_str(), c.best, c.best / cases[0].best,
+    if (only < 0) printf("  %-40s %8.1f ns  x %.2f intact  x %.2f brittle closed\n", c.name.c_str(), c.best, c.best / cases[0].best,
            c.best / cases[1].best);
+  if (only >= 0) printf("  %-40s %8.1f ns\n", cases[only].name.c_str(), cases[only].best);
   return 0;
 }

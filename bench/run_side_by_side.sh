@@ -12,8 +12,9 @@
 # install yade; not a set-up requirement).
 #   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
 #   FJ_SIDE_PARTS="pairs ranks elements sizes yade softening" (default: all), FJ_SIDE_SIZES="11 17 27 37"
-#   part softening: the failing case (c) with brittle elements and with softening ones (G_I 5, G_II 25
-#   J/m^2; bench.in -var soft 1), interleaved: time, peak memory, bytes per damaged bond
+#   part softening: the failing case (c) with brittle elements and with softening ones (bench.in -var soft 1),
+#   interleaved, for each fracture-energy pair of FJ_SIDE_SOFT="G_I:G_II ..." (default "1:5 5:25" J/m^2):
+#   time, peak memory, damaged bonds, bytes per damaged bond
 #   FJ_SIDE_SPECIMEN=pack: a dense random packing (fj_pack, R 0.5-0.83 mm, solid fraction 0.63,
 #   box 1 x 1 x 2.5) of CELLS spheres instead of the lattice (e.g. CELLS=20000)
 set -euo pipefail
@@ -82,27 +83,38 @@ if has pairs; then
 fi
 
 # ---- failing with brittle elements against failing with softening ones, same pairs, interleaved
+# (each round: the brittle run, then one run per fracture-energy pair of FJ_SIDE_SOFT, "G_I:G_II ...")
 if has softening; then
   specimen "$cells"
+  read -r -a soft_pairs <<< "${FJ_SIDE_SOFT:-1:5 5:25}"
   : > softening.txt
   for r in $(seq "$rounds"); do
     deck 1 2 "$cells" > "brittle.r$r.log"
-    deck 1 2 "$cells" -var soft 1 > "softening.r$r.log"
-    echo "$(summary "brittle.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "brittle.r$r.log") $(summary "softening.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "softening.r$r.log")" >> softening.txt
+    line="$(summary "brittle.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "brittle.r$r.log")"
+    for g in "${soft_pairs[@]}"; do
+      deck 1 2 "$cells" -var soft 1 -var gI "${g%%:*}" -var gII "${g##*:}" > "softening_$g.r$r.log"
+      line="$line $(summary "softening_$g.r$r.log") $(awk '/^FJ_DAMAGED_BONDS/ { print $2, $4 }' "softening_$g.r$r.log")"
+    done
+    echo "$line" >> softening.txt
   done
-  # per round: loop atoms bonds failures rss damaged softening (brittle), the same (softening)
-  awk -v steps="$steps" '
-    { for (c = 0; c < 2; c++) { t = $(1 + 7 * c); if (NR == 1 || t < best[c]) best[c] = t; if ($(5 + 7 * c) > rss[c]) rss[c] = $(5 + 7 * c)
-        atoms = $2; fail[c] = $(4 + 7 * c); dam[c] = $(6 + 7 * c); soft[c] = $(7 + 7 * c) }
-      }
+  # per round: loop atoms bonds failures rss damaged softening, for the brittle run and each pair
+  awk -v steps="$steps" -v pairs="${soft_pairs[*]}" '
+    { nc = NF / 7
+      for (c = 0; c < nc; c++) { t = $(1 + 7 * c); if (NR == 1 || t < best[c]) best[c] = t; if ($(5 + 7 * c) > rss[c]) rss[c] = $(5 + 7 * c)
+        atoms = $2; fail[c] = $(4 + 7 * c); dam[c] = $(6 + 7 * c); soft[c] = $(7 + 7 * c); ratio[c, NR] = t / $1 } }
     END {
+      split(pairs, g, " ")
       printf "failing, brittle against softening elements: %d spheres, %d steps, best of %d rounds\n", atoms, steps, NR
-      printf "  brittle:   %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures\n", best[0] / steps / atoms * 1e6, rss[0] / 1024, dam[0], fail[0]
-      printf "  softening: %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures, %d elements softening\n", best[1] / steps / atoms * 1e6, rss[1] / 1024, dam[1], fail[1], soft[1]
-      printf "  softening / brittle: %.3f (bests)", best[1] / best[0]
+      printf "  brittle:                       %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures\n", best[0] / steps / atoms * 1e6, rss[0] / 1024, dam[0], fail[0]
+      for (c = 1; c < nc; c++) {
+        split(g[c], e, ":"); n = 0
+        for (k = 1; k <= NR; k++) v[++n] = ratio[c, k]
+        for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (v[j] < v[i]) { x = v[i]; v[i] = v[j]; v[j] = x }
+        med = n % 2 ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1])
+        printf "  softening G_I %s, G_II %s J/m^2: %.3f us/part-step, peak %.1f MB, %d damaged bonds, %d element failures, %d elements softening: x %.3f brittle (bests), %.3f (median of the rounds)\n", e[1], e[2], best[c] / steps / atoms * 1e6, rss[c] / 1024, dam[c], fail[c], soft[c], best[c] / best[0], med
+      }
+      print "  a damaged bond'"'"'s element block: 2 x 16 doubles (256 bytes) brittle, 5 x 16 (640 bytes) softening; intact bonds none"
     }' softening.txt | tee softening_table.txt
-  printf ", %.3f (median of the per-round ratios)\n" "$(awk '{ print $8 / $1 }' softening.txt | median)" | tee -a softening_table.txt
-  echo "  a damaged bond's element block: 2 x 16 doubles (256 bytes) brittle, 5 x 16 (640 bytes) softening; intact bonds none" | tee -a softening_table.txt
 fi
 
 # ---- 2 ranks against 1 (intact and failing), interleaved

@@ -80,7 +80,8 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
         law::PartBefore p;
         const double u_before = d0.dn + d0.bx * el.centroid.x() + d0.by * el.centroid.y();
         p.sigma = bp.kn * u_before;
-        p.tau = std::sqrt(fs_before[2 * e] * fs_before[2 * e] + fs_before[2 * e + 1] * fs_before[2 * e + 1]) / t.area;
+        p.tau = std::sqrt(fs_before[2 * e] * fs_before[2 * e] + fs_before[2 * e + 1] * fs_before[2 * e + 1]) *
+                scales.inv_rb2 * el.inv_area;
         p.own_bending =
             law::element_energy(el, rb, bp, d0.dn, d0.bx, d0.by, 0, 0) - 0.5 * bp.kn * t.area * u_before * u_before;
         p.own_bending_now = law::element_energy(el, rb, bp, d.dn, d.bx, d.by, 0, 0) - 0.5 * t.fn * t.u_c;
@@ -110,8 +111,9 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
         s.soft[2 * e] = st.fdx;
         s.soft[2 * e + 1] = st.fdy;
         s.soft[2 * n + e] = st.damage;
-        held_shear = (1 - st.damage) * law::shear_energy(t, bp) +
-                     st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp.ks * t.area);
+        if (with_energy)
+          held_shear = (1 - st.damage) * law::shear_energy(t, bp) +
+                       st.damage * 0.5 * (st.fdx * st.fdx + st.fdy * st.fdy) / (bp.ks * t.area);
       }
       if (st.damage > 0) {  // (an onset a round-off short of the envelope stays bonded and elastic)
         // the undamaged part (1 - D) keeps the linear field; the damaged part's closed faces touch at the centroid
@@ -188,7 +190,6 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
   return r;
 }
 
-// The bond's response to kinematics k, and the state it leaves in s.
 // The bond's response to kinematics k, and the state it leaves in s.
 Result respond(ConstBondView b, const Kinematics& k, const BondParams& bp, const Layout& layout, bool with_energy,
                NewState& s) {

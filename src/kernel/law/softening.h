@@ -54,11 +54,13 @@ struct Ray {
   double delta0(double kn) const { return stressed() ? delta(kn) / load : HUGE_VAL; }  // [m]
   // shear share of the ray's energy, G_II / (G_I + G_II) [-] (1 compressed)
   double mix() const { return strength > 0 ? 1.0 : (e2 > 0 ? es / e2 : 0.0); }
+  double mix(double inv_e2) const { return strength > 0 ? 1.0 : es * inv_e2; }  // the same, given 1 / e2
   // fracture energy of this ray [J/m^2]: Benzeggagh-Kenane 1996; compressed, that of pure shear
   // scaled with the strength
-  double gc(const SofteningLaw& law) const {
+  double gc(const SofteningLaw& law) const { return gc_at_mix(law, mix()); }
+  double gc_at_mix(const SofteningLaw& law, double m) const {
     if (strength > 0) return law.g2 * strength * strength;
-    return law.g1 + (law.g2 - law.g1) * (law.eta == 1 ? mix() : std::pow(mix(), law.eta));
+    return law.g1 + (law.g2 - law.g1) * (law.eta == 1 ? m : std::pow(m, law.eta));
   }
   // gc e2, without a division where eta = 1 [J^2/m^4]
   double gc_e2(const SofteningLaw& law) const {
@@ -104,8 +106,11 @@ inline Ray ray_of(double sigma, double tau, double kn, double ks, double t, doub
 // the cut at T = rho k_n delta_0 (rho = kExponentialResidual) is G_c: D = 1 - exp(-a (lambda - 1)) / lambda.
 class Softening {
 public:
-  Softening(const Ray& ray, const SofteningLaw& law) : shape_(law.shape), gc_(ray.gc(law)) {
-    r_ = 2 * gc_ * ray.load * ray.load / ray.e2;  // 2 G_c / (k_n delta_0^2)
+  Softening(const Ray& ray, const SofteningLaw& law) : shape_(law.shape) {
+    const double inv_e2 = ray.e2 > 0 ? 1 / ray.e2 : 0.0;  // (0: an unstressed ray, r = 0, which no caller uses)
+    mix_ = ray.mix(inv_e2);
+    gc_ = ray.gc_at_mix(law, mix_);
+    r_ = 2 * gc_ * ray.load * ray.load * inv_e2;  // 2 G_c / (k_n delta_0^2)
     if (shape_ == Shape::kLinear) {
       end_ = r_;
     } else {
@@ -115,6 +120,7 @@ public:
   }
   // Whether the law is a function of the opening (no snap-back): G_c > k_n delta_0^2 / 2.
   bool stable() const { return r_ > 1; }
+  double mix() const { return mix_; }  // the ray's shear share, G_II / (G_I + G_II) [-]
   // Whether the ray's damage may exceed d, decided without a division for the linear law with eta = 1 or a
   // compressed ray (a stable law's damage(load) > d is load (r - d (r - 1)) > r; times e2^2, with
   // r e2^2 = Q = 2 load^2 G_c e2); true for the others (and for a law that would snap back, r <= 1, which
@@ -138,10 +144,16 @@ public:
   double dissipated(double d) const {
     if (!(d > 0)) return 0.0;
     if (d >= 1) return gc_;
+    if (shape_ == Shape::kLinear) return gc_ * d / (r_ - d * (r_ - 1));  // = k_n delta_0 kappa D / 2: work - held
     const double y = opening(d), scale = 2 * gc_ / r_;  // k_n delta_0^2
-    if (shape_ == Shape::kLinear) return 0.5 * scale * y * d;  // = work - held: k_n delta_0 kappa D / 2
     const double work = 0.5 * scale * (1 + 2 * (1 - std::exp(-a_ * (y - 1))) / a_);
     return work - 0.5 * (1 - d) * scale * y * y;
+  }
+  // The same from damage d0 to d1 >= d0 [J/m^2]; linear: the difference of G_c d / (r - d (r - 1)) over
+  // one division.
+  double dissipated_between(double d0, double d1) const {
+    if (shape_ != Shape::kLinear) return dissipated(d1) - dissipated(d0);
+    return gc_ * r_ * (d1 - d0) / ((r_ - d0 * (r_ - 1)) * (r_ - d1 * (r_ - 1)));
   }
   // lambda = kappa / delta_0 at damage D in [0, 1).
   double opening(double d) const {
@@ -160,7 +172,7 @@ public:
 
 private:
   Shape shape_;
-  double gc_, r_ = 0, a_ = 0, end_ = 0;
+  double mix_ = 0, gc_ = 0, r_ = 0, a_ = 0, end_ = 0;
 };
 
 inline SofteningLaw softening_law(const Material& m) {
@@ -233,12 +245,16 @@ inline SoftStep soften(const ElementTrial& t, double inv_area, double d_old, con
         // Alfano and Sacco 2006), and with the own bending the area takes along
         const PartBefore before = before_step();
         const Ray mid = ray_of(0.5 * (before.sigma + bp.kn * t.u_c), 0.5 * (before.tau + tau), scales);
-        const Softening sm = mid.stressed() && Softening(mid, law).stable() ? Softening(mid, law) : s;
+        Softening sm = s;
+        if (mid.stressed()) {
+          const Softening m(mid, law);
+          if (m.stable()) sm = m;
+        }
         const double held = 0.5 * (dp.fsx * dp.fsx + dp.fsy * dp.fsy) * scales.inv_ks * inv_area;
         const double gained = std::min(d_new, 1.0) - d_old;
-        const double e = t.area * (sm.dissipated(d_new) - sm.dissipated(d_old)) - gained * held;
+        const double e = t.area * sm.dissipated_between(d_old, std::min(d_new, 1.0)) - gained * held;
         const double bending = gained * 0.5 * (before.own_bending_now + before.own_bending);
-        const double mix = ray.mix();
+        const double mix = s.mix();
         r.fracture_I = (1 - mix) * e + bending;
         r.fracture_II = mix * e;
         r.damage = std::min(d_new, 1.0);
