@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <deque>
 #include <random>
 #include <vector>
 
@@ -59,6 +60,7 @@ struct Scene {
   double spin = 10;       // rad/s, scale of the relative spins
   double common_spin = 0; // rad/s, scale of a spin both spheres share (turns the pair)
   double thermal = 0;     // scale of the thermal strains
+  std::deque<Material> materials;  // the lanes' (their parameters point at them)
   explicit Scene(unsigned seed) : rng(seed) {}
 
   Vec3 random_unit() {
@@ -74,7 +76,8 @@ struct Scene {
     l.p.x2 = l.p.x1 + (l.p.r1 + l.p.r2 + 2e-5 * u(rng)) * random_unit();
     l.p.e1 = thermal * u(rng);
     l.p.e2 = thermal * u(rng);
-    l.bp = make_params(material(tensile), l.p.r1, l.p.r2);
+    materials.push_back(material(tensile));
+    l.bp = make_params(materials.back(), l.p.r1, l.p.r2);
     install(BondView(l.h.data()), layout, l.p, tensile, 3 * tensile);
     return l;
   }

@@ -48,7 +48,8 @@ std::vector<double> contiguous(ConstBondView b, const Layout& l) {
 
 TEST_CASE("a bond in the table evolves bit for bit as a contiguous one", "[store]") {
   const Layout layout(2, 8);
-  const BondParams bp = make_params(weak(), R, R);
+  const Material m = weak();
+  const BondParams bp = make_params(m, R, R);
   std::vector<double> h(history_size(layout), 0.0);
   BondStore store;
   store.set_elements(layout.size());
@@ -77,7 +78,8 @@ TEST_CASE("a bond in the table evolves bit for bit as a contiguous one", "[store
 
 TEST_CASE("packing, arrivals and a rebuild keep every state", "[store]") {
   const Layout layout(1, 4);
-  const BondParams bp = make_params(weak(), R, R);
+  const Material m = weak();
+  const BondParams bp = make_params(m, R, R);
   BondStore a;
   a.set_elements(layout.size());
   const int intact = a.add(1, 2), damaged = a.add(2, 3), dropped = a.add(3, 4);
