@@ -24,7 +24,8 @@ struct NewState {
   Vec2 slip;
   bool elements;         // the element loop ran: masks and element shears below are the state
   std::uint32_t tension_mask, shear_mask;
-  bool softening;        // an element softened before or after the step: soft below is the state too
+  bool softening;        // soft below is the state too (an element softened before or after the step, or a
+                         // softening pair's first step through the element loop)
   double fs[2 * Layout::kMaxElements];
   double soft[3 * Layout::kMaxElements];  // damaged parts' shear forces (2 per element), then D per element
 };
@@ -139,8 +140,10 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
           ++r.new_shear;
         }
         weight = law::fail(t, f, bp) ? 1 : 0;
-        const double after = weight ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy)
-                                    : law::shear_energy(t, bp);
+        if (weight > 0 && bp.soft) weight = 0, contact = 1;  // (a softening pair's closed faces: at the centroid)
+        const double after = weight    ? law::element_energy(el, rb, bp, d.dn, d.bx, d.by, t.fsx, t.fsy)
+                             : contact ? 0.5 * t.fn * t.u_c + law::shear_energy(t, bp)
+                                       : law::shear_energy(t, bp);
         r.released += before - after;
         (f == law::Failure::kTension ? r.fracture_I : r.fracture_II) += before - after;
       } else if (!bonded) {  // failed: open, no force; closed, Coulomb friction |fs| <= mu |fn|
@@ -185,7 +188,9 @@ Result element_loop(ConstBondView b, const Kinematics& k, const BondParams& bp, 
   s.elements = true;
   s.tension_mask = mt;
   s.shear_mask = ms;
-  s.softening = (softening_before | (mt & ms)) != 0;
+  // (a softening pair's first damage writes its softening block too, zeros for separated elements: no
+  // stale values in it, whatever bond was stepped before)
+  s.softening = (softening_before | (mt & ms)) != 0 || (s.intact_on_entry && bp.soft);
   assemble(k, sums, r);
   return r;
 }

@@ -29,9 +29,9 @@ namespace fj {
 // temporary material is refused at compile time (the deleted overloads).
 BondParams make_params(const Material& m, double r1, double r2);
 BondParams make_params(const Material& m, double tan_phi, double r1, double r2);  // tan cached
-BondParams make_params(Material&& m, double r1, double r2) = delete;
-BondParams make_params(Material&& m, double tan_phi, double r1, double r2) = delete;
-BondParams make_params(Material&& m, double tan_phi, double r1, double r2, double kn, double ks) = delete;
+BondParams make_params(const Material&& m, double r1, double r2) = delete;
+BondParams make_params(const Material&& m, double tan_phi, double r1, double r2) = delete;
+BondParams make_params(const Material&& m, double tan_phi, double r1, double r2, double kn, double ks) = delete;
 // ... with the stiffnesses per area k_n, k_s already made (four at once: the overload below)
 inline BondParams make_params(const Material& m, double tan_phi, double r1, double r2, double kn, double ks) {
   BondParams b;

@@ -2,6 +2,7 @@
 // state, conductance and the stable explicit increment.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -66,4 +67,43 @@ TEST_CASE("conduction: the stable explicit increment is C over the sphere's tota
   CHECK(dt == Approx(c / g));
   CHECK(std::fabs(1 - 2 * dt * g / c) <= 1.0 + 1e-15);  // a two-sphere mode at the bound: factor -1
   CHECK(stable_thermal_increment(c, 0.0) == 0.0);      // an isolated sphere does not limit it
+}
+
+TEST_CASE("conduction: a softening element conducts over its undamaged share, and as a crack over D", "[conduction][softening]") {
+  Material m;
+  m.emod = 78e9, m.kratio = 2, m.tensile = 6e6, m.cohesion = 12e6, m.friction_angle = 30, m.friction = 0.5;
+  m.fracture_energy = 5, m.shear_fracture_energy = 25;
+  const Layout layout(2, 8);
+  const BondParams bp = make_params(m, R, R);
+  std::vector<double> h(history_size(layout, true), 0.0);
+  Pair p{Vec3::Zero(), Vec3(2 * R, 0, 0), Vec3::Zero(), Vec3::Zero(), R, R};
+  install(BondView(h.data()), layout, p, m.tensile, m.cohesion);
+  const ConstBondView b(h.data());
+  // pulled to twice the onset opening t L / E* and bent a little: every element softening, not separated
+  const double u0 = m.tensile * 2 * R / m.emod;
+  for (int s = 1; s <= 200; ++s) {
+    p.x2.x() = 2 * R + 2 * u0 * s / 200;
+    p.w2 = Vec3(0, s <= 100 ? 2.0 : 0.0, 0);
+    advance(BondView(h.data()), p, bp, layout, 1e-8, s);
+  }
+  const std::uint32_t softening = b.tension_mask() & b.shear_mask();
+  REQUIRE(softening == (1u << layout.size()) - 1);
+  double undamaged = 0, damaged = 0, spread = 0;
+  for (int e = 0; e < layout.size(); ++e) {
+    const double d = b.damage(e, layout.size());
+    REQUIRE(d > 0);
+    REQUIRE(d < 1);
+    undamaged += (1 - d) * layout[e].area * R * R;
+    damaged += d * layout[e].area * R * R;
+    spread = std::max(spread, std::fabs(d - b.damage(0, layout.size())));
+  }
+  CHECK(spread > 1e-3);  // (the bending made the damages differ across the disc)
+  // open: the damaged share conducts nothing, whatever the crack factor
+  CHECK(conducting_area(b, p, bp, layout, 1.0) == Approx(undamaged).epsilon(1e-12));
+  // pushed shut: the damaged share passes crack x its area
+  Pair shut = p;
+  shut.x2.x() = 2 * R - 1e-6;
+  CHECK(conducting_area(b, shut, bp, layout, 0.0) == Approx(undamaged).epsilon(1e-12));
+  CHECK(conducting_area(b, shut, bp, layout, 0.25) == Approx(undamaged + 0.25 * damaged).epsilon(1e-12));
+  CHECK(conducting_area(b, shut, bp, layout, 1.0) == Approx(kPi * R * R).epsilon(1e-12));
 }

@@ -36,7 +36,7 @@ double largest_length(const SofteningLaw& law, double emod, double kratio, doubl
   auto allowed = [&](double s, double tau) {
     const double en = s * s, es = kratio * tau * tau;
     const double mix = es / (en + es);
-    return 2.0 * emod * (law.g1 + (law.g2 - law.g1) * std::pow(mix, law.eta)) / (en + es);
+    return 2.0 * emod * mixed_mode_energy(law, mix) / (en + es);
   };
   // the Mohr-Coulomb line from pure shear (sigma 0, which is also every compressed onset) to the cut-off
   const double s_end = tan_phi > 0 ? std::min(t, c / tan_phi) : t;

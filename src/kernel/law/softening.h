@@ -20,6 +20,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "../properties.h"
@@ -35,6 +36,11 @@ struct SofteningLaw {
   double eta = 1;  // Benzeggagh-Kenane exponent [-]
   Shape shape = Shape::kLinear;
 };
+
+// Fracture energy at the mode mix m = G_II / (G_I + G_II) [J/m^2] (Benzeggagh and Kenane 1996).
+inline double mixed_mode_energy(const SofteningLaw& law, double m) {
+  return law.g1 + (law.g2 - law.g1) * (law.eta == 1 ? m : std::pow(m, law.eta));
+}
 
 // The exponential law is cut where its traction has fallen to this fraction of the peak; its decay
 // length makes the area up to the cut G_c exactly, so the element dissipates G_c A in all.
@@ -59,8 +65,7 @@ struct Ray {
   // scaled with the strength
   double gc(const SofteningLaw& law) const { return gc_at_mix(law, mix()); }
   double gc_at_mix(const SofteningLaw& law, double m) const {
-    if (strength > 0) return law.g2 * strength * strength;
-    return law.g1 + (law.g2 - law.g1) * (law.eta == 1 ? m : std::pow(m, law.eta));
+    return strength > 0 ? law.g2 * strength * strength : mixed_mode_energy(law, m);
   }
   // gc e2, without a division where eta = 1 [J^2/m^4]
   double gc_e2(const SofteningLaw& law) const {
@@ -159,13 +164,14 @@ public:
   double opening(double d) const {
     if (shape_ == Shape::kLinear) return r_ / (r_ - d * (r_ - 1));
     // (1 - D) y = exp(-a (y - 1)): f(y) = ln y + a (y - 1) + ln(1 - D) = 0, f increasing and concave:
-    // Newton from y = 1 (f <= 0) rises monotonically to the root, quadratically near it
+    // Newton from y = 1 (f <= 0) rises monotonically to the root, quadratically near it; it stops where
+    // the step is round-off (a few ulps, which f's own rounding keeps making)
     const double l = std::log1p(-d);
     double y = 1.0;
     for (int it = 0; it < 100; ++it) {
       const double step = -(std::log(y) + a_ * (y - 1.0) + l) / (1.0 / y + a_);
       y += step;
-      if (!(std::fabs(step) > 1e-16 * y)) break;
+      if (!(step > 4 * DBL_EPSILON * y)) break;
     }
     return y;
   }
