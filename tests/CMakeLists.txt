@@ -89,6 +89,11 @@ fj_bad_input("softening shape without fracture energies" "property flatjointSoft
 fj_bad_input("softening removed after installation" "the bonds were installed at step 0 with softening elements \\(flatjointFractureEnergy\\); without it they would be brittle" -var soft 6)
 # snap-back: t = 6 MPa, E* 78 GPa, L = 2 mm need G_I > t^2 L / (2 E*) = 0.46 J/m^2; G_I = 1e-4 allows L < 4.3e-7 m
 fj_bad_input("softening law that would snap back" "the softening law of atom types 1 1 would snap back: a bond of L = R1 \\+ R2 = 0.002 m with t = 6e\\+06 Pa, c = 6e\\+07 Pa, E\\* = 7.8e\\+10 Pa, G_I = 0.0001 J/m\\^2, G_II = 100 J/m\\^2 holds more strain energy per area at its onset than it can dissipate .*; the largest L allowed is 4.3333[0-9]*e-07 m" -var soft 3 -var gI 1e-4)
+# a misspelt flat-joint property is refused with the nearest name; a value that is not a finite number names the property
+fj_bad_input("misspelt per-pair property" "fix fj8 all property/global flatjointRadiusMultipler: no flat-joint property is called flatjointRadiusMultipler; did you mean flatjointRadiusMultiplier\\?" -var rmul_name flatjointRadiusMultipler)
+fj_bad_input("misspelt vector property" "no flat-joint property is called flatjointElement; did you mean flatjointElements\\?" -var elements_name flatjointElement)
+fj_bad_input("nan for a property" "fix fj1 all property/global flatjointYoungsModulus: 'nan' \\(value 1 of 1 \\(types 1 1\\)\\) is not a finite number; allowed > 0 Pa" -var emod nan)
+fj_bad_input("inf for a property" "flatjointInstallGap: 'inf' \\(value 1 of 1 \\(types 1 1\\)\\) is not a finite number; allowed >= 0 m" -var gap inf)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 
 # ---- invariance of a bonded assembly in partial failure: 1 vs 2 ranks, restart

@@ -1,5 +1,7 @@
 #include "properties.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -94,6 +96,36 @@ const PropertySpec* find_property(const std::string& name) {
   for (const PropertySpec& s : properties())
     if (name == s.name) return &s;
   return nullptr;
+}
+
+namespace {
+// Levenshtein distance of a and b, case-insensitive.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const std::size_t next = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = row[j];
+      row[j] = next;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+const PropertySpec& closest_property(const std::string& name) {
+  const PropertySpec* best = &properties().front();
+  std::size_t best_distance = edit_distance(name, best->name);
+  for (const PropertySpec& s : properties()) {
+    const std::size_t d = edit_distance(name, s.name);
+    if (d < best_distance) best = &s, best_distance = d;
+  }
+  return *best;
 }
 
 std::string allowed_text(const PropertySpec& s) {

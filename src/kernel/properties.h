@@ -66,6 +66,9 @@ struct PropertySpec {
 // Every flat-joint property, in documentation order.
 const std::vector<PropertySpec>& properties();
 const PropertySpec* find_property(const std::string& name);
+// The property whose name is nearest to `name` (fewest single-letter edits, ignoring case): the
+// suggestion in a misspelt name's refusal.
+const PropertySpec& closest_property(const std::string& name);
 
 // Text of the allowed values, as the docs and the messages print them: "> 0", "[0, 90)", "0 or 1".
 std::string allowed_text(const PropertySpec& s);

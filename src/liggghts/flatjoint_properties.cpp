@@ -96,7 +96,46 @@ void read_setting(LAMMPS* lmp, const fj::PropertySpec& s, DeckProperties& d) {
   if (!why.empty()) refuse(lmp, std::string(kCaller) + ": " + why);
 }
 
+// Where the values of a property/global fix start: after NAME STYLE, and after the column count of
+// the matrix styles (LIGGGHTS' fix_property_global.cpp).
+int first_value(const char* style) {
+  for (const char* matrix : {"peratomtypepair", "atomtypepair", "matrix"})
+    if (strcmp(style, matrix) == 0) return 6;
+  return 5;
+}
+
+// "value 3 of 4 (types 1 2)" for a per-type-pair property, "value 2 of 3" otherwise.
+std::string value_place(const fj::PropertySpec& s, int k, int count, int columns) {
+  std::string where = "value " + std::to_string(k + 1) + " of " + std::to_string(count);
+  if (s.style == fj::Style::kPerTypePair && columns > 0)
+    where += " (types " + std::to_string(k / columns + 1) + " " + std::to_string(k % columns + 1) + ")";
+  else if (s.style == fj::Style::kPerType)
+    where += " (atom type " + std::to_string(k + 1) + ")";
+  return where;
+}
+
 }  // namespace
+
+void check_property_global(LAMMPS* lmp, int narg, char** arg) {
+  if (narg < 5 || strncmp(arg[3], "flatjoint", 9) != 0) return;
+  const std::string command = std::string("fix ") + arg[0] + " " + arg[1] + " property/global " + arg[3];
+  const fj::PropertySpec* s = fj::find_property(arg[3]);
+  if (!s)
+    refuse(lmp, command + ": no flat-joint property is called " + arg[3] + "; did you mean " +
+                    fj::closest_property(arg[3]).name + "? (liggghts-fj -h lists them, docs/cohesion_flatjoint.md)");
+  const int first = first_value(arg[4]);
+  double columns = 0;
+  if (first == 6 && narg > 5 && !parse_number(arg[5], columns))
+    refuse(lmp, command + " " + arg[4] + ": the number of types '" + arg[5] + "' is not a number");
+  const int count = narg - first;
+  for (int k = 0; k < count; ++k) {
+    double v = 0;
+    if (!parse_number(arg[first + k], v))
+      refuse(lmp, command + ": '" + arg[first + k] + "' (" + value_place(*s, k, count, static_cast<int>(columns)) +
+                      ") is not a finite number; allowed " + fj::allowed_text(*s) +
+                      (std::string(s->unit) == "-" ? "" : std::string(" ") + s->unit));
+  }
+}
 
 double LawTable::max_gap() const {
   double g = 0;

@@ -49,6 +49,12 @@ struct DeckProperties {
 
 DeckProperties read_properties(LAMMPS_NS::LAMMPS* lmp);
 
+// The arguments of `fix ID GROUP property/global NAME STYLE [N] VALUES...`, checked as the fix is
+// made: a NAME that starts with "flatjoint" must be a flat-joint property (else refused, naming the
+// nearest one) and its values must be finite numbers (else refused, naming the property, the value
+// and its place). Other names are LIGGGHTS' business and pass unchecked.
+void check_property_global(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+
 // What the forces depend on besides the atoms, for the exact continuation of a run: the
 // element layout, the flat-joint laws and the values of every property/global fix (the deck's
 // other contact models read theirs there too).

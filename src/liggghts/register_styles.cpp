@@ -15,6 +15,7 @@
 #include "fix_flatjoint_thermal.h"
 #include "fix_flatjoint_weibull.h"
 #include "flatjoint_contact_model.h"
+#include "flatjoint_properties.h"
 #include "flatjoint_stiffness.h"
 #include "properties.h"
 #include "input.h"
@@ -63,9 +64,24 @@ Compute* make_compute(LAMMPS* lmp, int, int narg, char** arg) {
   return new T(lmp, iarg, narg, arg);
 }
 
+// fix property/global: a flat-joint property's name and values are checked before LIGGGHTS' own
+// constructor reads them (a misspelt name would otherwise be ignored and its default used).
+FixCreator& original_property_global() {
+  static FixCreator creator = nullptr;
+  return creator;
+}
+Fix* make_property_global(LAMMPS* lmp, int narg, char** arg) {
+  check_property_global(lmp, narg, arg);
+  return original_property_global()(lmp, narg, arg);
+}
+
 void add_modify_styles(LAMMPS* lmp) {
   if (!lmp->modify) return;
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag()));
+  if (fixes["property/global"] != &make_property_global) {
+    original_property_global() = fixes["property/global"];
+    fixes["property/global"] = &make_property_global;
+  }
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
   fixes["flatjoint/bonds"] = &make_fix<FixFlatJointBonds>;
   fixes["flatjoint/continuation"] = &make_fix<FixFlatJointContinuation>;

@@ -139,3 +139,10 @@ TEST_CASE("bond-table columns: docs/compute_flatjoint.md lists every column by i
   }
   CHECK(fj::columns::dump_name("fjl", fj::columns::kCentreX) == "c_fjl[3]");
 }
+
+TEST_CASE("a misspelt property name is matched to the nearest one in the table", "[properties]") {
+  CHECK(std::string(fj::closest_property("flatjointElement").name) == "flatjointElements");
+  CHECK(std::string(fj::closest_property("flatjointRadiusMultipler").name) == "flatjointRadiusMultiplier");
+  CHECK(std::string(fj::closest_property("flatjointyoungsmodulus").name) == "flatjointYoungsModulus");
+  for (const fj::PropertySpec& s : fj::properties()) CHECK(&fj::closest_property(s.name) == &s);
+}
