@@ -75,7 +75,7 @@ const std::vector<PropertySpec>& properties() {
        "flatjointThermalExpansion"},
       // heat flow k a_e (T2 - T1) / L through each conducting element (conduction.h)
       {"flatjointThermalConductivity", Style::kPerTypePair, 1, "k", "W/(m K)", false, 0, at_least(0), none(), false,
-       "thermal conductivity of the bond's elements (used by fix flatjoint/conduction)", &M::conductivity},
+       "thermal conductivity of the bond's elements", &M::conductivity, nullptr, "fix flatjoint/conduction"},
       // softening elements: a traction-separation law in opening with a fracture energy (law/softening.h)
       {"flatjointFractureEnergy", Style::kPerTypePair, 1, "G_I", "J/m^2", false, 0, at_least(0), none(), false,
        "mode I fracture energy of an element; 0: brittle elements (PFC's flat joint)", &M::fracture_energy,
@@ -144,6 +144,7 @@ std::string allowed_text(const PropertySpec& s) {
 
 std::string default_text(const PropertySpec& s) {
   if (s.required) return "required";
+  if (s.needed_by) return std::string("none; ") + s.needed_by + " needs it";
   if (s.needs && s.style == Style::kScalar) return std::string("with ") + s.needs;
   if (s.needs && s.style == Style::kPerType) return "none";
   if (s.style == Style::kVector && std::string(s.name) == "flatjointElements") {
@@ -196,20 +197,26 @@ std::string apply_setting(const PropertySpec& spec, const std::vector<double>& v
 }
 
 std::string properties_help(const std::string& indent) {
-  // one line per property: name, style, unit, default, allowed, what it is
-  std::string out;
-  char line[320];
-  snprintf(line, sizeof line, "%s%-27s %-16s %-8s %-9s %-17s %s\n", indent.c_str(), "property", "style", "unit",
-           "default", "allowed", "meaning");
-  out += line;
+  // per property a line of name, style, unit, default and allowed values, in columns as wide as
+  // their longest entry, and its meaning on the next line
+  std::vector<std::vector<std::string>> rows = {{"property", "style", "unit", "default", "allowed", ""}};
   for (const PropertySpec& s : properties()) {
     const std::string style = s.style == Style::kPerTypePair ? "peratomtypepair"
                               : s.style == Style::kPerType   ? "peratomtype"
                               : s.style == Style::kScalar    ? "scalar"
                                                              : "vector " + std::to_string(s.count);
-    snprintf(line, sizeof line, "%s%-27s %-16s %-8s %-9s %-17s %s\n", indent.c_str(), s.name, style.c_str(), s.unit,
-             default_text(s).c_str(), allowed_text(s).c_str(), s.help);
-    out += line;
+    rows.push_back({s.name, style, s.unit, default_text(s), allowed_text(s), s.help});
+  }
+  std::vector<std::size_t> width(rows[0].size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line = indent;
+    for (std::size_t c = 0; c + 1 < r.size(); ++c) line += r[c] + std::string(width[c] + 2 - r[c].size(), ' ');
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+    if (&r != &rows.front()) out += indent + "    " + r.back() + "\n";
   }
   return out;
 }

@@ -61,6 +61,7 @@ struct PropertySpec {
   const char* help;     // one line: what it is
   double Material::*field;  // per-type-pair properties: where the value goes (nullptr otherwise)
   const char* needs = nullptr;  // another property that must be given with this one
+  const char* needed_by = nullptr;  // a style that refuses to run without it (no default then)
 };
 
 // Every flat-joint property, in documentation order.

@@ -16,6 +16,7 @@
 #include "fix_property_global.h"
 #include "fix_flatjoint_thermal.h"
 #include "flatjoint_messages.h"
+#include "flatjoint_timestep.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -202,7 +203,8 @@ void FixFlatJointConduction::setup(int) {
   stable_ = stable_increment();
   if (stable_ > 0 && dt_ > stable_)
     refuse(lmp, std::string(kMe) + "timestep " + num(dt_) + " s is above the stable increment " + num(stable_) +
-                    " s (min over spheres of m c / (sum of bond conductances + h A)): use timestep <= " + num(stable_));
+                    " s (min over spheres of m c / (sum of bond conductances + h A)): use timestep <= " +
+                    TimeStepCheck::accepted_step(stable_));
   say(lmp, "fix flatjoint/conduction: increment " + num(dt_) + " s every " + std::to_string(nevery) +
                " steps, stable increment " + num(stable_) + " s");
 }

@@ -230,13 +230,14 @@ std::string styles_help() {
              "  fix flatjoint/bonds              internal: the bond table (created by cohesion flatjoint)\n"
              "  fix ID group flatjoint/temperature ramp Ta Tb rate R | field v_name\n"
              "                                   prescribed temperatures (per-atom Temp)\n"
-             "  fix ID group flatjoint/conduction timestep DT [every N] [crack F] [gradient gx gy gz]\n"
+             "  fix ID group flatjoint/conduction timestep DT [every N] [ramp yes|no] [crack F] [gradient gx gy gz]\n"
              "                                   [convection GROUP h H fluid Tf [area A]]\n"
              "                                   heat conduction through the bonds, convective surface\n"
              "  fix flatjoint/continuation       internal (created by cohesion flatjoint)\n"
              "  fix flatjoint/thermal            internal (created with flatjointThermalExpansion)\n"
-             "  flatjoint/stiffness [file F] [solver auto|direct|iterative] [tol X] [thermal yes|no]\n"
-             "                      [tension HELD MOVED x|y|z]   exact linearised stiffness (command, after a run)\n";
+             "  flatjoint/stiffness [file F] [solver S] [tol X] [aggregate N|auto] [thermal yes|no] [tension HELD MOVED x|y|z]\n"
+             "                                   exact linearised stiffness (command, after a run); S: auto | direct |\n"
+             "                                   iterative | cholmod | simplicial | cg-twolevel | cg | cg-diagonal | cg-ic\n";
 }
 
 }  // namespace fjl

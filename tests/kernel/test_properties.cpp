@@ -120,6 +120,26 @@ TEST_CASE("-h lists every property of the table", "[properties]") {
   for (const PropertySpec& p : properties()) CHECK(help.find(p.name) != std::string::npos);
 }
 
+TEST_CASE("-h: the property table's columns line up whatever the length of a name or a default", "[properties]") {
+  std::istringstream lines(properties_help("  "));
+  std::string header;
+  std::getline(lines, header);
+  const std::size_t style_at = header.find("style"), default_at = header.find("default"),
+                    allowed_at = header.find("allowed");
+  for (const PropertySpec& p : properties()) {
+    std::string row, meaning;
+    std::getline(lines, row);
+    std::getline(lines, meaning);
+    INFO(row);
+    CHECK(row.rfind(std::string("  ") + p.name + " ", 0) == 0);
+    CHECK(row.compare(style_at, 1, " ") != 0);
+    CHECK(row.compare(style_at - 1, 1, " ") == 0);
+    CHECK(row.compare(default_at, default_text(p).size(), default_text(p)) == 0);
+    CHECK(row.compare(allowed_at, allowed_text(p).size(), allowed_text(p)) == 0);
+    CHECK(meaning.find(p.help) != std::string::npos);
+  }
+}
+
 #include "bond_columns.h"
 
 TEST_CASE("bond-table columns: docs/compute_flatjoint.md lists every column by its number and name", "[columns]") {
