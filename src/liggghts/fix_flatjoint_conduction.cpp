@@ -155,6 +155,24 @@ void FixFlatJointConduction::check_conductivity() const {
                     std::to_string(atom->ntypes) + " <values, W/(m K)>)");
 }
 
+// A sphere whose temperature fix flatjoint/temperature prescribes cannot also conduct: the conduction
+// would move it off its prescription (a held layer drifted 400 K -> 307 K in 8 s).
+void FixFlatJointConduction::refuse_held_atoms() const {
+  for (int k = 0; k < modify->nfix; ++k) {
+    const Fix* f = modify->fix[k];
+    if (strcmp(f->style, "flatjoint/temperature") != 0) continue;
+    long local = 0, both = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & f->groupbit)) ++local;
+    MPI_Allreduce(&local, &both, 1, MPI_LONG, MPI_SUM, world);
+    if (both > 0)
+      refuse(lmp, std::string(kMe) + "group " + group->names[igroup] + " and the group " + group->names[f->igroup] +
+                      " whose temperatures fix " + f->id + " flatjoint/temperature prescribes share " +
+                      std::to_string(both) + " atoms: a prescribed temperature is held, not conducted; give the "
+                      "conduction the other atoms (group free subtract all " + group->names[f->igroup] + ")");
+  }
+}
+
 void FixFlatJointConduction::init() {
   bond_ = require_flatjoint(lmp, "fix flatjoint/conduction");
   if (!atom->rmass_flag) refuse(lmp, std::string(kMe) + "needs per-atom masses (atom_style granular)");
@@ -162,6 +180,7 @@ void FixFlatJointConduction::init() {
   if (!temp_fix_)
     refuse(lmp, std::string(kMe) + "needs a temperature per atom: fix flatjoint/temperature, or "
                                    "'fix Temp all property/atom Temp scalar yes yes no T0' before it");
+  refuse_held_atoms();
   read_capacities();
   Fix* contact_fix = HeatGranContacts::find(lmp);
   contacts_.reset(contact_fix ? new HeatGranContacts(lmp, contact_fix) : nullptr);

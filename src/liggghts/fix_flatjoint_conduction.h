@@ -61,6 +61,7 @@ private:
   void parse(int narg, char** arg);
   void read_capacities();
   void check_conductivity() const;
+  void refuse_held_atoms() const;
   double* temperatures() const;
   void collect_flows(std::vector<Flow>& flows, double* flux_sum);
   double convective_area(int i) const;

@@ -104,6 +104,11 @@ void FixFlatJointTemperature::apply() {
   double local[2] = {0, 0}, all[2];
   for (int i = 0; i < nlocal; ++i)
     if (mask[i] & groupbit) {
+      if (!(values[i] >= 0) || !std::isfinite(values[i]))  // a temperature below 0 K or nan stops every deck, not only thermal ones
+        stop_here(lmp, "fix flatjoint/temperature: field v_" + variable_ + " gives atom " +
+                           std::to_string(atom->tag[i]) + " the temperature " + num(values[i]) + " K at step " +
+                           std::to_string(update->ntimestep) +
+                           ": absolute temperatures must be finite and >= 0; the run stopped here");
       temp[i] = values[i];
       local[0] += values[i];
       local[1] += 1;
