@@ -113,6 +113,9 @@ set_tests_properties("liggghts-fj: styles survive clear" PROPERTIES
 add_test(NAME "liggghts-fj: stock packing deck equals /usr/bin/liggghts"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/stock_deck.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/stock")
 add_test(NAME "liggghts-fj: -h lists the add-on styles" COMMAND liggghts-fj -h)
+add_test(NAME "liggghts-fj: a file-size limit is reported, the JSON whole or absent"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/file_limit.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}")
+set_tests_properties("liggghts-fj: a file-size limit is reported, the JSON whole or absent" PROPERTIES PASS_REGULAR_EXPRESSION "PASS: file-size limit")
 set_tests_properties("liggghts-fj: -h lists the add-on styles" PROPERTIES
                      PASS_REGULAR_EXPRESSION "cohesion flatjoint.*compute ID all flatjoint/local")
 

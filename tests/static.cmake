@@ -30,6 +30,8 @@ fj_static_bad("missing value" "flatjoint/stiffness: keyword file needs 1 value" 
 fj_static_bad("thermal without expansion" "flatjoint/stiffness: thermal yes needs thermal expansion" -var opts "thermal yes")
 fj_static_bad("tension group missing" "flatjoint/stiffness: tension: group nogroup does not exist" -var bc "f f f" -var opts "tension nogroup all z")
 fj_static_bad("tension axis" "flatjoint/stiffness: tension axis w: allowed x, y, z" -var bc "f f f" -var grips 1 -var opts "tension bot top w")
+fj_static_bad("file in a missing folder, before the solve" "flatjoint/stiffness: file nodir/s.json: cannot write \\(No such file or directory for nodir/s.json.part\\)" -var opts "file nodir/s.json")
+set_tests_properties("bad input: flatjoint/stiffness file in a missing folder, before the solve" PROPERTIES FAIL_REGULAR_EXPRESSION "assembly")
 fj_static_bad("tension cluster without grip" "a cluster of 2 sphere\\(s\\) is bonded to neither grip group \\(singular stiffness\\): 9 10" -var bc "f f f" -var grips 2 -var opts "tension bot top z")
 
 # ---- fjcalibrate --probes static: a round trip on a 1,000-sphere cell (a few seconds)

@@ -218,6 +218,18 @@ void share_verdict(LAMMPS_NS::LAMMPS* lmp, std::string msg) {
   if (n) bad(lmp, msg);
 }
 
+// Why `file` cannot be written ("" if it can): its NAME.part is made and removed again, so a missing
+// or read-only folder is found before the solve, not after it.
+std::string file_problem(const std::string& file) {
+  if (file.empty()) return "";
+  try {
+    fj::post::WholeFile probe(file);
+  } catch (const fj::post::WriteError& e) {
+    return std::string("file ") + e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
@@ -237,6 +249,7 @@ void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
   for_each_bond(lmp, *bond, [&](int, int, fj::ConstBondView) { ++mine; });
   MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, lmp->world);
   if (total == 0) bad(lmp, "no bonds: the bonds are installed by a run (give 'run 0' or a longer run first)");
+  share_verdict(lmp, lmp->comm->me == 0 ? file_problem(o.file) : "");  // before any work, as every keyword
 
   std::vector<double> spheres = gather_rows(lmp, sphere_rows(lmp, *bond, o));
   std::vector<double> bonds = gather_rows(lmp, bond_rows(lmp, *bond, hs));
@@ -265,8 +278,8 @@ void flatjoint_stiffness_command(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg) {
         json = fjs::to_json(s);
         text = fjs::summary(s);
       }
+      say(lmp, text);  // the moduli are on the screen and in the log even if the file then cannot be written
       if (!o.file.empty()) fj::post::write_file(o.file, json);
-      say(lmp, text);
     } catch (const std::exception& e) {
       verdict = e.what();
     }
