@@ -305,13 +305,13 @@ Result break_remaining(BondView b, const Pair& p, const BondParams& bp, const La
   return after;
 }
 
-Result retire(BondView b, const BondParams& bp, const Layout& layout, long step) {
-  // the pair as it was at the bond's last update: separation kDistPrev along the stored normal
-  Pair last;
+Result retire(BondView b, const Pair& now, const BondParams& bp, const Layout& layout, long step) {
+  // the pair as it was at the bond's last update: separation kDistPrev along the stored normal, with
+  // the radii and thermal strains it has (they set a heated bond's rest length, law/thermal.h)
+  Pair last = now;
   last.x1 = Vec3::Zero();
   last.x2 = b.last_distance() * b.normal();
   last.w1 = last.w2 = Vec3::Zero();
-  last.r1 = last.r2 = 0.5 * b.reference_rest_length();  // radii enter only the levers, not the energy
   const Result held = evaluate(b, last, bp, layout);
   Result r;
   r.new_tension = fail_remaining_in_tension(b, layout, step);

@@ -82,8 +82,10 @@ Result break_remaining(BondView b, const Pair& p, const BondParams& bp, const La
 
 // The pair left the bond range unseen (between runs, or by a jump past the contact distance):
 // every still-bonded element fails in tension, the strain energy the bond held at its last
-// update is released, and the bond is forgotten (kFlag 0). Needs no positions.
-Result retire(BondView b, const BondParams& bp, const Layout& layout, long step);
+// update is released, and the bond is forgotten (kFlag 0). `now` gives the pair's radii and thermal
+// strains in canonical order (its positions are not used): a heated bond's rest length depends on
+// them (law/thermal.h).
+Result retire(BondView b, const Pair& now, const BondParams& bp, const Layout& layout, long step);
 
 // Critical time-step contributions of one bond to one of its spheres (PFC style:
 // sum of contact stiffnesses per sphere, Itasca PFC 6 "Timestep Determination").

@@ -480,8 +480,9 @@ void FlatJointBond::retire_departed(bool in_run) {
       // a partner beyond the ghost cut-off is taken with this atom's type and radius for its
       // stiffness (docs: "Bond range")
       const int jtype = j >= 0 ? atom->type[j] : atom->type[i];
-      const double rj = j >= 0 ? atom->radius[j] : atom->radius[i];
-      const fj::Result r = fj::retire(bond, params(atom->type[i], jtype, atom->radius[i], rj), layout_, step);
+      const bool i_first = atom->tag[i] < tag_j;
+      const fj::Pair now = j >= 0 ? canonical_pair_ordered(i_first ? i : j, i_first ? j : i) : canonical_pair_ordered(i, i);
+      const fj::Result r = fj::retire(bond, now, params(atom->type[i], jtype, now.r1, now.r2), layout_, step);
       // each bond once: on its lower tag's owner, or where its one record is shared by both owners
       if (atom->tag[i] < tag_j || (j >= 0 && j < nlocal)) count_failures(r);
       if (!in_run) ++retired_at_setup_;

@@ -349,3 +349,24 @@ TEST_CASE("an intact bond near the envelope keeps its shear when nothing fails",
   CHECK(b.state().failed_tension() + b.state().failed_shear() == 0);
   CHECK(std::fabs(r.force2.z()) == Approx(b.bp.ks * area() * v * 1000 * dt).epsilon(1e-6));
 }
+
+TEST_CASE("retire: a heated bond releases the strain energy it held, about its expanded rest length",
+          "[retire][thermal]") {
+  const Material m = glassy();
+  Bond b(m);
+  const double e = 8e-6 * 500;    // alpha dT: the rest length is 2 R (1 + e)
+  const double stretch = 1e-7;    // beyond it, within the strength: t / k_n = 6e6 / 3.9e13 = 1.5e-7 m
+  b.p.r1 = b.p.r2 = R * (1 + e);
+  b.p.e1 = b.p.e2 = e;
+  b.p.x2 = Vec3(2 * R * (1 + e) + stretch, 0, 0);
+  const Result held = b.advance(0);  // the bond's last update, at this distance
+  REQUIRE(held.new_tension == 0);
+  const double expected = 0.5 * b.bp.kn * kPi * b.bp.rb * b.bp.rb * stretch * stretch;  // (1/2) k_n A u^2
+  CHECK(held.stored == Approx(expected).epsilon(1e-6));
+  // retired between runs: what it releases is that energy, not the (u + 2 R e)^2 of the cold rest length
+  const Result r = retire(b.view(), b.p, b.bp, b.layout, b.step + 1);
+  CHECK(r.released == Approx(expected).epsilon(1e-6));
+  CHECK(r.fracture_I == r.released);
+  CHECK(r.new_tension == b.layout.size());
+  CHECK_FALSE(b.view().bonded());
+}
