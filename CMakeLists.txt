@@ -44,6 +44,8 @@ add_library(fj_liggghts STATIC
   src/liggghts/flatjoint_models_hooke.cpp
   src/liggghts/flatjoint_models_stiffness.cpp
   src/liggghts/flatjoint_adapter.cpp
+  src/liggghts/flatjoint_adapter_setup.cpp
+  src/liggghts/flatjoint_own_loop.cpp
   src/liggghts/flatjoint_properties.cpp
   src/liggghts/flatjoint_timestep.cpp
   src/liggghts/flatjoint_snap_back.cpp

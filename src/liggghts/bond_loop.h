@@ -24,13 +24,6 @@ inline FlatJointBond* require_flatjoint(LAMMPS_NS::LAMMPS* lmp, const char* comm
   return b;
 }
 
-// f(i, j, jj, bonded, bond) for every entry jj of owned atom i's neighbour list (j owned or ghost),
-// with the entry's history; bonded: a flat joint that still counts as one. With newton off a pair
-// of two owned atoms is listed once and a pair with a ghost partner once per owned end (on its
-// rank, or twice on one rank across a periodic boundary), so an owned atom meets each of its bonds
-// once as i, or as an owned j. Bonds whose surfaces are farther apart than the bond range are not
-// bonded here: they are fully broken, carry no force, and LIGGGHTS drops their history at the next
-// neighbour-list build.
 // f(i, j, jj, history) for every entry jj of owned atom i's list in the pair style's neighbour list
 // (j owned or ghost), history: the entry's dnum() contact-history values.
 template <typename F>
@@ -46,6 +39,13 @@ void for_each_list_entry(LAMMPS_NS::PairGran* pg, F f) {
   }
 }
 
+// f(i, j, jj, bonded, bond) for every entry jj of owned atom i's neighbour list (j owned or ghost),
+// with the entry's history; bonded: a flat joint that still counts as one. With newton off a pair
+// of two owned atoms is listed once and a pair with a ghost partner once per owned end (on its
+// rank, or twice on one rank across a periodic boundary), so an owned atom meets each of its bonds
+// once as i, or as an owned j. Bonds whose surfaces are farther apart than the bond range are not
+// bonded here: they are fully broken, carry no force, and LIGGGHTS drops their history at the next
+// neighbour-list build.
 template <typename F>
 void for_each_neighbour_entry(LAMMPS_NS::LAMMPS* lmp, const FlatJointBond& bond, F f) {
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(lmp->force->pair);

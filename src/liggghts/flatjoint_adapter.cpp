@@ -2,24 +2,18 @@
 
 #include <mpi.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "atom.h"
-#include "comm.h"
 #include "domain.h"
-#include "fix_contact_history.h"
 #include "fix_flatjoint_bonds.h"
-#include "fix_flatjoint_continuation.h"
 #include "contact_model_constants.h"
-#include "error.h"
 #include "fix_flatjoint_ledger.h"
 #include "fix_flatjoint_thermal.h"
 #include "fix_flatjoint_weibull.h"
 #include "flatjoint_messages.h"
+#include "flatjoint_own_loop.h"
 #include "force.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_gran.h"
@@ -36,20 +30,8 @@ namespace fjl {
 
 namespace {
 
-constexpr const char* kCaller = "pair_style gran ... cohesion flatjoint";
-
 // Bonds may move at most this fraction of the bond range in one step (a blow-up otherwise).
 constexpr double kBlowUpFraction = 0.5;
-
-// The internal fix of this ID, created with the given style when the deck has none (restart files
-// restore its state into the new one).
-Fix* internal_fix(LAMMPS* lmp, const char* id, const char* style) {
-  if (lmp->modify->find_fix(id) < 0) {
-    const char* args[3] = {id, "all", style};
-    lmp->modify->add_fix(3, const_cast<char**>(args));
-  }
-  return lmp->modify->fix[lmp->modify->find_fix(id)];
-}
 
 std::map<LAMMPS*, FlatJointBond*>& instances() {
   static std::map<LAMMPS*, FlatJointBond*> m;
@@ -87,142 +69,6 @@ FlatJointBond* FlatJointBond::of(LAMMPS* lmp) {
   return it == instances().end() ? nullptr : it->second;
 }
 
-// ------------------------------------------------------------------ init
-
-void FlatJointBond::connectToProperties(PropertyRegistry&) {
-  // (atom_style and newton pair are checked by LIGGGHTS' pair gran before this runs)
-  if (atom->map_style == 0)
-    refuse(lmp, std::string(kCaller) + ": needs an atom map to find bond partners: "
-                "add 'atom_modify map array' (or hash) before the box is created");
-  refuse_units_other_than_si();
-  deck_ = read_properties(lmp);
-  layout_ = fj::Layout(deck_.settings.rings, deck_.settings.sectors);
-  law_signature_ = property_signature(lmp, deck_);
-  timestep_.configure(lmp, deck_.settings.timestep_fraction);
-  softening_ = false;
-  for (const Law& law : deck_.laws.all()) softening_ = softening_ || fj::softens(law.m);
-  attach_ledger();
-  bonds_ = bonds_fix(lmp);
-  bonds_->store().set_elements(layout_.size(), softening_);
-  attach_thermal();
-  claim_ledger();
-  find_weibull();
-  set_contact_range();
-  fit_history_pages();
-}
-
-// The properties (Pa, m, deg, K), the time-step check and the post tools are in SI: a deck in
-// `units cgs` (or any other) would read 78e9 "Pa" as barye, so it is refused, not converted.
-void FlatJointBond::refuse_units_other_than_si() {
-  const char* style = update->unit_style ? update->unit_style : "(none)";
-  if (strcmp(style, "si") != 0)
-    refuse(lmp, std::string(kCaller) + ": units " + style +
-                    ": allowed si only (the flat-joint properties are in Pa, m, degrees and K); "
-                    "put 'units si' before the box is created");
-}
-
-void FlatJointBond::attach_ledger() {
-  // the ledger (restart-safe installation flag and totals): created once, restored by read_restart
-  ledger_ = static_cast<FixFlatJointLedger*>(internal_fix(lmp, kLedgerId, "flatjoint/ledger"));
-  if (deck_.settings.exact_sums) internal_fix(lmp, kContinuationId, "flatjoint/continuation");  // exact continuation
-  if (ledger_->installed() &&
-      (ledger_->rings() != layout_.rings() || ledger_->sectors() != layout_.sectors()))
-    refuse(lmp, std::string(kCaller) + ": flatjointElements " + std::to_string(layout_.rings()) + " " +
-                    std::to_string(layout_.sectors()) + " differs from the layout " + std::to_string(ledger_->rings()) +
-                    " " + std::to_string(ledger_->sectors()) + " the bonds were installed with");
-  if (ledger_->installed() && ledger_->softening() != softening_)
-    refuse(lmp, std::string(kCaller) + ": the bonds were installed at step " + std::to_string(ledger_->install_step()) +
-                    (softening_ ? " with brittle elements; flatjointFractureEnergy now makes them soften"
-                                : " with softening elements (flatjointFractureEnergy); without it they would be brittle") +
-                    ": keep the fracture energies given (or not) from the first run on (their values may change)");
-}
-
-void FlatJointBond::attach_thermal() {
-  thermal_ = nullptr;
-  const std::vector<double>* alpha = deck_.expansion();
-  if (!alpha) return;  // no thermal expansion: no fix, no cost
-  thermal_ = static_cast<FixFlatJointThermal*>(internal_fix(lmp, kThermalId, "flatjoint/thermal"));
-  thermal_->configure(*alpha, deck_.settings.reference_temperature);
-}
-
-void FlatJointBond::claim_ledger() {
-  if (ledger_->installed() && ledger_->owner() != 0 && ledger_->owner() != serial_)
-    refuse(lmp, "pair_style gran ... cohesion flatjoint: pair_style was issued again after the bonds "
-                       "were installed at step " + std::to_string(ledger_->install_step()) +
-                       "; LIGGGHTS drops the contact history, and with it every bond, with the old pair "
-                       "style: issue pair_style once (pair_coeff and the property fixes may change between runs)");
-  ledger_->set_owner(serial_);
-}
-
-void FlatJointBond::find_weibull() {
-  weibull_ = nullptr;
-  for (int k = 0; k < modify->nfix; ++k) {
-    if (strcmp(modify->fix[k]->style, "flatjoint/weibull") != 0) continue;
-    if (weibull_) refuse(lmp, "fix flatjoint/weibull: only one may be defined (use its pair keyword for type pairs)");
-    weibull_ = static_cast<FixFlatJointWeibull*>(modify->fix[k]);
-  }
-  if (weibull_) weibull_->init();  // its per-type table is needed before Modify::init
-  if (!ledger_->installed()) return;
-  const double installed_with = ledger_->weibull_signature();
-  if (weibull_ && installed_with == 0)
-    refuse(lmp, "fix flatjoint/weibull: the bonds were installed at step " +
-                       std::to_string(ledger_->install_step()) +
-                       " without it; strengths are drawn once, at installation: define the fix "
-                       "before the first run");
-  if (weibull_ && installed_with != weibull_->signature())
-    refuse(lmp, "fix flatjoint/weibull: the bonds were installed at step " +
-                       std::to_string(ledger_->install_step()) +
-                       " with other Weibull parameters; keep the fix as it was (or remove it: "
-                       "the drawn strengths are in the restart file)");
-}
-
-void FlatJointBond::fit_history_pages() {
-  // LIGGGHTS 3.8.0's fix contact/history allocates pages of neighbor->pgsize doubles for
-  // chunks of oneatom x dnum doubles and crashes when a chunk does not fit a page: the default
-  // 2000 x dnum > 100000 once the deck's models keep more than 50 history values per contact
-  // (the flat joint keeps one, its handle). Lower 'one' to what fits.
-  const int dnum = static_cast<PairGran*>(force->pair)->dnum();
-  if (dnum > 0 && static_cast<long>(neighbor->oneatom) * dnum > neighbor->pgsize) {
-    const int one = neighbor->pgsize / dnum;
-    say(lmp, "flatjoint: neigh_modify one lowered from " + std::to_string(neighbor->oneatom) +
-                 " to " + std::to_string(one) + " so that " + std::to_string(dnum) +
-                 " history values per contact fit a page of " + std::to_string(neighbor->pgsize) +
-                 " (raise neigh_modify page for more neighbours per atom)");
-    neighbor->oneatom = one;
-  }
-  // Neighbor::init re-creates every list (dropping all contact history, hence every bond)
-  // whenever oneatom/pgsize differ from old_oneatom/old_pgsize, and 3.8.0 updates those only
-  // inside neigh_modify: after any 'neigh_modify one|page' each new run would lose the bonds.
-  // The lists are (re)made at the first init anyway; mark the sizes as current.
-  neighbor->old_oneatom = neighbor->oneatom;
-  neighbor->old_pgsize = neighbor->pgsize;
-}
-
-void FlatJointBond::set_contact_range() {
-  double local[2] = {1e300, 0}, global[2];  // smallest radius, -largest radius
-  for (int i = 0; i < atom->nlocal; ++i) {
-    local[0] = std::min(local[0], atom->radius[i]);
-    local[1] = std::min(local[1], -atom->radius[i]);
-  }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
-  const double rmin = global[0];
-  if (rmin >= 1e300) return;  // no atoms yet: the range is set at the next init
-  set_force_scales(-global[1]);
-  scales_set_ = true;
-  const double gmax = deck_.laws.max_gap();
-  // bonds are tracked up to a surface gap of 2 g_max + 0.05 R_min (docs: "bond range"); the
-  // contact distance reaches 10 % beyond it, so every pair is still visited when it leaves
-  range_gap_ = 2.0 * gmax + 0.05 * rmin;
-  neighbor->register_contact_dist_factor(1.0 + 1.1 * range_gap_ / (2.0 * rmin));
-}
-
-void FlatJointBond::set_force_scales(double rmax) {
-  // the force of a bond at unit strain, E*_max R_max^2, and its moment: the resolution of the
-  // exact sums is ~1e-24 of these, their range 1e9 times them (exact_sum.h)
-  const double emax = deck_.laws.max_modulus();
-  sums_.set_scales(emax * rmax * rmax, emax * rmax * rmax * rmax);
-}
-
 // ------------------------------------------------------------------ per pass
 
 void FlatJointBond::ensure_rebuilt() const {
@@ -247,7 +93,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   if (setup_pass_) snap_back_.begin();
   // the bonds in a loop of their own; the pair style's loop is shown the unbonded entries alone
   own_loop_ = own_loop_allowed() && bonds_->hide_bonded_entries();
-  if (own_loop_) advance_all(sidata);
+  if (own_loop_) OwnLoop(*this, sidata.computeflag && sidata.shearupdate, sidata.computeflag).run();
 }
 
 void FlatJointBond::endPass(SurfacesIntersectData&) {
@@ -404,37 +250,56 @@ void FlatJointBond::count_failures(const fj::Result& r) {
   ledger_->add(FixFlatJointLedger::kSoftened, r.new_softening);
 }
 
-void FlatJointBond::deliver(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces, bool opposite) {
+// Forces f_i, t_i on owned atom i and f_j, t_j on j (opposite: f_j = -f_i exactly, a bond), as the
+// pair style would deliver them: the virial tallied; with computeflag, into the exact sums or onto
+// the atoms, j's share only when j is owned. The one delivery of the pair loop and the own loop.
+void FlatJointBond::deliver_forces(int i, int j, const double* fi, const double* ti, const double* fj,
+                                   const double* tj, const double* delta, bool computeflag, bool opposite) {
   PairGran* pg = static_cast<PairGran*>(force->pair);
-  const int i = d.i, j = d.j, nlocal = atom->nlocal;
-  // the virial the pair style would have tallied from these forces (it now sees zeros)
-  if (pg->evflag)
-    pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi.delta_F[0], fi.delta_F[1], fi.delta_F[2], d.delta[0],
-                     d.delta[1], d.delta[2]);
+  const int nlocal = atom->nlocal;
+  if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
+  if (!computeflag) return;
   const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
-  bool ok;
-  if (opposite && j < nlocal && relax_i == 1.0 && relax_j == 1.0) {  // a bond: f_j = -f_i exactly
-    ok = sums_.add_pair(i, j, fi.delta_F, fi.delta_torque, fj_forces.delta_torque);
-  } else {
-    auto add = [&](int a, const ForceData& fd, double relax) {
-      double f[3], t[3];
-      for (int c = 0; c < 3; ++c) {
-        f[c] = relax * fd.delta_F[c];
-        t[c] = relax * fd.delta_torque[c];
-      }
-      return sums_.add(a, f, t);
-    };
-    ok = add(i, fi, relax_i) && (j >= nlocal || add(j, fj_forces, relax_j));
+  if (exact_ && opposite && j < nlocal && relax_i == 1.0 && relax_j == 1.0) {
+    if (!sums_.add_pair(i, j, fi, ti, tj)) non_finite(i, j);
+    return;
   }
-  if (!ok) non_finite(i, j);
+  auto add = [&](int a, const double* f0, const double* t0, double relax) {
+    double f[3], t[3];
+    for (int c = 0; c < 3; ++c) {
+      f[c] = relax * f0[c];
+      t[c] = relax * t0[c];
+    }
+    if (exact_) return sums_.add(a, f, t);
+    for (int c = 0; c < 3; ++c) {
+      atom->f[a][c] += f[c];
+      atom->torque[a][c] += t[c];
+    }
+    return true;
+  };
+  if (!add(i, fi, ti, relax_i) || (j < nlocal && !add(j, fj, tj, relax_j))) non_finite(i, j);
+}
+
+// A pair-loop contact's forces into the exact sums; the pair style then has nothing left to add
+// (it still adds the zeros of a touching pair).
+void FlatJointBond::take_forces(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces, bool opposite) {
+  deliver_forces(d.i, d.j, fi.delta_F, fi.delta_torque, fj_forces.delta_F, fj_forces.delta_torque, d.delta, true,
+                 opposite);
   fi.reset();
   fj_forces.reset();
-  // delivered: the pair style has nothing left to add (it still adds the zeros of a touching pair)
   d.has_force_update = false;
 }
 
 void FlatJointBond::deliver_unbonded(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
-  if (exact_ && d.has_force_update) deliver(d, fi, fj_forces, false);
+  if (exact_ && d.has_force_update) take_forces(d, fi, fj_forces, false);
+}
+
+// A bond that left its range is forgotten: its contact's handle cleared, the cohesion flag taken
+// off, and its entry goes back among the unbonded ones before the next pass of the own loop.
+void FlatJointBond::forget_contact(double* history, int* flags) {
+  history[offset_] = 0;
+  if (flags) *flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+  bonds_->mark_stale();
 }
 
 void FlatJointBond::flush_sums() {
@@ -539,6 +404,14 @@ void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pa
   if (s.retire) bond.forget();
 }
 
+// Whether finish_step would do nothing for this intact bond's result but pass it on: not a set-up
+// pass, no jump beyond kBlowUpFraction of the range, within the range, finite (the own loop's
+// fast path; an intact bond has no failure to count and no snap-back).
+bool FlatJointBond::nothing_to_check(const fj::Result& r) const {
+  return !setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
+         std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm());
+}
+
 void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
   const BondStep s = step_bond(current_, d.i, d.j, d.computeflag && d.shearupdate);
   ForceData& f1 = s.i_first ? fi : fj_forces;
@@ -550,13 +423,9 @@ void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& f
     f2.delta_torque[c] += s.r.torque2[c];
   }
   if (d.contact_flags) *d.contact_flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-  if (exact_) deliver(d, fi, fj_forces, true);
-  else d.has_force_update = true;
-  if (s.retire) {
-    d.contact_history[offset_] = 0;
-    if (d.contact_flags) *d.contact_flags &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-    bonds_->mark_stale();  // its entry goes back among the unbonded ones before a pass of the own loop
-  }
+  if (exact_) take_forces(d, fi, fj_forces, true);
+  else d.has_force_update = true;  // the pair style delivers them (and shows them to per-contact readers)
+  if (s.retire) forget_contact(d.contact_history, d.contact_flags);
 }
 
 // Whether this pass may take the bonds out of the pair style's loop: not while bonds are being
@@ -569,159 +438,6 @@ bool FlatJointBond::own_loop_allowed() const {
   return !installing_ && ledger_ && ledger_->installed() && !pg->cpl() && !pg->storeContactForces() &&
          !pg->storeContactForcesStress() && !pg->store_sum_normal_force() && !pg->storeSumDelta() &&
          !atom->shapetype_flag && modify->n_fixes_style("insert/stream/predefined") == 0;
-}
-
-// Every bond of the table in its order, outside the pair style's loop, as that loop would have
-// visited it: pairs beyond the contact distance are not visited (retire_departed finds them). In
-// a time step, intact bonds go kBatch at a time through the kernel side by side (bit for bit as
-// one by one); each is then checked, counted and delivered in the table's order.
-void FlatJointBond::advance_all(const SurfacesIntersectData& sidata) {
-  const std::vector<FixFlatJointBonds::Entry>& entries = bonds_->entries();
-  fj::BondStore& store = bonds_->store();
-  PairGran* pg = static_cast<PairGran*>(force->pair);
-  const bool commit = sidata.computeflag && sidata.shearupdate;
-  const double cdf2 = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
-  const long step = static_cast<long>(update->ntimestep);
-  double** x = atom->x;
-  const double* radius = atom->radius;
-  const int n = store.size();
-  bool forgot = false;
-
-  struct Lane {
-    int rec, i, j;
-    double delta[3];
-  };
-  Lane lane[fj::kBatch];
-  const fj::BondView unset(nullptr, nullptr);
-  fj::BondView views[fj::kBatch] = {unset, unset, unset, unset};
-  static_assert(fj::kBatch == 4, "one initialiser per lane");
-  fj::Pair pairs[fj::kBatch];
-  fj::BondParams params_of[fj::kBatch];
-  fj::Result results[fj::kBatch];
-  BondStep steps[fj::kBatch];
-  int filled = 0;
-
-  auto deliver_result = [&](const Lane& l, const fj::Result& r, bool i_first) {
-    const fj::Vec3& fi = i_first ? r.force1 : r.force2;
-    const fj::Vec3& ti = i_first ? r.torque1 : r.torque2;
-    const fj::Vec3& tj = i_first ? r.torque2 : r.torque1;
-    deliver_bond(l.i, l.j, fi.data(), ti.data(), tj.data(), l.delta, sidata.computeflag, pg);
-  };
-  auto deliver_lane = [&](const Lane& l, const BondStep& s) {
-    deliver_result(l, s.r, s.i_first);
-    if (s.retire) {
-      const FixFlatJointBonds::Entry& e = entries[l.rec];
-      pg->listgranhistory->firstdouble[e.i][pg->dnum() * e.jj + offset_] = 0;
-      pg->listgranhistory->firstneigh[e.i][e.jj] &= ~LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
-      forgot = true;
-    }
-  };
-  const fj::Material* materials[fj::kBatch];
-  double tan_phis[fj::kBatch], r1s[fj::kBatch], r2s[fj::kBatch];
-  auto flush = [&]() {
-    fj::make_params(materials, tan_phis, r1s, r2s, filled, params_of);
-    const unsigned done = fj::advance_intact(views, pairs, params_of, filled, layout_, update->dt, results);
-    for (int k = 0; k < filled; ++k) {
-      BondStep& s = steps[k];
-      if ((done >> k) & 1u) {
-        // an intact bond with finite forces in its range and no jump: nothing to check further
-        const fj::Result& r = results[k];
-        if (!setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
-            std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm())) {
-          deliver_result(lane[k], r, s.i_first);
-          continue;
-        }
-        s.r = r;
-      } else {
-        // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
-        s.r = fj::advance(store.view(lane[k].rec), pairs[k], params_of[k], layout_, update->dt, step);
-      }
-      finish_step(lane[k].rec, lane[k].i, lane[k].j, true, pairs[k], params_of[k], s);
-      deliver_lane(lane[k], s);
-    }
-    filled = 0;
-  };
-
-  double** omega = atom->omega;
-  constexpr int kAhead = 8;  // the atoms of the bond this many records ahead are fetched now
-  for (int rec = 0; rec < n; ++rec) {
-    store.prefetch(rec + 1);
-    if (rec + kAhead < n && entries[rec + kAhead].i >= 0) {
-      const FixFlatJointBonds::Entry& ahead = entries[rec + kAhead];
-      __builtin_prefetch(x[ahead.j]);
-      __builtin_prefetch(omega[ahead.j]);
-      __builtin_prefetch(x[ahead.i]);
-      __builtin_prefetch(omega[ahead.i]);
-      if (exact_) sums_.prefetch(ahead.j);
-    }
-    if (!store.bonded(rec)) continue;
-    const FixFlatJointBonds::Entry& e = entries[rec];
-    const int i = e.i, j = e.j;
-    Lane l{rec, i, j, {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]}};
-    const double rsq = l.delta[0] * l.delta[0] + l.delta[1] * l.delta[1] + l.delta[2] * l.delta[2];
-    const double radsum = radius[i] + radius[j];
-    if (rsq >= cdf2 * radsum * radsum) continue;
-    if (!commit) {  // set-up and output passes: evaluate, one by one
-      BondStep s = step_bond(rec, i, j, false);
-      deliver_lane(l, s);
-      continue;
-    }
-    BondStep& s = steps[filled];
-    s.retire = false;
-    s.i_first = atom->tag[i] < atom->tag[j];
-    canonical_pair_into(s.i_first ? i : j, s.i_first ? j : i, pairs[filled]);
-    const Law& law = deck_.laws.at(atom->type[i], atom->type[j]);
-    materials[filled] = &law.m;
-    tan_phis[filled] = law.tan_phi;
-    r1s[filled] = pairs[filled].r1;
-    r2s[filled] = pairs[filled].r2;
-    views[filled] = store.view(rec);
-    lane[filled] = l;
-    if (++filled == fj::kBatch) flush();
-  }
-  if (filled > 0) flush();
-  // a forgotten bond's entry goes back among the unbonded ones before the next pass
-  if (forgot) bonds_->mark_stale();
-}
-
-// A bond's forces on owned atom i and on j (f_j = -f_i exactly), delivered as the pair style
-// would: the virial tallied, into the exact sums or onto the atoms (j only when owned).
-void FlatJointBond::deliver_bond(int i, int j, const double* fi, const double* ti, const double* tj,
-                                 const double* delta, bool computeflag, PairGran* pg) {
-  const int nlocal = atom->nlocal;
-  if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
-  if (!computeflag) return;
-  const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
-  const double fj[3] = {-fi[0], -fi[1], -fi[2]};
-  if (exact_) {
-    bool ok;
-    if (j < nlocal && relax_i == 1.0 && relax_j == 1.0) {
-      ok = sums_.add_pair(i, j, fi, ti, tj);
-    } else {
-      auto add = [&](int a, const double* f0, const double* t0, double relax) {
-        double f[3], t[3];
-        for (int c = 0; c < 3; ++c) {
-          f[c] = relax * f0[c];
-          t[c] = relax * t0[c];
-        }
-        return sums_.add(a, f, t);
-      };
-      ok = add(i, fi, ti, relax_i) && (j >= nlocal || add(j, fj, tj, relax_j));
-    }
-    if (!ok) non_finite(i, j);
-    return;
-  }
-  double** f = atom->f;
-  double** t = atom->torque;
-  for (int c = 0; c < 3; ++c) {
-    f[i][c] += relax_i * fi[c];
-    t[i][c] += relax_i * ti[c];
-  }
-  if (j >= nlocal) return;
-  for (int c = 0; c < 3; ++c) {
-    f[j][c] += relax_j * fj[c];
-    t[j][c] += relax_j * tj[c];
-  }
 }
 
 }  // namespace fjl

@@ -108,8 +108,11 @@ private:
   [[noreturn]] void non_finite(int a, int b);
   [[noreturn]] void blow_up(int a, int tag_b, const std::string& what);
   [[noreturn]] void snapped_back(int a, int b);  // a softening law snapped back within a run
-  void deliver(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
-               LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
+  void deliver_forces(int i, int j, const double* fi, const double* ti, const double* fj, const double* tj,
+                      const double* delta, bool computeflag, bool opposite);
+  void take_forces(LIGGGHTS::ContactModels::SurfacesCloseData& d, LIGGGHTS::ContactModels::ForceData& fi,
+                   LIGGGHTS::ContactModels::ForceData& fj, bool opposite);
+  void forget_contact(double* history, int* flags);
   void flush_sums();
   void count_failures(const fj::Result& r);
   struct BondStep {
@@ -119,10 +122,9 @@ private:
   };
   BondStep step_bond(int rec, int i, int j, bool commit);
   void finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp, BondStep& s);
+  bool nothing_to_check(const fj::Result& r) const;
   bool own_loop_allowed() const;
-  void advance_all(const LIGGGHTS::ContactModels::SurfacesIntersectData& sidata);
-  void deliver_bond(int i, int j, const double* fi, const double* ti, const double* tj, const double* delta,
-                    bool computeflag, LAMMPS_NS::PairGran* pg);
+  friend class OwnLoop;  // the bonds' own loop (flatjoint_own_loop.h)
 
   int offset_ = -1;
   DeckProperties deck_;

@@ -1,0 +1,118 @@
+#include "flatjoint_own_loop.h"
+
+#include <cmath>
+
+#include "atom.h"
+#include "fix_flatjoint_bonds.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_gran.h"
+#include "update.h"
+
+namespace fjl {
+
+namespace {
+const fj::BondView kUnset(nullptr, nullptr);
+constexpr int kAhead = 8;  // the atoms of the bond this many records ahead are fetched now
+}  // namespace
+
+OwnLoop::OwnLoop(FlatJointBond& bond, bool commit, bool computeflag)
+    : b_(bond),
+      commit_(commit),
+      computeflag_(computeflag),
+      contact_factor2_(bond.neighbor->contactDistanceFactor * bond.neighbor->contactDistanceFactor),
+      views_{kUnset, kUnset, kUnset, kUnset} {
+  static_assert(fj::kBatch == 4, "one initialiser per lane");
+}
+
+void OwnLoop::run() {
+  const int n = b_.bonds_->store().size();
+  for (int rec = 0; rec < n; ++rec) visit(rec);
+  if (filled_ > 0) flush();
+}
+
+void OwnLoop::prefetch_ahead(int rec) const {
+  const fj::BondStore& store = b_.bonds_->store();
+  store.prefetch(rec + 1);
+  const std::vector<FixFlatJointBonds::Entry>& entries = b_.bonds_->entries();
+  if (rec + kAhead >= store.size() || entries[rec + kAhead].i < 0) return;
+  const FixFlatJointBonds::Entry& ahead = entries[rec + kAhead];
+  __builtin_prefetch(b_.atom->x[ahead.j]);
+  __builtin_prefetch(b_.atom->omega[ahead.j]);
+  __builtin_prefetch(b_.atom->x[ahead.i]);
+  __builtin_prefetch(b_.atom->omega[ahead.i]);
+  if (b_.exact_) b_.sums_.prefetch(ahead.j);
+}
+
+// One record: not a bond, beyond the contact distance (not visited), evaluated alone (set-up and
+// output passes), or queued into a lane (time steps).
+void OwnLoop::visit(int rec) {
+  prefetch_ahead(rec);
+  if (!b_.bonds_->store().bonded(rec)) return;
+  const FixFlatJointBonds::Entry& e = b_.bonds_->entries()[rec];
+  double** x = b_.atom->x;
+  const Lane l{rec, e.i, e.j, {x[e.i][0] - x[e.j][0], x[e.i][1] - x[e.j][1], x[e.i][2] - x[e.j][2]}};
+  const double rsq = l.delta[0] * l.delta[0] + l.delta[1] * l.delta[1] + l.delta[2] * l.delta[2];
+  const double radsum = b_.atom->radius[e.i] + b_.atom->radius[e.j];
+  if (rsq >= contact_factor2_ * radsum * radsum) return;
+  if (commit_) return queue(l);
+  const FlatJointBond::BondStep s = b_.step_bond(rec, l.i, l.j, false);
+  deliver(l, s.r, s.i_first, s.retire);
+}
+
+void OwnLoop::queue(const Lane& l) {
+  const int k = filled_;
+  FlatJointBond::BondStep& s = steps_[k];
+  s.retire = false;
+  s.i_first = b_.atom->tag[l.i] < b_.atom->tag[l.j];
+  b_.canonical_pair_into(s.i_first ? l.i : l.j, s.i_first ? l.j : l.i, pairs_[k]);
+  const Law& law = b_.deck_.laws.at(b_.atom->type[l.i], b_.atom->type[l.j]);
+  materials_[k] = &law.m;
+  tan_phi_[k] = law.tan_phi;
+  r1_[k] = pairs_[k].r1;
+  r2_[k] = pairs_[k].r2;
+  views_[k] = b_.bonds_->store().view(l.rec);
+  lane_[k] = l;
+  if (++filled_ == fj::kBatch) flush();
+}
+
+void OwnLoop::flush() {
+  fj::make_params(materials_, tan_phi_, r1_, r2_, filled_, params_);
+  const unsigned done = fj::advance_intact(views_, pairs_, params_, filled_, b_.layout_, b_.update->dt, results_);
+  for (int k = 0; k < filled_; ++k) {
+    FlatJointBond::BondStep& s = steps_[k];
+    const bool intact = (done >> k) & 1u;
+    if (intact && b_.nothing_to_check(results_[k])) {
+      deliver(lane_[k], results_[k], s.i_first, false);
+      continue;
+    }
+    if (intact) s.r = results_[k];
+    else  // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
+      s.r = fj::advance(b_.bonds_->store().view(lane_[k].rec), pairs_[k], params_[k], b_.layout_, b_.update->dt,
+                        static_cast<long>(b_.update->ntimestep));
+    finish_lane(k);
+  }
+  filled_ = 0;
+}
+
+void OwnLoop::finish_lane(int k) {
+  b_.finish_step(lane_[k].rec, lane_[k].i, lane_[k].j, true, pairs_[k], params_[k], steps_[k]);
+  const FlatJointBond::BondStep& s = steps_[k];
+  deliver(lane_[k], s.r, s.i_first, s.retire);
+}
+
+void OwnLoop::deliver(const Lane& l, const fj::Result& r, bool i_first, bool retire) {
+  const fj::Vec3& fi = i_first ? r.force1 : r.force2;
+  const fj::Vec3& ti = i_first ? r.torque1 : r.torque2;
+  const fj::Vec3& tj = i_first ? r.torque2 : r.torque1;
+  const double fj[3] = {-fi[0], -fi[1], -fi[2]};  // f_j = -f_i exactly
+  b_.deliver_forces(l.i, l.j, fi.data(), ti.data(), fj, tj.data(), l.delta, computeflag_, true);
+  if (!retire) return;
+  LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(b_.force->pair);
+  const FixFlatJointBonds::Entry& e = b_.bonds_->entries()[l.rec];
+  b_.forget_contact(&pg->listgranhistory->firstdouble[e.i][pg->dnum() * e.jj],
+                    &pg->listgranhistory->firstneigh[e.i][e.jj]);
+}
+
+}  // namespace fjl
