@@ -72,7 +72,7 @@ target_compile_options(fj_liggghts PRIVATE ${FJ_WARNINGS} -Wno-pedantic -Wno-sha
 set_target_properties(fj_liggghts PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-add_executable(liggghts-fj src/main.cpp)
+add_executable(liggghts-fj src/main.cpp src/error_interpose.cpp)
 target_link_libraries(liggghts-fj PRIVATE fj_liggghts)
 target_include_directories(liggghts-fj SYSTEM PRIVATE "${LIGGGHTS_INCLUDE_DIR}")
 target_compile_options(liggghts-fj PRIVATE ${FJ_WARNINGS})

@@ -10,10 +10,18 @@
 #include "register_styles.h"
 #include "signal_handling.h"
 
+// Every MPI_Abort (LIGGGHTS' Error::one, the add-on's stops) first flushes every open stream: a
+// redirected screen and the log keep what was written before it (MPI_Abort flushes nothing).
+extern "C" __attribute__((visibility("default"))) int MPI_Abort(MPI_Comm comm, int code) {
+  std::fflush(nullptr);
+  return PMPI_Abort(comm, code);
+}
+
 // Whether every line LIGGGHTS wrote to the log reached the file (nullptr: no log).
 bool log_written(FILE* log) { return !log || (std::fflush(log) == 0 && !std::ferror(log)); }
 
 int main(int argc, char** argv) {
+  setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);  // a redirected screen gets each line as it is written
   // same signal handling as LIGGGHTS' own main (write_restart_on_signal, clean quit)
   struct sigaction int_action {}, usr1_action {};
   int_action.sa_handler = LAMMPS_NS::SignalHandler::int_handler;
@@ -34,6 +42,9 @@ int main(int argc, char** argv) {
 
   LAMMPS_NS::LAMMPS* lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   fjl::register_styles(lammps);
+  // the log line by line too, so that what a rank killed by another's abort had written survives
+  // (after a flush glibc switches the mode of an open stream; LAMMPS wrote its header already)
+  if (lammps->logfile && std::fflush(lammps->logfile) == 0) setvbuf(lammps->logfile, nullptr, _IOLBF, BUFSIZ);
   lammps->input->file();
   const bool log_whole = log_written(lammps->logfile);
   delete lammps;

@@ -113,6 +113,14 @@ set_tests_properties("liggghts-fj: styles survive clear" PROPERTIES
 add_test(NAME "liggghts-fj: stock packing deck equals /usr/bin/liggghts"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/stock_deck.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/stock")
 add_test(NAME "liggghts-fj: -h lists the add-on styles" COMMAND liggghts-fj -h)
+# every error reaches the screen and the log whole, once, nothing after it: refusals, stops, LIGGGHTS'
+# own errors; 1 rank, mpirun -np 1 and 2; redirected and on a terminal; the "tip of the day" forced
+add_library(fj_special_message MODULE special_message.cpp)
+add_test(NAME "liggghts-fj: every error reaches the screen and the log whole, once"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/error_paths.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/error_paths" "$<TARGET_FILE:fj_special_message>")
+set_tests_properties("liggghts-fj: every error reaches the screen and the log whole, once" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^.*\nPASS\n?$" FAIL_REGULAR_EXPRESSION "FAIL")
 add_test(NAME "liggghts-fj: a file-size limit is reported, the JSON whole or absent"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/file_limit.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}")
 set_tests_properties("liggghts-fj: a file-size limit is reported, the JSON whole or absent" PROPERTIES PASS_REGULAR_EXPRESSION "PASS: file-size limit")

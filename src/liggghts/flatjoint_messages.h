@@ -3,6 +3,8 @@
 // abort. Numbers in messages print with 6 significant digits.
 #pragma once
 
+#include <mpi.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 #include "comm.h"
 #include "error.h"
 #include "lammps.h"
+#include "universe.h"
 
 namespace fjl {
 
@@ -36,22 +39,44 @@ inline void say(LAMMPS_NS::LAMMPS* lmp, const std::string& line) {
   if (lmp->logfile) fprintf(lmp->logfile, "%s\n", line.c_str());
 }
 
-// An error every rank finds (input checks before the first step).
-[[noreturn]] inline void refuse(LAMMPS_NS::LAMMPS* lmp, const std::string& msg) {
-  lmp->error->all(__FILE__, __LINE__, msg.c_str());
+// One error line, flushed, on each of this rank's sinks (screen: stdout on every rank in LIGGGHTS
+// 3.8; log: rank 0 only); stderr when the rank has neither.
+inline void write_error_line(LAMMPS_NS::LAMMPS* lmp, const std::string& line) {
+  bool written = false;
+  for (FILE* f : {lmp->screen, lmp->logfile})
+    if (f) {
+      fprintf(f, "%s\n", line.c_str());
+      fflush(f);
+      written = true;
+    }
+  if (!written) fprintf(stderr, "%s\n", line.c_str());
+}
+
+inline std::string where(const char* file, int line) {
+  return std::string(" (") + file + ":" + std::to_string(line) + ")";
+}
+
+// An error every rank finds (input checks before the first step): rank 0 writes it once, naming
+// the caller's file and line, then LIGGGHTS' own orderly end (Error::done: the files closed,
+// MPI_Finalize, exit 1). Not Error::all: LIGGGHTS 3.8's "tip of the day" (error_special.h) there
+// prints a string it has freed, a garbage line after the message in 2 runs of 10.
+[[noreturn]] inline void refuse(LAMMPS_NS::LAMMPS* lmp, const std::string& msg, const char* file = __builtin_FILE(),
+                                int line = __builtin_LINE()) {
+  MPI_Barrier(lmp->world);
+  if (lmp->comm->me == 0) write_error_line(lmp, "ERROR: " + msg + where(file, line));
+  if (lmp->universe->nworlds > 1) MPI_Abort(lmp->universe->uworld, 1);  // as Error::all does
+  lmp->error->done();
   __builtin_unreachable();
 }
 
-// A message from the one rank that found the fault, on the screen and in the log and flushed
-// before error->one aborts (MPI_Abort does not flush a buffered stdout), then the abort.
-[[noreturn]] inline void stop_here(LAMMPS_NS::LAMMPS* lmp, const std::string& msg) {
-  for (FILE* f : {lmp->screen, lmp->logfile})
-    if (f) {
-      fprintf(f, "ERROR on proc %d: %s\n", lmp->comm->me, msg.c_str());
-      fflush(f);
-    }
-  if (stdout != lmp->screen) fflush(stdout);
-  lmp->error->one(__FILE__, __LINE__, msg.c_str());
+// A stop found by one rank: its message once on that rank's screen and log, everything buffered
+// flushed (MPI_Abort flushes nothing), then the abort. Not Error::one (a second copy of the line,
+// and the freed "tip of the day").
+[[noreturn]] inline void stop_here(LAMMPS_NS::LAMMPS* lmp, const std::string& msg, const char* file = __builtin_FILE(),
+                                   int line = __builtin_LINE()) {
+  write_error_line(lmp, "ERROR on proc " + std::to_string(lmp->comm->me) + ": " + msg + where(file, line));
+  fflush(nullptr);
+  MPI_Abort(lmp->world, 1);
   __builtin_unreachable();
 }
 
