@@ -41,20 +41,20 @@ CLI::Validator periodic_axes() {
       "none or xyz");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  fj::post::ignore_file_size_signal();
-  using fj::post::cli::finite;
-  using fj::post::cli::one_of;
-  CLI::App app{"fj_pack: dense random sphere packing (FIRE minimisation of overlaps) as a LIGGGHTS data file"};
+// Every option, the data file's path included.
+struct Options {
   fj::pack::Spec spec;
   std::string out, periodic = "none", container = "box", faces = "cut";
-  double gap = 0, density = 2500;
+  double gap = 0, density = 2500, inclusions = 0, pores = 0;
   bool force = false;
-  double inclusions = 0, pores = 0;
   int inclusion_cells = 1;
-  app.add_option("out", out, "data file to write (atom_style granular; type 1, and 2 in inclusions)")->required();
+};
+
+void add_options(CLI::App& app, Options& o) {
+  using fj::post::cli::finite;
+  using fj::post::cli::one_of;
+  fj::pack::Spec& spec = o.spec;
+  app.add_option("out", o.out, "data file to write (atom_style granular; type 1, and 2 in inclusions)")->required();
   app.add_option("--count", spec.count, "number of spheres")->capture_default_str();
   app.add_option("--rmin", spec.rmin, "smallest radius [m] (radii uniform by number)")
       ->check(finite(1e-9, 10, false, false, "m"))->capture_default_str();
@@ -62,49 +62,95 @@ int main(int argc, char** argv) {
   app.add_option("--phi", spec.phi, "solid fraction of the container, (0, 0.66]")->capture_default_str();  // pack::validate
   app.add_option("--aspect", spec.aspect, "container edge ratios x y z (cylinder: diameter diameter height)")
       ->check(finite(0, 1000, true))->capture_default_str();
-  app.add_option("--periodic", periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")
+  app.add_option("--periodic", o.periodic, "periodic axes: none, or letters of x, y, z (e.g. xyz)")
       ->capture_default_str()->check(periodic_axes());
-  app.add_option("--container", container, "box or cylinder (axis z)")->capture_default_str()->check(one_of({"box", "cylinder"}));
-  app.add_option("--faces", faces,
+  app.add_option("--container", o.container, "box or cylinder (axis z)")->capture_default_str()->check(one_of({"box", "cylinder"}));
+  app.add_option("--faces", o.faces,
                  "non-periodic faces: cut (from a periodic cell, uniform porosity) or wall (packed against walls)")
       ->capture_default_str()->check(one_of({"cut", "wall"}));
   app.add_option("--seed", spec.seed, "random seed")->capture_default_str();
   app.add_option("--tolerance", spec.tolerance, "largest overlap left, over the mean radius")->capture_default_str();
   app.add_option("--max-steps", spec.max_steps, "FIRE iterations before giving up")->capture_default_str();
-  app.add_option("--gap", gap, "report the coordination for this installation gap [m]")
+  app.add_option("--gap", o.gap, "report the coordination for this installation gap [m]")
       ->check(finite(0, 10, false, false, "m"))->capture_default_str();
-  app.add_option("--density", density, "particle density written to the file [kg/m^3]")
+  app.add_option("--density", o.density, "particle density written to the file [kg/m^3]")
       ->check(finite(0, 1e5, true, false, "kg/m^3"))->capture_default_str();
-  app.add_option("--inclusions", inclusions, "volume fraction of FCC spherical inclusions (type 2) in a cubic periodic cell")
+  app.add_option("--inclusions", o.inclusions, "volume fraction of FCC spherical inclusions (type 2) in a cubic periodic cell")
       ->capture_default_str();
-  app.add_option("--inclusion-cells", inclusion_cells, "FCC unit cells per edge (4 inclusions each)")
+  app.add_option("--inclusion-cells", o.inclusion_cells, "FCC unit cells per edge (4 inclusions each)")
       ->capture_default_str()->check(fj::post::cli::whole(1, 1000));
-  app.add_option("--pores", pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
+  app.add_option("--pores", o.pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
       ->capture_default_str()->check(finite(0, 0.5, false, true));
-  app.add_flag("--force", force, "overwrite an existing output file");
-  if (const int status = fj::post::cli::parse(app, argc, argv, "fj_pack"); status >= 0) return status;
+  app.add_flag("--force", o.force, "overwrite an existing output file");
+}
 
-  if (periodic != "none")
-    for (char c : periodic) spec.periodic[c - 'x'] = true;
-  if (container == "cylinder") spec.container = fj::pack::Container::cylinder;
-  if (faces == "wall") spec.faces = fj::pack::Faces::wall;
-  if (const std::string e = fj::pack::validate(spec); !e.empty()) {
+// The word options into the spec: periodic axes, container, faces.
+void apply_words(Options& o) {
+  if (o.periodic != "none")
+    for (char c : o.periodic) o.spec.periodic[c - 'x'] = true;
+  if (o.container == "cylinder") o.spec.container = fj::pack::Container::cylinder;
+  if (o.faces == "wall") o.spec.faces = fj::pack::Faces::wall;
+}
+
+// What the options say together, and an existing file without --force; true after naming it.
+bool refused(const Options& o) {
+  if (const std::string e = fj::pack::validate(o.spec); !e.empty()) {
     std::fprintf(stderr, "fj_pack: %s\n", e.c_str());
-    return 2;
+    return true;
   }
-  if (const std::string e = fj::pack::validate_inclusions(spec, inclusions, inclusion_cells); !e.empty()) {
+  if (const std::string e = fj::pack::validate_inclusions(o.spec, o.inclusions, o.inclusion_cells); !e.empty()) {
     std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
-    return 2;
+    return true;
   }
-  if (!force && std::filesystem::exists(out)) {
-    std::fprintf(stderr, "fj_pack: %s exists; give --force to overwrite it\n", out.c_str());
-    return 2;
+  if (!o.force && std::filesystem::exists(o.out)) {
+    std::fprintf(stderr, "fj_pack: %s exists; give --force to overwrite it\n", o.out.c_str());
+    return true;
   }
+  return false;
+}
 
+// The data file's title line: every option the packing depends on.
+std::string title_of(const Options& o, const fj::pack::Packing& p) {
+  char title[512];
+  std::snprintf(title, sizeof title,
+                "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu, inclusions %.4g (%d cells), pores %.4g",
+                static_cast<int>(p.spheres.size()), o.spec.rmin, o.spec.rmax, p.phi, o.container.c_str(), o.periodic.c_str(),
+                o.faces.c_str(), static_cast<unsigned long long>(o.spec.seed), o.inclusions, o.inclusion_cells, o.pores);
+  return title;
+}
+
+// The packing's figures on stdout (after the file is written).
+void report(const Options& o, const fj::pack::Packing& p, const fj::pack::InclusionReport& inc,
+            const fj::pack::PoreReport& pore, double seconds) {
+  std::printf("fj_pack: %zu spheres in %.6g x %.6g x %.6g m (%s, periodic %s)\n", p.spheres.size(), p.box[0], p.box[1],
+              p.box[2], o.container.c_str(), o.periodic.c_str());
+  std::printf("fj_pack: solid fraction %.4f, porosity %.4f; largest overlap %.2g m; %ld FIRE steps, %.2f s\n", p.phi,
+              1 - p.phi, p.max_overlap, p.steps, seconds);
+  if (o.inclusions > 0)
+    std::printf("fj_pack: %d FCC inclusions of radius %.6g m: %d spheres of type 2, inclusion volume fraction %.4f (asked %.4f)\n",
+                inc.inclusions, inc.radius, inc.spheres, inc.fraction, o.inclusions);
+  if (o.pores > 0)
+    std::printf("fj_pack: pores: %d spheres removed, porosity %.4f of the solid (asked %.4f)\n", pore.removed, pore.porosity, o.pores);
+  if (o.gap > 0)
+    std::printf("fj_pack: installation gap %.3g m: mean coordination %.3f, spheres with < 3 neighbours %.2f %%\n", o.gap,
+                fj::pack::coordination(p, o.gap), 100 * fj::pack::rattler_fraction(p, o.gap, 3));
+  std::printf("fj_pack: wrote %s\n", o.out.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fj::post::ignore_file_size_signal();
+  CLI::App app{"fj_pack: dense random sphere packing (FIRE minimisation of overlaps) as a LIGGGHTS data file"};
+  Options o;
+  add_options(app, o);
+  if (const int status = fj::post::cli::parse(app, argc, argv, "fj_pack"); status >= 0) return status;
+  apply_words(o);
+  if (refused(o)) return 2;
   const auto t0 = std::chrono::steady_clock::now();
   fj::pack::Packing p;
   try {
-    p = fj::pack::make_packing(spec);
+    p = fj::pack::make_packing(o.spec);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fj_pack: %s; nothing written\n", e.what());
     return 1;
@@ -114,34 +160,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "fj_pack: no overlap-free packing at phi %.4g after %ld FIRE steps (largest overlap %.3g of the mean "
                  "radius); lower --phi or raise --max-steps; nothing written\n",
-                 spec.phi, p.steps, p.max_overlap / (0.5 * (spec.rmin + spec.rmax)));
+                 o.spec.phi, p.steps, p.max_overlap / (0.5 * (o.spec.rmin + o.spec.rmax)));
     return 1;
   }
-  const fj::pack::InclusionReport inc = fj::pack::assign_fcc_inclusions(p, inclusions, inclusion_cells);
-  const fj::pack::PoreReport pore = fj::pack::remove_pores(p, pores, spec.seed);
-  char title[512];
-  std::snprintf(title, sizeof title,
-                "fj_pack %d spheres, radii uniform in [%.6g, %.6g] m, phi %.6g, container %s, periodic %s, faces %s, seed %llu, inclusions %.4g (%d cells), pores %.4g",
-                static_cast<int>(p.spheres.size()), spec.rmin, spec.rmax, p.phi, container.c_str(), periodic.c_str(), faces.c_str(),
-                static_cast<unsigned long long>(spec.seed), inclusions, inclusion_cells, pores);
+  const fj::pack::InclusionReport inc = fj::pack::assign_fcc_inclusions(p, o.inclusions, o.inclusion_cells);
+  const fj::pack::PoreReport pore = fj::pack::remove_pores(p, o.pores, o.spec.seed);
   try {
-    write_data(out, p, title, density);
+    write_data(o.out, p, title_of(o, p), o.density);
   } catch (const fj::post::WriteError& e) {
     std::fprintf(stderr, "fj_pack: %s\n", e.what());
     return 1;
   }
-  std::printf("fj_pack: %zu spheres in %.6g x %.6g x %.6g m (%s, periodic %s)\n", p.spheres.size(), p.box[0], p.box[1],
-              p.box[2], container.c_str(), periodic.c_str());
-  std::printf("fj_pack: solid fraction %.4f, porosity %.4f; largest overlap %.2g m; %ld FIRE steps, %.2f s\n", p.phi,
-              1 - p.phi, p.max_overlap, p.steps, seconds);
-  if (inclusions > 0)
-    std::printf("fj_pack: %d FCC inclusions of radius %.6g m: %d spheres of type 2, inclusion volume fraction %.4f (asked %.4f)\n",
-                inc.inclusions, inc.radius, inc.spheres, inc.fraction, inclusions);
-  if (pores > 0)
-    std::printf("fj_pack: pores: %d spheres removed, porosity %.4f of the solid (asked %.4f)\n", pore.removed, pore.porosity, pores);
-  if (gap > 0)
-    std::printf("fj_pack: installation gap %.3g m: mean coordination %.3f, spheres with < 3 neighbours %.2f %%\n", gap,
-                fj::pack::coordination(p, gap), 100 * fj::pack::rattler_fraction(p, gap, 3));
-  std::printf("fj_pack: wrote %s\n", out.c_str());
+  report(o, p, inc, pore, seconds);
   return fj::post::finish("fj_pack", 0);
 }

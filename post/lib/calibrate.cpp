@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,118 +59,161 @@ struct Search {
 // then secant steps (regula falsi once bracketed, bisection when a step would leave the
 // bracket). Reports the range seen when the target lies beyond a bound. `last` receives the
 // measurement at the parameter found.
-Stage solve(const Search& sp, LocalParams& p, Runner& run, int max_steps, Measured& last) {
-  const std::string& name = sp.name;
-  const std::string& qname = sp.quantity;
-  const Target& target = sp.target;
-  const Test test = sp.test;
-  const auto& set = sp.set;
-  const auto& q = sp.q;
-  const double u0 = sp.u0, u1 = sp.u1, ulo = sp.ulo, uhi = sp.uhi;
-  const bool proportional = sp.proportional, start_alone = sp.start_alone, increasing = sp.increasing;
-  Stage s;
-  s.name = name, s.quantity = qname, s.target = target.value;
-  auto params = [&](double u) { LocalParams x = p; set(x, u); return x; };
-  auto err = [&](double f) { return target_error(target, f); };
-  std::vector<Point> pts;
-  std::vector<Measured> res;
-  // the first two points side by side; in a later round the start is likely on target already,
-  // so it runs alone first and the partner only if it is not
-  std::vector<double> us = {u0};
-  if (u1 != u0 && !proportional && !start_alone) us.push_back(u1);
-  {
-    std::vector<Job> jobs;
-    for (double u : us) jobs.push_back(job(test, params(u)));
-    res = run(jobs);
-    s.simulations += static_cast<int>(jobs.size());
-    for (size_t i = 0; i < us.size(); ++i) pts.push_back({us[i], q(res[i])});
+class Solver {
+ public:
+  Solver(const Search& sp, LocalParams& p, Runner& run) : sp_(sp), p_(p), run_(run) {
+    s_.name = sp.name, s_.quantity = sp.quantity, s_.target = sp.target.value;
   }
-  if (start_alone && !proportional && u1 != u0 && std::abs(err(pts[0].f)) > target.tol) {
-    auto r = run({job(test, params(u1))});
-    ++s.simulations;
-    pts.push_back({u1, q(r[0])}), res.push_back(r[0]);
-  }
-  if (proportional && std::abs(err(pts[0].f)) > target.tol && pts[0].f > 0) {
-    // quantity proportional to exp(u): the second point lands on the target if the law holds
-    const double u = std::clamp(u0 + std::log(target.value / pts[0].f), ulo, uhi);
-    auto r = run({job(test, params(u))});
-    ++s.simulations;
-    pts.push_back({u, q(r[0])}), res.push_back(r[0]);
-  }
-  auto best = [&]() {
-    size_t b = 0;
-    for (size_t i = 1; i < pts.size(); ++i)
-      if (std::abs(err(pts[i].f)) < std::abs(err(pts[b].f))) b = i;
-    return b;
-  };
-  auto finish = [&](size_t b, const Measured& m) {
-    set(p, pts[b].u);
-    s.value = sp.shown(pts[b].u), s.achieved = pts[b].f, s.error = err(pts[b].f);
-    s.reached = std::abs(s.error) <= target.tol;
-    last = m;
-  };
-  std::vector<Measured> measured = res;
+  Stage solve(int max_steps, Measured& last);
+
+ private:
+  LocalParams params(double u) const { LocalParams x = p_; sp_.set(x, u); return x; }
+  double err(double f) const { return target_error(sp_.target, f); }
+  bool on_target(size_t i) const { return std::abs(err(pts_[i].f)) <= sp_.target.tol; }
+  bool off_target(size_t i) const { return std::abs(err(pts_[i].f)) > sp_.target.tol; }  // false for NaN, unlike !on_target
+  void first_points();
+  void measure(double u);
+  size_t best() const;
+  void finish(size_t b, Measured& last);
+  Stage finished(size_t b, Measured& last);
+  Stage unreachable_at_bound(size_t b, Measured& last);
+  Stage unreachable_over_range(Measured& last);
+  double step_from_single_point(size_t b) const;
+  bool bracket(const Point*& a, const Point*& c) const;
+  std::optional<double> secant_step() const;
+
+  const Search& sp_;
+  LocalParams& p_;
+  Runner& run_;
+  std::vector<Point> pts_;
+  std::vector<Measured> measured_;  // the simulation behind each point
+  Stage s_;
+};
+
+Stage Solver::solve(int max_steps, Measured& last) {
+  first_points();
   for (int step = 0;; ++step) {
     const size_t b = best();
-    if (std::abs(err(pts[b].f)) <= target.tol || step >= max_steps || pts.size() < 2) {
-      if (pts.size() < 2 && std::abs(err(pts[b].f)) > target.tol && step < max_steps) {
-        // single start point: step towards the target by 10 % of the range
-        const bool up = (pts[b].f < target.value) == increasing;  // towards the target along the monotonic relation
-        const double u = std::clamp(pts[b].u + 0.1 * (uhi - ulo) * (up ? 1 : -1), ulo, uhi);
-        if (u == pts[b].u) {  // at the bound, the target beyond it
-          finish(b, measured[b]);
-          s.reachable = false, s.range_lo = s.range_hi = pts[b].f;
-          s.note = "unreachable: " + qname + " is " + std::to_string(pts[b].f) + " at the bound of the " + name + " range";
-          return s;
-        }
-        auto r = run({job(test, params(u))});
-        ++s.simulations;
-        pts.push_back({u, q(r[0])}), measured.push_back(r[0]);
-        continue;
-      }
-      finish(b, measured[b]);
-      if (!s.reached) s.note = "not reached in " + std::to_string(s.simulations) + " simulations";
-      return s;
+    if (on_target(b) || step >= max_steps) return finished(b, last);
+    if (pts_.size() < 2) {  // single start point: step towards the target by 10 % of the range
+      if (!off_target(b)) return finished(b, last);
+      const double u = step_from_single_point(b);
+      if (u == pts_[b].u) return unreachable_at_bound(b, last);
+      measure(u);
+      continue;
     }
-    // the two points closest in u that bracket the target, else the two latest
-    const Point* a = nullptr;
-    const Point* c = nullptr;
-    for (size_t i = 0; i < pts.size(); ++i)
-      for (size_t j = 0; j < pts.size(); ++j)
-        if (i != j && pts[i].f < target.value && pts[j].f > target.value &&
-            (!a || std::abs(pts[i].u - pts[j].u) < std::abs(a->u - c->u)))
-          a = &pts[i], c = &pts[j];
-    double u;
-    const bool bracketed = a != nullptr;
-    if (!bracketed) a = &pts[pts.size() - 2], c = &pts[pts.size() - 1];
-    const double slope = (c->f - a->f) / (c->u - a->u);
-    if (!std::isfinite(slope) || slope == 0) {
-      u = bracketed ? 0.5 * (a->u + c->u) : std::clamp(c->u + (c->u - a->u), ulo, uhi);
-    } else {
-      u = c->u + (target.value - c->f) / slope;
-      if (bracketed) {
-        const double lo = std::min(a->u, c->u), hi = std::max(a->u, c->u);
-        if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);
-      }
-    }
-    u = std::clamp(u, ulo, uhi);
-    bool repeat = false;
-    for (const auto& pt : pts) repeat = repeat || std::abs(pt.u - u) <= 1e-12 * (std::abs(u) + 1e-300);
-    if (repeat && !bracketed) {  // at a bound and still short of the target: out of reach
-      double lo = pts[0].f, hi = pts[0].f;
-      for (const auto& pt : pts) lo = std::min(lo, pt.f), hi = std::max(hi, pt.f);
-      finish(best(), measured[best()]);
-      s.reachable = false, s.range_lo = lo, s.range_hi = hi;
-      std::ostringstream n;
-      n << "unreachable: " << qname << " spans [" << lo << ", " << hi << "] over the " << name << " range searched";
-      s.note = n.str();
-      return s;
-    }
-    if (repeat) u = 0.5 * (a->u + c->u);
-    auto r = run({job(test, params(u))});
-    ++s.simulations;
-    pts.push_back({u, q(r[0])}), measured.push_back(r[0]);
+    const std::optional<double> u = secant_step();
+    if (!u) return unreachable_over_range(last);
+    measure(*u);
   }
+}
+
+// The first two points side by side; in a later round the start is likely on target already, so
+// it runs alone first and the partner only if it is not; a proportional quantity's second point
+// lands on the target if the law holds.
+void Solver::first_points() {
+  const Search& sp = sp_;
+  std::vector<double> us = {sp.u0};
+  if (sp.u1 != sp.u0 && !sp.proportional && !sp.start_alone) us.push_back(sp.u1);
+  std::vector<Job> jobs;
+  for (double u : us) jobs.push_back(job(sp.test, params(u)));
+  const std::vector<Measured> res = run_(jobs);
+  s_.simulations += static_cast<int>(jobs.size());
+  for (size_t i = 0; i < us.size(); ++i) pts_.push_back({us[i], sp.q(res[i])}), measured_.push_back(res[i]);
+  if (sp.start_alone && !sp.proportional && sp.u1 != sp.u0 && off_target(0)) measure(sp.u1);
+  if (sp.proportional && off_target(0) && pts_[0].f > 0)
+    measure(std::clamp(sp.u0 + std::log(sp.target.value / pts_[0].f), sp.ulo, sp.uhi));
+}
+
+// One simulation at u, its point appended.
+void Solver::measure(double u) {
+  const std::vector<Measured> r = run_({job(sp_.test, params(u))});
+  ++s_.simulations;
+  pts_.push_back({u, sp_.q(r[0])}), measured_.push_back(r[0]);
+}
+
+size_t Solver::best() const {
+  size_t b = 0;
+  for (size_t i = 1; i < pts_.size(); ++i)
+    if (std::abs(err(pts_[i].f)) < std::abs(err(pts_[b].f))) b = i;
+  return b;
+}
+
+// The parameter of point b into p and the stage's result.
+void Solver::finish(size_t b, Measured& last) {
+  sp_.set(p_, pts_[b].u);
+  s_.value = sp_.shown(pts_[b].u), s_.achieved = pts_[b].f, s_.error = err(pts_[b].f);
+  s_.reached = std::abs(s_.error) <= sp_.target.tol;
+  last = measured_[b];
+}
+
+Stage Solver::finished(size_t b, Measured& last) {
+  finish(b, last);
+  if (!s_.reached) s_.note = "not reached in " + std::to_string(s_.simulations) + " simulations";
+  return s_;
+}
+
+Stage Solver::unreachable_at_bound(size_t b, Measured& last) {
+  finish(b, last);
+  s_.reachable = false, s_.range_lo = s_.range_hi = pts_[b].f;
+  s_.note = "unreachable: " + sp_.quantity + " is " + std::to_string(pts_[b].f) + " at the bound of the " + sp_.name + " range";
+  return s_;
+}
+
+Stage Solver::unreachable_over_range(Measured& last) {
+  double lo = pts_[0].f, hi = pts_[0].f;
+  for (const auto& pt : pts_) lo = std::min(lo, pt.f), hi = std::max(hi, pt.f);
+  finish(best(), last);
+  s_.reachable = false, s_.range_lo = lo, s_.range_hi = hi;
+  std::ostringstream n;
+  n << "unreachable: " << sp_.quantity << " spans [" << lo << ", " << hi << "] over the " << sp_.name << " range searched";
+  s_.note = n.str();
+  return s_;
+}
+
+// 10 % of the range from the single point b towards the target along the monotonic relation.
+double Solver::step_from_single_point(size_t b) const {
+  const bool up = (pts_[b].f < sp_.target.value) == sp_.increasing;
+  return std::clamp(pts_[b].u + 0.1 * (sp_.uhi - sp_.ulo) * (up ? 1 : -1), sp_.ulo, sp_.uhi);
+}
+
+// The two points closest in u that bracket the target (true), else the two latest (false).
+bool Solver::bracket(const Point*& a, const Point*& c) const {
+  a = c = nullptr;
+  const double t = sp_.target.value;
+  for (size_t i = 0; i < pts_.size(); ++i)
+    for (size_t j = 0; j < pts_.size(); ++j)
+      if (i != j && pts_[i].f < t && pts_[j].f > t && (!a || std::abs(pts_[i].u - pts_[j].u) < std::abs(a->u - c->u)))
+        a = &pts_[i], c = &pts_[j];
+  if (a) return true;
+  a = &pts_[pts_.size() - 2], c = &pts_[pts_.size() - 1];
+  return false;
+}
+
+// The next u: secant through the bracket (bisection when it would leave it) or the two latest
+// points; none when it repeats a point unbracketed (at a bound, the target out of reach).
+std::optional<double> Solver::secant_step() const {
+  const Point* a = nullptr;
+  const Point* c = nullptr;
+  const bool bracketed = bracket(a, c);
+  const double slope = (c->f - a->f) / (c->u - a->u);
+  double u;
+  if (!std::isfinite(slope) || slope == 0) {
+    u = bracketed ? 0.5 * (a->u + c->u) : std::clamp(c->u + (c->u - a->u), sp_.ulo, sp_.uhi);
+  } else {
+    u = c->u + (sp_.target.value - c->f) / slope;
+    const double lo = std::min(a->u, c->u), hi = std::max(a->u, c->u);
+    if (bracketed && !(u > lo && u < hi)) u = 0.5 * (lo + hi);
+  }
+  u = std::clamp(u, sp_.ulo, sp_.uhi);
+  bool repeat = false;
+  for (const auto& pt : pts_) repeat = repeat || std::abs(pt.u - u) <= 1e-12 * (std::abs(u) + 1e-300);
+  if (repeat && !bracketed) return std::nullopt;
+  return repeat ? 0.5 * (a->u + c->u) : u;
+}
+
+Stage solve(const Search& sp, LocalParams& p, Runner& run, int max_steps, Measured& last) {
+  return Solver(sp, p, run).solve(max_steps, last);
 }
 
 double quantity_E(const Measured& m) { return m.E; }

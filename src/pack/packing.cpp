@@ -197,19 +197,21 @@ Packing cut_from_periodic_cell(const Spec& spec) {
 }
 }  // namespace
 
-Packing make_packing(const Spec& spec) {
-  if (const std::string e = validate(spec); !e.empty()) throw std::invalid_argument(e);
-  if (spec.faces == Faces::cut && has_faces(spec)) return cut_from_periodic_cell(spec);
-  std::mt19937_64 g(spec.seed);
-  const double rmean = 0.5 * (spec.rmin + spec.rmax);
-  // normalised units: lengths / rmean, stiffness 1, mass 1
+namespace {
+
+// Radii over the mean radius, uniform by number in [rmin, rmax]; `solid` gets their volume.
+std::vector<double> draw_radii(const Spec& spec, double rmean, std::mt19937_64& g, double& solid) {
   std::vector<double> r(spec.count);
-  double vs = 0;
+  solid = 0;
   for (auto& ri : r) {
     ri = (spec.rmin + (spec.rmax - spec.rmin) * unit(g)) / rmean;
-    vs += sphere_volume(ri);
+    solid += sphere_volume(ri);
   }
-  const Vec box = container_size(spec, vs);
+  return r;
+}
+
+// Centres uniform in the container: inside by a radius from walls, uniform in a cylinder's disc.
+std::vector<Vec> place_centres(const Spec& spec, const std::vector<double>& r, const Vec& box, std::mt19937_64& g) {
   std::vector<Vec> x(spec.count);
   for (int i = 0; i < spec.count; ++i) {
     for (int d = 0; d < 3; ++d) {
@@ -222,27 +224,41 @@ Packing make_packing(const Spec& spec) {
       x[i][0] = 0.5 * box[0] + rho * std::cos(a), x[i][1] = 0.5 * box[1] + rho * std::sin(a);
     }
   }
+  return x;
+}
 
-  const double rmax_n = spec.rmax / rmean, skin = 0.3;
-  const CellGrid grid(box, spec.periodic, 2 * rmax_n + skin);
-  const Energy energy{r, box, spec.periodic, spec.container};
-  std::vector<std::pair<int, int>> pairs;
-  std::vector<Vec> x_list = x, f(spec.count), v(spec.count, Vec{0, 0, 0});
-  auto rebuild = [&] {
-    pairs.clear();
-    grid.for_each_pair(x, [&](int i, int j) {
-      const Vec d = grid.separation(x[i], x[j]);
-      const double cut = r[i] + r[j] + skin;
-      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < cut * cut) pairs.emplace_back(i, j);
+double dot(const std::vector<Vec>& a, const std::vector<Vec>& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) sum += a[i][0] * b[i][0] + a[i][1] * b[i][1] + a[i][2] * b[i][2];
+  return sum;
+}
+
+// The overlaps of the spheres at x (normalised units): a Verlet list with a skin, the forces.
+class Overlaps {
+ public:
+  static constexpr double kSkin = 0.3;
+  Overlaps(const Spec& spec, const std::vector<double>& r, const Vec& box, const std::vector<Vec>& x)
+      : r_(r), x_(x), grid_(box, spec.periodic, 2 * (spec.rmax / (0.5 * (spec.rmin + spec.rmax))) + kSkin),
+        energy_{r, box, spec.periodic, spec.container}, x_list_(x) {}
+
+  // The pairs within the cut-off plus the skin, from the positions now.
+  void rebuild() {
+    pairs_.clear();
+    grid_.for_each_pair(x_, [&](int i, int j) {
+      const Vec d = grid_.separation(x_[i], x_[j]);
+      const double cut = r_[i] + r_[j] + kSkin;
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < cut * cut) pairs_.emplace_back(i, j);
     });
-    x_list = x;
-  };
-  auto forces = [&] {
+    x_list_ = x_;
+  }
+
+  // Harmonic overlap forces of pairs and walls into f; the largest overlap.
+  double forces(std::vector<Vec>& f) const {
     for (auto& fi : f) fi = {0, 0, 0};
-    double worst = energy.wall_forces(x, f);
-    for (const auto& [i, j] : pairs) {
-      const Vec d = grid.separation(x[i], x[j]);
-      const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), delta = r[i] + r[j] - dist;
+    double worst = energy_.wall_forces(x_, f);
+    for (const auto& [i, j] : pairs_) {
+      const Vec d = grid_.separation(x_[i], x_[j]);
+      const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), delta = r_[i] + r_[j] - dist;
       if (delta <= 0 || dist == 0) continue;
       worst = std::max(worst, delta);
       for (int k = 0; k < 3; ++k) {
@@ -251,31 +267,44 @@ Packing make_packing(const Spec& spec) {
       }
     }
     return worst;
-  };
-  auto moved_beyond_skin = [&] {
+  }
+
+  // A sphere moved more than half the skin since the list was built.
+  bool moved_beyond_skin() const {
     double worst = 0;
-    for (int i = 0; i < spec.count; ++i) {
-      const Vec d = grid.separation(x_list[i], x[i]);
+    for (size_t i = 0; i < x_.size(); ++i) {
+      const Vec d = grid_.separation(x_list_[i], x_[i]);
       worst = std::max(worst, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     }
-    return worst > 0.25 * skin * skin;
-  };
+    return worst > 0.25 * kSkin * kSkin;
+  }
 
-  // FIRE 2.0 (Guenole et al. 2020, Algorithm 2) with semi-implicit Euler steps
+ private:
+  const std::vector<double>& r_;
+  const std::vector<Vec>& x_;
+  const CellGrid grid_;
+  const Energy energy_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<Vec> x_list_;  // positions when the list was built
+};
+
+struct Minimised {
+  long steps = 0;
+  double worst = 0;  // largest overlap left (normalised)
+};
+
+// FIRE 2.0 (Guenole et al. 2020, Algorithm 2) with semi-implicit Euler steps, until no overlap
+// exceeds the tolerance or max_steps.
+Minimised minimise_overlaps(const Spec& spec, const Vec& box, std::vector<Vec>& x, Overlaps& overlaps) {
   const double dt_max = 0.3, dt_min = 1e-3, f_inc = 1.1, f_dec = 0.5, alpha0 = 0.1, f_alpha = 0.99, step_cap = 0.1;
   const int n_min = 5;
   double dt = 0.05, alpha = alpha0;
   int n_pos = 0;
-  rebuild();
-  double worst = forces();
-  Packing out;
-  long step = 0;
-  auto dot = [&](const std::vector<Vec>& a, const std::vector<Vec>& b) {
-    double sum = 0;
-    for (int i = 0; i < spec.count; ++i) sum += a[i][0] * b[i][0] + a[i][1] * b[i][1] + a[i][2] * b[i][2];
-    return sum;
-  };
-  for (; step < spec.max_steps && worst > spec.tolerance; ++step) {
+  std::vector<Vec> f(spec.count), v(spec.count, Vec{0, 0, 0});
+  overlaps.rebuild();
+  Minimised m;
+  m.worst = overlaps.forces(f);
+  for (; m.steps < spec.max_steps && m.worst > spec.tolerance; ++m.steps) {
     const double power = dot(f, v);
     if (power > 0) {
       if (++n_pos > n_min) dt = std::min(dt * f_inc, dt_max), alpha *= f_alpha;
@@ -299,13 +328,19 @@ Packing make_packing(const Spec& spec) {
         x[i][k] += scale * dt * v[i][k];
         if (spec.periodic[k]) x[i][k] -= box[k] * std::floor(x[i][k] / box[k]);
       }
-    if (moved_beyond_skin()) rebuild();
-    worst = forces();
+    if (overlaps.moved_beyond_skin()) overlaps.rebuild();
+    m.worst = overlaps.forces(f);
   }
+  return m;
+}
 
-  out.steps = step;
-  out.converged = worst <= spec.tolerance;
-  out.max_overlap = worst * rmean;
+// The minimised spheres back in metres, with the container and what FIRE reached.
+Packing in_metres(const Spec& spec, const std::vector<double>& r, const std::vector<Vec>& x, const Vec& box, double rmean,
+                  const Minimised& m) {
+  Packing out;
+  out.steps = m.steps;
+  out.converged = m.worst <= spec.tolerance;
+  out.max_overlap = m.worst * rmean;
   out.periodic = spec.periodic;
   out.container = spec.container;
   for (int d = 0; d < 3; ++d) out.box[d] = box[d] * rmean;
@@ -318,6 +353,22 @@ Packing make_packing(const Spec& spec) {
   }
   out.phi = solid / container_volume(out);
   return out;
+}
+
+}  // namespace
+
+Packing make_packing(const Spec& spec) {
+  if (const std::string e = validate(spec); !e.empty()) throw std::invalid_argument(e);
+  if (spec.faces == Faces::cut && has_faces(spec)) return cut_from_periodic_cell(spec);
+  std::mt19937_64 g(spec.seed);
+  const double rmean = 0.5 * (spec.rmin + spec.rmax);  // normalised units: lengths / rmean, stiffness 1, mass 1
+  double solid = 0;
+  const std::vector<double> r = draw_radii(spec, rmean, g, solid);
+  const Vec box = container_size(spec, solid);
+  std::vector<Vec> x = place_centres(spec, r, box, g);
+  Overlaps overlaps(spec, r, box, x);
+  const Minimised m = minimise_overlaps(spec, box, x, overlaps);
+  return in_metres(spec, r, x, box, rmean, m);
 }
 
 namespace {
