@@ -7,7 +7,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # readers, analyses, plots, bounds, calibration and its runs, whole-file output (no VTK)
 add_library(fjpost_lib STATIC post/lib/readers.cpp post/lib/analysis.cpp post/lib/plot.cpp post/lib/bounds.cpp
-                             post/lib/calibrate.cpp post/lib/calibrate_run.cpp post/lib/output.cpp
+                             post/lib/calibrate.cpp post/lib/calibrate_run.cpp post/lib/calibrate_process.cpp
+                             post/lib/calibrate_lock.cpp post/lib/output.cpp
                              post/lib/crack_map.cpp post/lib/weibull_fit.cpp post/lib/calibrate_plot.cpp)
 target_include_directories(fjpost_lib PUBLIC post/lib src/common)  # src/common: bond_columns.h
 target_include_directories(fjpost_lib PRIVATE src/kernel)          # fnv1a.h

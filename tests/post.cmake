@@ -106,6 +106,11 @@ set_tests_properties("fjcalibrate: round trip, resume, unreachable target" PROPE
 fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
 fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
 fj_pack_case("pores out of range" "--pores: 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)
+# ---- fjcalibrate: one run per --work (two at once: one refused, exit 4), --work a regular file refused (exit 2)
+add_test(NAME "fjcalibrate: two runs on one --work, one refused and the other's folder intact; --work a file refused"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/static_calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate_lock" lock)
+set_tests_properties("fjcalibrate: two runs on one --work, one refused and the other's folder intact; --work a file refused" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
 add_test(NAME "fjcalibrate: nu without a periodic cell refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --nu 0.2)
 set_tests_properties("fjcalibrate: nu without a periodic cell refused" PROPERTIES PASS_REGULAR_EXPRESSION "need --cell \\(a periodic cell\\)")
 add_test(NAME "fjcalibrate: E_s / E_ap out of range refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nocell" --es-ratio 1.5)

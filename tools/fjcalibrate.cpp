@@ -6,6 +6,7 @@
 //
 // Every finished simulation is appended to WORK/calibration.log (parameters, results, run time);
 // a rerun of the same command replays the searches from the log and runs only what is missing.
+// One run per WORK at a time (calibrate_lock.h): a second one exits 4 at once.
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "calibrate.h"
+#include "calibrate_lock.h"
 #include "calibrate_plot.h"
 #include "calibrate_run.h"
 #include "cli.h"
@@ -29,6 +31,8 @@ namespace fs = std::filesystem;
 using namespace fj::post;
 
 namespace {
+
+constexpr int kWorkBusy = 4;  // exit status: another fjcalibrate holds --work (docs/fjcalibrate.md)
 
 struct Options {
   RunSetup run;
@@ -117,6 +121,7 @@ bool consistent(const Options& o) {
   if (o.probes == "static" && tg.match_gap)
     refuse("--match-gap with --probes static: the static solve is linear, its compression and tension moduli agree "
            "by construction; match the gap with --probes dynamic");
+  if (const std::string why = work_folder_problem(s.work); !why.empty()) refuse(why);
   for (const char* d : {"/examples/homogenisation/in.probe", "/examples/tension/in.tension", "/examples/common/specimen.in"})
     if (!fs::is_regular_file(s.decks + d)) refuse("--decks " + s.decks + ": no " + d);
   return ok;
@@ -145,6 +150,7 @@ int calibrate_and_report(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     fs::create_directories(s.work);
+    const WorkLock lock(s.work);  // held to the end: a second run on this folder refuses (exit 4)
     fs::remove(s.work + "/calibration.md");  // a result of an earlier run must not look current
     fs::remove(s.work + "/calibration.png");
     Simulations sims(s, setup_text(s));
@@ -167,6 +173,9 @@ int calibrate_and_report(const Options& o) {
       std::printf("fjcalibrate: wrote %s/calibration.png (achieved / target per simulation)\n", s.work.c_str());
     }
     return finish("fjcalibrate", cal.all_reached ? 0 : 1);
+  } catch (const WorkBusy& e) {
+    std::fprintf(stderr, "fjcalibrate: %s\n", e.what());
+    return kWorkBusy;
   } catch (const Interrupted& e) {
     std::fprintf(stderr, "fjcalibrate: %s; rerun the same command to resume from %s/calibration.log\n", e.what(), s.work.c_str());
     return 3;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calibrate.h"
+#include "calibrate_process.h"
 
 namespace fj::post {
 
@@ -70,16 +71,6 @@ Measured read_result(const Job& j, const std::string& dir);
 // linearly in time; the run stops earlier, after the peak); for the probes the rows written.
 // "" when nothing is written yet (or the file is being written: a torn read is skipped).
 std::string progress_text(const Job& j, const std::string& dir, double seconds);
-
-// ---- simulations in process groups that die with fjcalibrate
-// Installs the handlers of SIGINT, SIGTERM and SIGHUP: forwarded to every running group (SIGKILL),
-// then fjcalibrate ends by the same signal.
-void forward_signals_to_simulations();
-// Starts `cmd` (/bin/sh -c) under a supervisor leading its own process group, which the kernel
-// tells to kill the group when fjcalibrate dies (PR_SET_PDEATHSIG); -1 when fork fails.
-pid_t start_group(const std::string& cmd);
-// Waits for the supervisor, then kills what is left in its group; the wait status.
-int wait_group(pid_t pid);
 
 // Runs jobs as an Evaluator of calibrate.h: answered from the log where it can, the rest in
 // batches of `jobs` side by side, each in WORK/sims/NNNN (job.txt, screen, the deck's files).

@@ -1,15 +1,20 @@
 // fjcalibrate's simulations (post/lib/calibrate_run.h) without LIGGGHTS: the log replayed, torn
 // lines run again, a log of another setup refused; jobs run as shell commands in their own
 // directories (a stand-in copies a known tension series), answered from the log on a rerun,
-// stopped by --max-simulations, and a failed one named with its directory.
+// stopped by --max-simulations, and a failed one named with its directory; one run per folder
+// (the --work lock, calibrate_lock.h).
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
+#include "calibrate_lock.h"
 #include "calibrate_run.h"
 #include "fnv1a.h"
 #include "tmp_dir.h"
@@ -157,4 +162,43 @@ TEST_CASE("calibrate run: the table says what was reached and gives the deck lin
   CHECK(t.find("| E_ap (tension) [Pa] | 5e+10 | 5.01e+10 | +0.20 % | 1 % | yes |") != std::string::npos);
   CHECK(t.find("all targets reached\n") != std::string::npos);
   CHECK(t.find("fix fj1 all property/global flatjointYoungsModulus peratomtypepair 1 9e+10\n") != std::string::npos);
+}
+
+TEST_CASE("calibrate run: one run at a time per folder; the second is told the holder's PID; a simulation keeps no lock",
+          "[calibrate_run]") {
+  const std::string d = fresh_dir("lock");
+  const std::string pid = std::to_string(getpid());
+  std::optional<WorkLock> first;
+  first.emplace(d);
+  CHECK(slurp(WorkLock::path(d)) == pid + "\n");
+  try {
+    const WorkLock second(d);  // another open file description: refused like another process
+    FAIL("a second lock on the same folder was granted");
+  } catch (const WorkBusy& e) {
+    CHECK(e.holder == getpid());
+    CHECK(std::string(e.what()) == "--work " + d + ": in use by fjcalibrate PID " + pid + ", which holds " + d +
+                                       "/fjcalibrate.lock; wait for it to end or give another --work (nothing done)");
+  }
+  // a simulation started while locked (the supervisor forked, its shell exec'd) keeps no copy of the
+  // lock: released by its holder, the folder can be locked again while the simulation still runs
+  const pid_t sim = start_group("touch '" + d + "/started' && sleep 5");
+  REQUIRE(sim > 0);
+  for (int i = 0; i < 500 && !fs::exists(d + "/started"); ++i) usleep(10000);  // the shell runs: the supervisor closed its copy
+  REQUIRE(fs::exists(d + "/started"));
+  first.reset();
+  CHECK_NOTHROW(first.emplace(d));
+  kill(-sim, SIGKILL);
+  wait_group(sim);
+  first.reset();
+  const WorkLock again(d);
+  CHECK(slurp(WorkLock::path(d)) == pid + "\n");
+}
+
+TEST_CASE("calibrate run: --work a file, or under one, is named; a new or existing directory is not", "[calibrate_run]") {
+  const std::string d = fresh_dir("work_file");
+  std::ofstream(d + "/file") << "x";
+  CHECK(work_folder_problem(d + "/file") == "--work " + d + "/file: a regular file, not a directory (allowed: a directory, new or of an earlier run)");
+  CHECK(work_folder_problem(d + "/file/sub") == "--work " + d + "/file/sub: " + d + "/file is a regular file, so no directory can be made under it");
+  CHECK(work_folder_problem(d).empty());
+  CHECK(work_folder_problem(d + "/new/deeper").empty());
 }
