@@ -22,20 +22,24 @@
 #   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" calibration   # every input checked before any work: exit 2
+build=$(need_build "${FJ_BUILD:-$here/../../build}" fjcalibrate fj_pack liggghts-fj) || exit 2
 count=${FJ_COUNT:-5000} as_strength=${FJ_AS_STRENGTH:-1.5e6} mh15_strength=${FJ_MH15_STRENGTH:-6.5e6}
 mgo_start=${FJ_MGO_START:-6e6} mh15_start=${FJ_MH15_START:-6e6}
 # refused before the specimen is made (fjcalibrate would refuse them only after it)
 for v in "FJ_MGO_START $mgo_start" "FJ_MH15_START $mh15_start" "FJ_MH15_STRENGTH $mh15_strength" "FJ_AS_STRENGTH $as_strength"; do
-  read -r name value <<< "$v"
-  awk -v x="$value" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "calibration: $name $value: allowed (0, 1e12) Pa" >&2; exit 2; }
+  need_number "${v%% *}" "${v#* }" 0 1e12 Pa
 done
-[[ ${FJ_NP:-1} =~ ^[1-9][0-9]*$ ]] || { echo "calibration: FJ_NP ${FJ_NP}: allowed an integer >= 1 (MPI ranks)" >&2; exit 2; }
-[[ $count =~ ^[1-9][0-9]*$ ]] || { echo "calibration: FJ_COUNT $count: allowed an integer >= 1 (spheres)" >&2; exit 2; }
+need_int FJ_NP "${FJ_NP:-1}" 1 999999 "MPI ranks"
+[ -z "${FJ_JOBS:-}" ] || need_int FJ_JOBS "$FJ_JOBS" 1 999999 "simulations side by side"
+need_int FJ_COUNT "$count" 100 5000000 spheres
 jobs=(--np "${FJ_NP:-1}")
 [ -z "${FJ_JOBS:-}" ] || jobs+=(--jobs "$FJ_JOBS")
 out=$(realpath -m "${FJ_OUT:-$here/out}")
+need_out FJ_OUT "$out"
 cases=${*:-mgo spinel}
+need_words "case" "$cases" mgo mh15 spinel
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 mkdir -p "$out" && cd "$out"
 # the specimen is kept between runs (the simulation logs refer to it) unless its count changed
 if [ "$(cat specimen.count 2> /dev/null)" != "$count" ]; then
@@ -48,7 +52,6 @@ for c in $cases; do
     mgo) args=(--specimen specimen.data --strength 6.5e6 --start-sigma0 "$mgo_start") ;;
     mh15) args=(--specimen specimen.data --strength "$mh15_strength" --start-m 3 --start-sigma0 "$mh15_start") ;;  # m stays 3: no --es-ratio
     spinel) args=(--specimen specimen.data --E 10.37e9 --es-ratio 0.624 --strength "$as_strength" --start-E 14e9 --start-sigma0 2e6) ;;
-    *) echo "calibration: unknown case $c (allowed mgo, mh15, spinel)" >&2; exit 2 ;;
   esac
   echo "calibration: $c"
   "$build/fjcalibrate" --work "$c" --gap "$gap" --decks "$here/../.." "${jobs[@]}" "${args[@]}" > "$c.txt" 2>&1 & fjc=$!

@@ -5,7 +5,13 @@
 # installation gap being 0.15 of the mean radius.
 # usage: make_specimen.sh BUILD_DIR COUNT SEED OUT.data
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/checks.sh" make_specimen.sh   # checked before any work: exit 2
+[ $# -eq 4 ] || refuse "$# arguments: usage make_specimen.sh BUILD_DIR COUNT SEED OUT.data"
 build=$1 count=$2 seed=$3 out=$4
+need_build "$build" fj_pack > /dev/null
+need_int COUNT "$count" 100 5000000 spheres
+need_int SEED "$seed" 0
+need_out "OUT.data's folder" "$(dirname "$out")"
 read -r rmin rmax gap < <(awk -v n="$count" 'BEGIN { s = (5000 / n) ^ (1 / 3); printf "%.6g %.6g %.6g\n", 0.5e-3 * s, 0.83e-3 * s, 1e-4 * s }')
 "$build/fj_pack" "$out" --count "$count" --rmin "$rmin" --rmax "$rmax" --phi 0.63 --aspect 1 1 2.5 \
   --seed "$seed" --gap "$gap" --force | grep -v wrote >&2

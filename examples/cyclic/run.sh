@@ -20,19 +20,33 @@
 #   FJ_OUT    output directory (replaced whole at the end of the run) [examples/cyclic/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" cyclic   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (MPI ranks)"
 np=${1:-1}
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot) || exit 2
 material=${FJ_MATERIAL:-spinel}
+need_word FJ_MATERIAL "$material" spinel m2
 case $material in
   # Ewave: the intact material's E_ap (m = inf) for the printed wave transit time (examples/common/specimen.in);
   # spinel: 10.36 GPa at E* 14.23 GPa (examples/calibration's E* stage) x 17.87 / 14.23, E_ap being linear in E*
   spinel) E0=17.87e9 m0=1 s0=6.610e6 eref0=2.4e-4 ewave=13.0e9 title="Alumina-Spinel-like" ;;
   m2) E0=78e9 m0=2 s0=6e6 eref0=5.5e-5 ewave=56.9e9 title="MgO-like bond, Weibull" ;;
-  *) echo "cyclic: FJ_MATERIAL=$material: allowed spinel, m2" >&2; exit 2 ;;
 esac
 fjE=${FJ_E:-$E0} m=${FJ_M:-$m0} sigma0=${FJ_SIGMA0:-$s0} eref=${FJ_EREF:-$eref0} monotonic=${FJ_MONOTONIC:-1}
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} seed=${FJ_SEED:-7}
+need_number FJ_E "$fjE" 0 1e13 Pa
+need_number FJ_M "$m" 0 1000 "" "(]"
+need_number FJ_SIGMA0 "$sigma0" 0 1e12 Pa
+need_number FJ_EREF "$eref" 0 0.01 "" "(]"
+need_word FJ_MONOTONIC "$monotonic" 0 1
+need_int FJ_COUNT "$count" 100 5000000 spheres
+need_number FJ_ERATE "$erate" 0 1000 1/s "(]"
+need_int FJ_SEED "$seed" 0
+need_progress
 out=${FJ_OUT:-$here/out}
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 name=cyclic
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 source "$here/../common/progress.sh" # progress lines on stderr while it runs (FJ_PROGRESS seconds)

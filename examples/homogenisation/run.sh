@@ -15,13 +15,23 @@
 #   FJ_FRACTIONS  inclusion volume fractions                       ["0.123 0.248 0.335 0.566"]
 #   FJ_PORES      porosities (solid volume removed)                ["0.05 0.1 0.2"]
 #   FJ_OUT        output directory (replaced whole at the end)     [examples/homogenisation/out]
+#   FJ_BUILD      build directory                                  [build]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "$here/../../build" && pwd)
+source "$here/../common/checks.sh" homogenisation   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per simulation)"
 np=${1:-1}
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjcalibrate fjpost fj_plot fj_bounds) || exit 2
 count=${FJ_COUNT:-20000} seed=${FJ_SEED:-1}
 fractions=${FJ_FRACTIONS:-0.123 0.248 0.335 0.566} pores=${FJ_PORES:-0.05 0.1 0.2}
+need_int FJ_COUNT "$count" 100 5000000 spheres
+need_int FJ_SEED "$seed" 0
+need_numbers FJ_FRACTIONS "$fractions" 0 0.74048 "(FCC inclusions)"
+need_numbers FJ_PORES "$pores" 0 0.5 "(solid volume removed)"
 out=${FJ_OUT:-$here/out} name=homogenisation
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 jobs=$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))
 source "$here/../common/workdir.sh"   # work directory, Open MPI settings, finish_run
 start=$(date +%s)

@@ -17,14 +17,24 @@
 #   FJ_OUT     output directory (replaced whole at the end of the run)        [examples/tension/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" tension   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per case)"
 np=${1:-1}
-[[ $np =~ ^[1-9][0-9]*$ ]] || { echo "tension: ranks '$np': allowed an integer >= 1" >&2; exit 2; }
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot) || exit 2
 count=${FJ_COUNT:-5000} erate=${FJ_ERATE:-0.1} cases=${FJ_CASES:-inf 5 3} seed=${FJ_SEED:-7} sigma0=${FJ_SIGMA0:-11.852e6}
+need_int FJ_COUNT "$count" 100 5000000 spheres
+need_number FJ_ERATE "$erate" 0 1000 1/s "(]"
+need_moduli FJ_CASES "$cases"
+need_int FJ_SEED "$seed" 0
+need_number FJ_SIGMA0 "$sigma0" 0 1e12 Pa
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
+need_jobs FJ_JOBS "$jobs"
+need_progress
 out=${FJ_OUT:-$here/out}
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 name=tension
-awk -v x="$sigma0" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "tension: FJ_SIGMA0 $sigma0: allowed (0, 1e12) Pa" >&2; exit 2; }
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt

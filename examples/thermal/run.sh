@@ -24,12 +24,34 @@
 #   FJ_OUT       output directory (replaced whole at the end)       [examples/thermal/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" thermal   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per case)"
 np=${1:-1}
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot) || exit 2
 count=${FJ_COUNT:-3000} seed=${FJ_SEED:-3} fraction=${FJ_FRACTION:-0.25}
 cases=${FJ_CASES:-A B} dtstep=${FJ_DTSTEP:-100} ramp=${FJ_RAMP:-500} cycle=${FJ_CYCLE:-1}
 tref=${FJ_TREF:-1500} tlow=${FJ_TLOW:-300} extra=${FJ_VARS:-} tension=${FJ_TENSION:-0}
+need_int FJ_COUNT "$count" 100 5000000 spheres
+need_int FJ_SEED "$seed" 0
+need_number FJ_FRACTION "$fraction" 0 0.74048 "(FCC inclusions)"
+need_words FJ_CASES "$cases" A B U U5 U3
+need_number FJ_TREF "$tref" 0 1e4 K "(]"
+need_number FJ_TLOW "$tlow" 0 "$tref" "K (below FJ_TREF)"
+need_number FJ_DTSTEP "$dtstep" 0 "$(awk -v a="$tref" -v b="$tlow" 'BEGIN { print a - b }')" "K (at most FJ_TREF - FJ_TLOW)" "(]"
+need_int FJ_RAMP "$ramp" 1 100000000 "time steps"
+need_word FJ_CYCLE "$cycle" 0 1
+need_word FJ_TENSION "$tension" 0 1
+# FJ_VARS: whole "-var NAME VALUE" triples for in.cool
+read -ra extra_words <<< "$extra"
+for ((i = 0; i < ${#extra_words[@]}; i += 3)); do
+  [ "${extra_words[i]}" = -var ] && [[ ${extra_words[i + 1]:-} =~ ^[A-Za-z_][A-Za-z0-9_]*$ ]] && [ -n "${extra_words[i + 2]:-}" ] ||
+    refuse "FJ_VARS '$extra': allowed '-var NAME VALUE' triples (e.g. \"-var ten1 50e6\")"
+done
+need_progress
 out=${FJ_OUT:-$here/out} name=thermal
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 jobs=$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))
 source "$here/../common/workdir.sh"   # work directory, Open MPI settings, finish_run, run_cases
 source "$here/../common/progress.sh"  # progress lines on stderr while a case runs (FJ_PROGRESS seconds)

@@ -5,8 +5,20 @@
 # usage: examples/thermal/study.sh      (FJ_BUILD as run.sh; FJ_STEPS, FJ_COUNTS, FJ_CASE to change)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../common/checks.sh" study   # checked before any work: exit 2
+[ $# -eq 0 ] || refuse "$# arguments: allowed none"
 steps=${FJ_STEPS:-200 100 50} counts=${FJ_COUNTS:-1500 3000 6000} case=${FJ_CASE:-A}
+need_numbers FJ_STEPS "$steps" 0 1200 K "(]"
+need_ints FJ_COUNTS "$counts" 100 5000000 spheres
+need_word FJ_CASE "$case" A B
 dir=$here/out_study
+runs=()
+for d in $steps; do runs+=("3000 $d"); done
+for n in $counts; do [ "$n" = 3000 ] || runs+=("$n 100"); done
+for r in "${runs[@]}"; do   # every run's settings as run.sh checks them (FJ_CHECK_ONLY: nothing written)
+  FJ_CHECK_ONLY=1 FJ_COUNT=${r% *} FJ_DTSTEP=${r#* } FJ_CASES=$case FJ_CYCLE=0 FJ_OUT="$dir/n${r% *}_dT${r#* }" \
+    bash "$here/run.sh" 2>&1 | sed "s/^thermal: /study: /" >&2 || exit 2
+done
 mkdir -p "$dir"
 one() {  # count dtstep
   FJ_COUNT=$1 FJ_DTSTEP=$2 FJ_CASES=$case FJ_CYCLE=0 FJ_OUT="$dir/n$1_dT$2" bash "$here/run.sh" > "$dir/n$1_dT$2.txt" 2>&1 ||
@@ -15,9 +27,6 @@ one() {  # count dtstep
   (cd "$dir/n$1_dT$2" && rm -rf cell.data case_*/screen case_*/bonds_cooled.dump case_*/cracks_cooled.dump* case_*/*.fjpost case_*/pair_*.txt &&
     for l in case_*/log; do [ -f "$l" ] && gzip -9f "$l"; done; true)
 }
-runs=()
-for d in $steps; do runs+=("3000 $d"); done
-for n in $counts; do [ "$n" = 3000 ] || runs+=("$n 100"); done
 pids=()
 for r in "${runs[@]}"; do
   # shellcheck disable=SC2086

@@ -8,5 +8,6 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 out=${FJ_OUT:-$here/out_tension}
+# run.sh checks every input before any work (exit 2, nothing written); this script adds none
 FJ_CASES=${FJ_CASES:-A B U U5 U3} FJ_CYCLE=0 FJ_TENSION=1 FJ_OUT=$out bash "$here/run.sh" "$@"
 cd "$out" && rm -rf cell.data case_*/bonds_cooled.dump case_*/cracks_cooled.dump* case_*/probe_*.fjpost

@@ -11,9 +11,26 @@
 #   the other FJ_ variables of run.sh (FJ_H, FJ_TQ, FJ_RELAX, FJ_DTQ, FJ_JOBS) pass through
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../common/checks.sh" ladder   # every entry checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per bar)"
 np=${1:-1}
+need_ranks "$np"
 ladder=${FJ_LADDER:-"1000 7 0,15,20,25,30,40; 1000 8 0,15,20,25,30,40; 2000 7 0,15,20,25,30,40; 2000 8 0,15,20,25,30,40; 4000 7 0,10,15,20"}
 out=${FJ_OUT:-$here/out_ladder}
+need_out FJ_OUT "$out"
+IFS=';' read -ra entries <<< "$ladder"
+[ ${#entries[@]} -gt 0 ] || refuse "FJ_LADDER '': allowed \"count seed dTs; ...\" entries"
+seen=" "
+for entry in "${entries[@]}"; do
+  read -r count seed dts extra <<< "$entry"
+  [ -n "${dts:-}" ] && [ -z "${extra:-}" ] && [[ $dts =~ ^[^,]+(,[^,]+)*$ ]] ||
+    refuse "FJ_LADDER: '$entry': allowed 'COUNT SEED DT,DT,...' entries separated by ';'"
+  [[ $seen == *" n${count}_s${seed} "* ]] && refuse "FJ_LADDER: '$count $seed' given twice (each would run into the same directory)"
+  seen+="n${count}_s${seed} "
+  # the entry's settings as run.sh takes them, checked by run.sh itself (FJ_CHECK_ONLY: nothing written)
+  FJ_CHECK_ONLY=1 FJ_COUNT=$count FJ_SEED=$seed FJ_DTS="${dts//,/ }" FJ_CASES=inf FJ_OUT="$out/n${count}_s${seed}" \
+    bash "$here/run.sh" "$np" 2>&1 | sed "s/^thermal_shock: /ladder: FJ_LADDER '$entry': /" >&2 || exit 2
+done
 mkdir -p "$out"
 printf "| spheres | seed | undamaged strength [MPa] | retained / undamaged at dT [K] | dT_c [K] | R [K] | dT_c / R | run [s] |\n"
 printf "| --- | --- | --- | --- | --- | --- | --- | --- |\n"

@@ -19,12 +19,29 @@
 #   FJ_PROGRESS  seconds between progress lines on stderr (0: none)   [20]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" thermal_shock   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per bar)"
 np=${1:-1}
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot) || exit 2
 count=${FJ_COUNT:-1000} dts=${FJ_DTS:-0 5 10 20 40 80} cases=${FJ_CASES:-inf 3} seed=${FJ_SEED:-7}
 h=${FJ_H:-1e4} tq=${FJ_TQ:-0.3} relax=${FJ_RELAX:-800} dtq=${FJ_DTQ:-0.5}
+need_int FJ_COUNT "$count" 100 5000000 spheres
+need_numbers FJ_DTS "$dts" 0 2000 K "[)"
+[ -z "$(printf '%s\n' $dts | sort | uniq -d)" ] || refuse "FJ_DTS: '$(printf '%s\n' $dts | sort | uniq -d | head -n 1)' given twice (each would run into the same directory)"
+need_moduli FJ_CASES "$cases"
+need_int FJ_SEED "$seed" 0
+need_number FJ_H "$h" 0 1e8 "W/(m^2 K)" "(]"
+need_number FJ_TQ "$tq" 0 1e4 s "(]"
+need_int FJ_RELAX "$relax" 1 100000000 "mechanical steps per thermal increment"
+need_number FJ_DTQ "$dtq" 0 1 "(of the stable increment)" "(]"
+need_number FJ_NU "${FJ_NU:-0.12}" -1 0.5 "(Poisson's ratio)"
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
+need_jobs FJ_JOBS "$jobs"
+need_progress
 out=${FJ_OUT:-$here/out}
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 name=thermal_shock
 source "$here/../common/driver.sh"   # work directory, Open MPI settings, specimen, gap
 source "$here/../common/progress.sh" # progress lines on stderr while a bar runs (FJ_PROGRESS seconds)

@@ -6,13 +6,20 @@
 # the bond strengths (open strengths_m*.vtp in ParaView, colour by tensile_strength); for m = 5
 # and 3 fjpost's histogram against the law (fjpost_m*/strengths.png) and its KS distance.
 # usage: examples/weibull/run.sh [mpi ranks]    (after scripts/setup.sh)
+#   FJ_SIGMA0  Weibull scale sigma_0 [Pa]                 [11.852e6]
+#   FJ_BUILD   build directory                            [build]
+#   FJ_OUT     output directory                           [examples/weibull/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=${FJ_BUILD:-$here/../../build}
+source "$here/../common/checks.sh" weibull   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (MPI ranks)"
 np=${1:-1}
-[[ $np =~ ^[1-9][0-9]*$ ]] || { echo "weibull: ranks '$np': allowed an integer >= 1" >&2; exit 2; }
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_lattice fj_bonds fjpost) || exit 2
 out=${FJ_OUT:-$here/out} sigma0=${FJ_SIGMA0:-11.852e6}
-awk -v x="$sigma0" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || { echo "weibull: FJ_SIGMA0 $sigma0: allowed (0, 1e12) Pa" >&2; exit 2; }
+need_number FJ_SIGMA0 "$sigma0" 0 1e12 Pa
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 mkdir -p "$out" && cd "$out"
 "$build/fj_lattice" weibull.data 16 16 16 0.001
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

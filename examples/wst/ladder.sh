@@ -32,11 +32,14 @@
 main() {
 set -eEuo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" ladder   # every input checked before any work: exit 2
+bad() { refuse "$@"; }
+[ $# -le 1 ] || bad "$# arguments: allowed at most one (ranks per simulation)"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fjpost fjcalibrate fj_pack fj_plot) || exit 2
 np=${1:-1} sizes=${FJ_SIZES:-1665 3330 6660 13320} seeds=${FJ_SEEDS:-7 11 13} cases=${FJ_CASES:-inf 3}
 cores=${FJ_CORES:-$(nproc)} rate=${FJ_RATE:-0.005} every=${FJ_PROGRESS:-60}
 out=$(realpath -m "${FJ_OUT:-$here/ladder_out}")
-bad() { echo "ladder: $1" >&2; exit 2; }
+need_out FJ_OUT "$out"
 [[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per simulation '$np': allowed an integer >= 1"
 [[ $cores =~ ^[1-9][0-9]*$ ]] || bad "FJ_CORES '$cores': allowed an integer >= 1"
 [[ $every =~ ^[0-9]+$ ]] || bad "FJ_PROGRESS '$every': allowed an integer >= 0 (seconds)"
@@ -59,14 +62,16 @@ done
 declare -gA cal_start
 for n in $sizes; do cal_start[$n]=13.5e6/19e6; done
 for w in ${FJ_START-1665=14.0e6/19.8e6 13320=13.2e6/18.7e6}; do
-  [[ $w =~ ^([0-9]+)=([0-9.]+e[0-9]+)/([0-9.]+e[0-9]+)$ ]] || bad "FJ_START: '$w': allowed SIZE=T/SIGMA0 words (e.g. 3330=13.5e6/19e6)"
-  [ -z "${cal_start[${BASH_REMATCH[1]}]:-}" ] || cal_start[${BASH_REMATCH[1]}]=${BASH_REMATCH[2]}/${BASH_REMATCH[3]}   # sizes not run: ignored
+  start_words="allowed SIZE=T/SIGMA0 words, T and SIGMA0 numbers in (0, 1e12) Pa (e.g. 3330=13.5e6/19e6)"
+  [[ $w =~ ^([0-9]+)=([^/]+)/([^/]+)$ ]] || bad "FJ_START: '$w': $start_words"
+  n=${BASH_REMATCH[1]} t=${BASH_REMATCH[2]} s0=${BASH_REMATCH[3]}
+  is_number "$t" && in_range "$t" 0 1e12 "()" && is_number "$s0" && in_range "$s0" 0 1e12 "()" || bad "FJ_START: '$w': $start_words"
+  [ -z "${cal_start[$n]:-}" ] || cal_start[$n]=$t/$s0   # sizes not run: ignored
 done
 for n in $sizes; do [ "${ranks[$n]}" -le "$cores" ] || bad "size $n on ${ranks[$n]} ranks: more than FJ_CORES $cores"; done
-awk -v x="$rate" 'BEGIN { exit !(x + 0 == x && x > 0 && x <= 1) }' || bad "FJ_RATE $rate: allowed (0, 1] m/s"
+need_number FJ_RATE "$rate" 0 1 m/s "(]"
 mh15=${FJ_MH15_STRENGTH:-6.5e6}
-awk -v x="$mh15" 'BEGIN { exit !(x + 0 == x && x > 0 && x < 1e12) }' || bad "FJ_MH15_STRENGTH $mh15: allowed (0, 1e12) Pa"
-for b in liggghts-fj fjpost fjcalibrate fj_pack fj_plot; do [ -x "$build/$b" ] || bad "$build/$b: missing (run scripts/setup.sh, or give FJ_BUILD)"; done
+need_number FJ_MH15_STRENGTH "$mh15" 0 1e12 Pa
 # the settings every result depends on: a directory of another ladder is refused, not mixed in
 conf="rate $rate mh15_strength $mh15 mgo_strength 6.5e6 box 24x24x12mm"
 if [ -e "$out/ladder.conf" ] && [ "$(cat "$out/ladder.conf")" != "$conf" ]; then

@@ -12,6 +12,8 @@
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: ladder_summary.sh OUT BUILD_DIR" >&2; exit 2; }
 out=$1 build=$2
+[ -d "$out" ] || { echo "ladder_summary: OUT '$out': no such directory" >&2; exit 2; }
+[ -x "$build/fj_plot" ] || { echo "ladder_summary: BUILD_DIR '$build': no fj_plot in it" >&2; exit 2; }
 cd "$out"
 trap 'rm -f ladder_runs.txt.part ladder_summary.md.part' EXIT   # a stopped summary leaves no half-written file
 value() { awk -v k="$2" '$1 == k { v = $2; exit } END { print v == "" ? "nan" : v }' "$1"; }   # nan: not there

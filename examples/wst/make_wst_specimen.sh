@@ -10,6 +10,7 @@ set -euo pipefail
 [ $# -eq 4 ] || [ $# -eq 7 ] || { echo "usage: make_wst_specimen.sh BUILD_DIR COUNT SEED OUT.data [W H T in mm]" >&2; exit 2; }
 build=$1 count=$2 seed=$3 out=$4 w=${5:-24} h=${6:-24} t=${7:-12}
 bad() { echo "make_wst_specimen.sh: $1" >&2; exit 2; }
+[ -x "$build/fj_pack" ] || bad "BUILD_DIR '$build': no fj_pack in it (run scripts/setup.sh)"
 [[ $count =~ ^[0-9]+$ ]] && [ "$count" -ge 200 ] && [ "$count" -le 5000000 ] || bad "COUNT $count: allowed an integer in 200..5000000"
 [[ $seed =~ ^[0-9]+$ ]] || bad "SEED $seed: allowed a non-negative integer"
 for v in "W $w" "H $h" "T $t"; do

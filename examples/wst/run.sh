@@ -30,8 +30,11 @@
 #   FJ_OUT     output directory (replaced whole at the end of the run)                [examples/wst/out]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=$(cd "${FJ_BUILD:-$here/../../build}" && pwd)
+source "$here/../common/checks.sh" wst   # every input checked before any work: exit 2
+[ $# -le 1 ] || refuse "$# arguments: allowed at most one (ranks per case)"
 np=${1:-1}
+need_ranks "$np"
+build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot) || exit 2
 count=${FJ_COUNT:-3330} rate=${FJ_RATE:-0.005} cases=${FJ_CASES:-inf 3} seed=${FJ_SEED:-7}
 wseed=${FJ_WSEED:-15485863}
 gI=${FJ_GI:-0} shape=${FJ_SHAPE:-1}
@@ -40,33 +43,35 @@ gI=${FJ_GI:-0} shape=${FJ_SHAPE:-1}
 sigma0_def="inf=11.852e6 3=16.922e6" e_def="inf=57.04e9 3=56.05e9" ft_def="inf=6.472e6 3=6.437e6"
 jobs=${FJ_JOBS:-$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))}
 out=${FJ_OUT:-$here/out} name=wst
-bad() { echo "wst: $1" >&2; exit 2; }
 per_case() {  # NAME SPEC DEFAULTS M: the value for case M from SPEC (one number: every case; CASE=VALUE words), else DEFAULTS
   local w
   if [ -n "$2" ] && [[ $2 != *=* ]]; then echo "$2"; return; fi
   for w in $2 $3; do [ "${w%%=*}" = "$4" ] && { echo "${w#*=}"; return; }; done
-  bad "$1: no value for m = $4 (calibrated: inf and 3): give $1=\"$4=VALUE\" or one number for every case"
+  refuse "$1: no value for m = $4 (calibrated: inf and 3): give $1=\"$4=VALUE\" or one number for every case"
 }
-[[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per case '$np': allowed an integer >= 1"
-[[ $jobs =~ ^[1-9][0-9]*$ ]] || bad "FJ_JOBS '$jobs': allowed an integer >= 1"
-for m in $cases; do [ "$m" = inf ] || awk -v x="$m" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "FJ_CASES: Weibull modulus '$m': allowed a number > 0 or inf"; done
-awk -v x="$rate" 'BEGIN { exit !(x + 0 == x && x > 0 && x <= 1) }' || bad "FJ_RATE $rate: allowed (0, 1] m/s"
+need_jobs FJ_JOBS "$jobs"
+need_int FJ_COUNT "$count" 200 5000000 "spheres in the prism"
+need_int FJ_SEED "$seed" 0
+need_moduli FJ_CASES "$cases"
+need_number FJ_RATE "$rate" 0 1 m/s "(]"
 declare -A s0 emod ft
 for m in $cases; do
-  s0[$m]=$(per_case FJ_SIGMA0 "${FJ_SIGMA0:-}" "$sigma0_def" "$m")
-  emod[$m]=$(per_case FJ_E "${FJ_E:-}" "$e_def" "$m")
-  ft[$m]=$(per_case FJ_FT "${FJ_FT:-}" "$ft_def" "$m")
+  s0[$m]=$(per_case FJ_SIGMA0 "${FJ_SIGMA0:-}" "$sigma0_def" "$m") || exit 2
+  emod[$m]=$(per_case FJ_E "${FJ_E:-}" "$e_def" "$m") || exit 2
+  ft[$m]=$(per_case FJ_FT "${FJ_FT:-}" "$ft_def" "$m") || exit 2
   for v in "FJ_SIGMA0 ${s0[$m]}" "FJ_E ${emod[$m]}" "FJ_FT ${ft[$m]}"; do
-    set -- $v
-    awk -v x="$2" 'BEGIN { exit !(x + 0 == x && x > 0) }' || bad "$1 $2 (m = $m): allowed > 0 Pa"
+    is_number "${v#* }" && in_range "${v#* }" 0 1e13 "()" || refuse "${v% *} ${v#* } (m = $m): allowed (0, 1e13) Pa"
   done
 done
-[[ $wseed =~ ^[1-9][0-9]*$ ]] || bad "FJ_WSEED '$wseed': allowed an integer > 0"
-awk -v x="$gI" 'BEGIN { exit !(x + 0 == x && x >= 0) }' || bad "FJ_GI $gI: allowed >= 0 J/m^2"
+need_int FJ_WSEED "$wseed" 1
+need_number FJ_GI "$gI" 0 1e6 J/m^2 "[]"
 gII=${FJ_GII:-$(awk -v g="$gI" 'BEGIN { print 5 * g }')}
-awk -v x="$gII" -v g="$gI" 'BEGIN { exit !(x + 0 == x && (g > 0 ? x > 0 : x == 0)) }' ||
-  bad "FJ_GII $gII: allowed > 0 J/m^2 with FJ_GI > 0, else 0"
-[ "$shape" = 1 ] || [ "$shape" = 2 ] || bad "FJ_SHAPE $shape: allowed 1 (linear) or 2 (exponential)"
+is_number "$gII" && awk -v x="$gII" -v g="$gI" 'BEGIN { exit !(g > 0 ? x > 0 && x <= 1e7 : x == 0) }' ||
+  refuse "FJ_GII $gII: allowed (0, 1e7] J/m^2 with FJ_GI > 0, else 0"
+need_word FJ_SHAPE "$shape" 1 2
+need_progress
+need_out FJ_OUT "$out"
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
 source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
 read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data 2> pack.txt)
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
