@@ -19,7 +19,7 @@ range_text() {  # LO HI BOUNDS UNIT
 
 in_range() {  # VALUE LO HI BOUNDS: a finite number within them
   awk -v x="$1" -v lo="$2" -v hi="$3" -v b="$4" 'BEGIN { x += 0; lo += 0
-    ok = x - x == 0 && (substr(b, 1, 1) == "(" ? x > lo : x >= lo)
+    ok = x >= -1e300 && x <= 1e300 && (substr(b, 1, 1) == "(" ? x > lo : x >= lo)
     if (hi != "inf") ok = ok && (substr(b, 2, 1) == ")" ? x < hi + 0 : x <= hi + 0)
     exit !ok }'
 }
