@@ -11,7 +11,7 @@ add_test(NAME "wst ladder: bad input, summary against closed forms, plots"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wst_ladder.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wst_ladder")
 set_tests_properties("wst ladder: bad input, summary against closed forms, plots" PROPERTIES
                      PASS_REGULAR_EXPRESSION "ALL PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 120)
-# ---- the example drivers (tension, weibull, calibration run.sh): bad input refused before any work
+# ---- every example driver (examples/*/*.sh): bad input refused before any work, exit 2
 add_test(NAME "example drivers: bad input refused before any work"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/example_drivers.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/example_drivers")
 set_tests_properties("example drivers: bad input refused before any work" PROPERTIES
