@@ -14,7 +14,7 @@ endfunction()
 fj_bad_conduction("conductivity missing" "fix flatjoint/conduction: missing property flatjointThermalConductivity" -var withk 0)
 fj_bad_conduction("heat capacity missing" "fix flatjoint/conduction: missing property thermalCapacity" -var withc 0)
 fj_bad_conduction("negative heat transfer coefficient" "fix flatjoint/conduction: h -5: must be >= 0 W/\\(m\\^2 K\\)" -var case 5 -var h -5)
-fj_bad_conduction("thermal increment above the stable one" "fix flatjoint/conduction: timestep 1 s is above the stable increment 0.266667 s" -var dtth 1)
+fj_bad_conduction("thermal increment above the stable one" "fix flatjoint/conduction: timestep 1 s is above the stable increment 0.266667 s .*: use timestep <= 0.266666 " -var dtth 1)  # the advice rounded down
 fj_bad_conduction("negative conductivity" "flatjointThermalConductivity -1: must be >= 0 \\(atom types 1 1\\)" -var k1 -1)
 fj_bad_conduction("zero heat capacity" "fix flatjoint/conduction: thermalCapacity 0: must be > 0 J/\\(kg K\\) \\(atom type 1\\)" -var cap 0)
 fj_bad_conduction("heat capacity missing for a type" "Length not correct for variable thermalCapacity, length should be equal to 2 \\(= number of atom types\\)" -var caps 1)
