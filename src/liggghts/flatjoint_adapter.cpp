@@ -30,9 +30,6 @@ namespace fjl {
 
 namespace {
 
-// Bonds may move at most this fraction of the bond range in one step (a blow-up otherwise).
-constexpr double kBlowUpFraction = 0.5;
-
 std::map<LAMMPS*, FlatJointBond*>& instances() {
   static std::map<LAMMPS*, FlatJointBond*> m;
   return m;
@@ -164,19 +161,6 @@ fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   return p;
 }
 
-void FlatJointBond::canonical_pair_into(int a, int b, fj::Pair& p) const {
-  p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
-  p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
-  p.w1 = fj::Vec3(atom->omega[a][0], atom->omega[a][1], atom->omega[a][2]);
-  p.w2 = fj::Vec3(atom->omega[b][0], atom->omega[b][1], atom->omega[b][2]);
-  p.r1 = atom->radius[a];
-  p.r2 = atom->radius[b];
-  if (thermal_) {
-    p.e1 = thermal_->strain(a);
-    p.e2 = thermal_->strain(b);
-  }
-}
-
 bool FlatJointBond::is_owner_copy(int i, int j) const {
   // newton off: a pair with a ghost partner is computed on two ranks (or twice across a
   // periodic boundary); the copy whose owned atom has the lower tag is the one that counts
@@ -248,36 +232,6 @@ void FlatJointBond::count_failures(const fj::Result& r) {
   ledger_->add(FixFlatJointLedger::kFractureI, r.fracture_I);
   ledger_->add(FixFlatJointLedger::kFractureII, r.fracture_II);
   ledger_->add(FixFlatJointLedger::kSoftened, r.new_softening);
-}
-
-// Forces f_i, t_i on owned atom i and f_j, t_j on j (opposite: f_j = -f_i exactly, a bond), as the
-// pair style would deliver them: the virial tallied; with computeflag, into the exact sums or onto
-// the atoms, j's share only when j is owned. The one delivery of the pair loop and the own loop.
-void FlatJointBond::deliver_forces(int i, int j, const double* fi, const double* ti, const double* fj,
-                                   const double* tj, const double* delta, bool computeflag, bool opposite) {
-  PairGran* pg = static_cast<PairGran*>(force->pair);
-  const int nlocal = atom->nlocal;
-  if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
-  if (!computeflag) return;
-  const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
-  if (exact_ && opposite && j < nlocal && relax_i == 1.0 && relax_j == 1.0) {
-    if (!sums_.add_pair(i, j, fi, ti, tj)) non_finite(i, j);
-    return;
-  }
-  auto add = [&](int a, const double* f0, const double* t0, double relax) {
-    double f[3], t[3];
-    for (int c = 0; c < 3; ++c) {
-      f[c] = relax * f0[c];
-      t[c] = relax * t0[c];
-    }
-    if (exact_) return sums_.add(a, f, t);
-    for (int c = 0; c < 3; ++c) {
-      atom->f[a][c] += f[c];
-      atom->torque[a][c] += t[c];
-    }
-    return true;
-  };
-  if (!add(i, fi, ti, relax_i) || (j < nlocal && !add(j, fj, tj, relax_j))) non_finite(i, j);
 }
 
 // A pair-loop contact's forces into the exact sums; the pair style then has nothing left to add
@@ -369,6 +323,8 @@ FlatJointBond::BondStep FlatJointBond::step_bond(int rec, int i, int j, bool com
 }
 
 // What follows a bond's kernel step: the checks, the range, the counts (s.r holds its result).
+// (nothing_to_check, canonical_pair_into and deliver_forces are in flatjoint_own_loop.cpp, beside
+// the loop that calls them for every bond of every step, so that they inline there.)
 void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp,
                                 BondStep& s) {
   fj::BondStore& store = bonds_->store();
@@ -402,14 +358,6 @@ void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pa
   // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
   // contact of the deck's models, and LIGGGHTS drops the history at the next build
   if (s.retire) bond.forget();
-}
-
-// Whether finish_step would do nothing for this intact bond's result but pass it on: not a set-up
-// pass, no jump beyond kBlowUpFraction of the range, within the range, finite (the own loop's
-// fast path; an intact bond has no failure to count and no snap-back).
-bool FlatJointBond::nothing_to_check(const fj::Result& r) const {
-  return !setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
-         std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm());
 }
 
 void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {

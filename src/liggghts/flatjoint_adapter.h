@@ -122,6 +122,7 @@ private:
   };
   BondStep step_bond(int rec, int i, int j, bool commit);
   void finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp, BondStep& s);
+  static constexpr double kBlowUpFraction = 0.5;  // of the bond range in one step: a blow-up beyond
   bool nothing_to_check(const fj::Result& r) const;
   bool own_loop_allowed() const;
   friend class OwnLoop;  // the bonds' own loop (flatjoint_own_loop.h)

@@ -2,8 +2,11 @@
 
 #include <cmath>
 
+#include "contact_model_constants.h"
+
 #include "atom.h"
 #include "fix_flatjoint_bonds.h"
+#include "fix_flatjoint_thermal.h"
 #include "force.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -12,6 +15,61 @@
 
 namespace fjl {
 
+// ---- the adapter's members of the hot path, defined here so that the own loop inlines them
+
+void FlatJointBond::canonical_pair_into(int a, int b, fj::Pair& p) const {
+  p.x1 = fj::Vec3(atom->x[a][0], atom->x[a][1], atom->x[a][2]);
+  p.x2 = fj::Vec3(atom->x[b][0], atom->x[b][1], atom->x[b][2]);
+  p.w1 = fj::Vec3(atom->omega[a][0], atom->omega[a][1], atom->omega[a][2]);
+  p.w2 = fj::Vec3(atom->omega[b][0], atom->omega[b][1], atom->omega[b][2]);
+  p.r1 = atom->radius[a];
+  p.r2 = atom->radius[b];
+  if (thermal_) {
+    p.e1 = thermal_->strain(a);
+    p.e2 = thermal_->strain(b);
+  }
+}
+
+// Whether finish_step would do nothing for this intact bond's result but pass it on: not a set-up
+// pass, no jump beyond kBlowUpFraction of the range, within the range, finite (the own loop's
+// fast path; an intact bond has no failure to count and no snap-back).
+bool FlatJointBond::nothing_to_check(const fj::Result& r) const {
+  return !setup_pass_ && !(r.motion > kBlowUpFraction * range_gap_) && !(r.gap > range_gap_) &&
+         std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm());
+}
+
+// Forces f_i, t_i on owned atom i and f_j, t_j on j (opposite: f_j = -f_i exactly, a bond), as the
+// pair style would deliver them: the virial tallied; with computeflag, into the exact sums or onto
+// the atoms, j's share only when j is owned. The one delivery of the pair loop and the own loop.
+void FlatJointBond::deliver_forces(int i, int j, const double* fi, const double* ti, const double* fj,
+                                   const double* tj, const double* delta, bool computeflag, bool opposite) {
+  PairGran* pg = static_cast<PairGran*>(force->pair);
+  const int nlocal = atom->nlocal;
+  if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
+  if (!computeflag) return;
+  const double relax_i = pg->relax(i), relax_j = j < nlocal ? pg->relax(j) : 1.0;
+  if (exact_ && opposite && j < nlocal && relax_i == 1.0 && relax_j == 1.0) {
+    if (!sums_.add_pair(i, j, fi, ti, tj)) non_finite(i, j);
+    return;
+  }
+  auto add = [&](int a, const double* f0, const double* t0, double relax) {
+    double f[3], t[3];
+    for (int c = 0; c < 3; ++c) {
+      f[c] = relax * f0[c];
+      t[c] = relax * t0[c];
+    }
+    if (exact_) return sums_.add(a, f, t);
+    for (int c = 0; c < 3; ++c) {
+      atom->f[a][c] += f[c];
+      atom->torque[a][c] += t[c];
+    }
+    return true;
+  };
+  if (!add(i, fi, ti, relax_i) || (j < nlocal && !add(j, fj, tj, relax_j))) non_finite(i, j);
+}
+
+// ---- the own loop
+
 namespace {
 const fj::BondView kUnset(nullptr, nullptr);
 constexpr int kAhead = 8;  // the atoms of the bond this many records ahead are fetched now
@@ -19,38 +77,39 @@ constexpr int kAhead = 8;  // the atoms of the bond this many records ahead are 
 
 OwnLoop::OwnLoop(FlatJointBond& bond, bool commit, bool computeflag)
     : b_(bond),
+      store_(bond.bonds_->store()),
+      entries_(bond.bonds_->entries()),
       commit_(commit),
       computeflag_(computeflag),
+      exact_(bond.exact_),
       contact_factor2_(bond.neighbor->contactDistanceFactor * bond.neighbor->contactDistanceFactor),
       views_{kUnset, kUnset, kUnset, kUnset} {
   static_assert(fj::kBatch == 4, "one initialiser per lane");
 }
 
 void OwnLoop::run() {
-  const int n = b_.bonds_->store().size();
+  const int n = store_.size();
   for (int rec = 0; rec < n; ++rec) visit(rec);
   if (filled_ > 0) flush();
 }
 
 void OwnLoop::prefetch_ahead(int rec) const {
-  const fj::BondStore& store = b_.bonds_->store();
-  store.prefetch(rec + 1);
-  const std::vector<FixFlatJointBonds::Entry>& entries = b_.bonds_->entries();
-  if (rec + kAhead >= store.size() || entries[rec + kAhead].i < 0) return;
-  const FixFlatJointBonds::Entry& ahead = entries[rec + kAhead];
+  store_.prefetch(rec + 1);
+  if (rec + kAhead >= store_.size() || entries_[rec + kAhead].i < 0) return;
+  const FixFlatJointBonds::Entry& ahead = entries_[rec + kAhead];
   __builtin_prefetch(b_.atom->x[ahead.j]);
   __builtin_prefetch(b_.atom->omega[ahead.j]);
   __builtin_prefetch(b_.atom->x[ahead.i]);
   __builtin_prefetch(b_.atom->omega[ahead.i]);
-  if (b_.exact_) b_.sums_.prefetch(ahead.j);
+  if (exact_) b_.sums_.prefetch(ahead.j);
 }
 
 // One record: not a bond, beyond the contact distance (not visited), evaluated alone (set-up and
 // output passes), or queued into a lane (time steps).
 void OwnLoop::visit(int rec) {
   prefetch_ahead(rec);
-  if (!b_.bonds_->store().bonded(rec)) return;
-  const FixFlatJointBonds::Entry& e = b_.bonds_->entries()[rec];
+  if (!store_.bonded(rec)) return;
+  const FixFlatJointBonds::Entry& e = entries_[rec];
   double** x = b_.atom->x;
   const Lane l{rec, e.i, e.j, {x[e.i][0] - x[e.j][0], x[e.i][1] - x[e.j][1], x[e.i][2] - x[e.j][2]}};
   const double rsq = l.delta[0] * l.delta[0] + l.delta[1] * l.delta[1] + l.delta[2] * l.delta[2];
@@ -72,7 +131,7 @@ void OwnLoop::queue(const Lane& l) {
   tan_phi_[k] = law.tan_phi;
   r1_[k] = pairs_[k].r1;
   r2_[k] = pairs_[k].r2;
-  views_[k] = b_.bonds_->store().view(l.rec);
+  views_[k] = store_.view(l.rec);
   lane_[k] = l;
   if (++filled_ == fj::kBatch) flush();
 }
@@ -89,7 +148,7 @@ void OwnLoop::flush() {
     }
     if (intact) s.r = results_[k];
     else  // (a view of its own now: an earlier lane's first failure may have moved the shear blocks)
-      s.r = fj::advance(b_.bonds_->store().view(lane_[k].rec), pairs_[k], params_[k], b_.layout_, b_.update->dt,
+      s.r = fj::advance(store_.view(lane_[k].rec), pairs_[k], params_[k], b_.layout_, b_.update->dt,
                         static_cast<long>(b_.update->ntimestep));
     finish_lane(k);
   }
@@ -110,7 +169,7 @@ void OwnLoop::deliver(const Lane& l, const fj::Result& r, bool i_first, bool ret
   b_.deliver_forces(l.i, l.j, fi.data(), ti.data(), fj, tj.data(), l.delta, computeflag_, true);
   if (!retire) return;
   LAMMPS_NS::PairGran* pg = static_cast<LAMMPS_NS::PairGran*>(b_.force->pair);
-  const FixFlatJointBonds::Entry& e = b_.bonds_->entries()[l.rec];
+  const FixFlatJointBonds::Entry& e = entries_[l.rec];
   b_.forget_contact(&pg->listgranhistory->firstdouble[e.i][pg->dnum() * e.jj],
                     &pg->listgranhistory->firstneigh[e.i][e.jj]);
 }

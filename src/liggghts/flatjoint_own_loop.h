@@ -7,6 +7,7 @@
 #pragma once
 
 #include "flatjoint.h"
+#include "fix_flatjoint_bonds.h"
 #include "flatjoint_adapter.h"
 
 namespace fjl {
@@ -29,7 +30,9 @@ private:
   void prefetch_ahead(int rec) const;
 
   FlatJointBond& b_;
-  const bool commit_, computeflag_;
+  fj::BondStore& store_;
+  const std::vector<FixFlatJointBonds::Entry>& entries_;
+  const bool commit_, computeflag_, exact_;
   const double contact_factor2_;  // (contact distance factor)^2: pairs beyond it are not visited
   int filled_ = 0;
   // the queued lanes, side by side as the batch kernel takes them
