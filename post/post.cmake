@@ -14,7 +14,8 @@ target_include_directories(fjpost_lib PRIVATE src/kernel)          # fnv1a.h
 target_link_libraries(fjpost_lib PUBLIC PkgConfig::PLPLOT Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(fjpost_lib PRIVATE ${FJ_WARNINGS})
 # fjpost's reports: tables, JSON and the VTK files of bond and atom dumps
-add_library(fjpost_report STATIC post/lib/report.cpp post/lib/reports.cpp)
+add_library(fjpost_report STATIC post/lib/report.cpp post/lib/reports.cpp post/lib/reports_mechanics.cpp post/lib/reports_thermal.cpp
+                                 post/lib/reports_bonds.cpp post/lib/reports_atoms.cpp)
 target_link_libraries(fjpost_report PUBLIC fjpost_lib ${VTK_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(fjpost_report PRIVATE ${FJ_WARNINGS})
 
