@@ -24,6 +24,8 @@ void add_options(CLI::App& app, PostOptions& o, std::vector<double>& outline) {
   app.add_option("--kind", o.kind, "override what the series is")->check(CLI::IsMember({"tension", "cyclic", "wst", "probe", "thermal", "shock", "retained"}));
   app.add_flag("--json", o.json, "print JSON instead of the table");
   app.add_flag("--no-png", o.no_png, "skip the plots");
+  app.add_option("--title", o.title, "in front of every plot title: the case and its load (e.g. 'm = 3, dT = 40 K')")
+      ->check(cli::text_line(80));
   app.add_option("--strain", o.strain, "strain measure: gauge (extensometer) or grip")->check(CLI::IsMember({"gauge", "grip"}))->capture_default_str();
   app.add_option("--window-lo", o.lo, "E_ap window: lowest stress over the peak")->check(finite(0, 1))->capture_default_str();
   app.add_option("--window-hi", o.hi, "E_ap window: highest stress over the peak")->check(finite(0, 1))->capture_default_str();
@@ -96,6 +98,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> written;
   try {
     Outputs out(o.out.empty() ? o.inputs.front() + ".fjpost" : o.out, written);
+    out.title_prefix = o.title;
     run(o, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fjpost: %s\n", e.what());

@@ -24,7 +24,8 @@ set_tests_properties("fj_lattice (post tools): cells not a whole number" PROPERT
 find_package(nlohmann_json 3 REQUIRED)  # the JSON cases parse fjpost's output
 add_executable(fjpost_tests kernel/main.cpp post/test_analysis.cpp post/test_readers.cpp post/test_bounds.cpp post/test_calibrate.cpp
                post/test_calibrate_run.cpp post/test_report.cpp post/test_plots.cpp)
-target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json)
+find_package(PNG REQUIRED)  # the plot tests read pixels back (libpng's simplified API)
+target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json PNG::PNG)
 target_include_directories(fjpost_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/kernel)  # fnv1a.h
 target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}" FJ_POST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/post/data")
 catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")

@@ -5,10 +5,13 @@
 #
 #   progress_start LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
 #       XCOL    the column that moves linearly in time to at most XLIMIT (grip strain, opening,
-#               cycle, ...), or along FROM:TO (a temperature from 1500:300): percent of the load
-#               path = XCOL / XLIMIT or (XCOL - FROM) / (TO - FROM), time left at this rate
-#               elapsed x (XLIMIT - x) / x (an upper bound for a run that stops before XLIMIT)
-#       YCOL    the column shown with its peak (stress_Pa, fh, ...), times YSCALE in YUNIT
+#               cycle, ...), or along FROM:TO (a temperature from 1500:300), or there and back
+#               along FROM:VIA:TO (a dilatometry cycle 300:1500:300): percent of the load path =
+#               XCOL / XLIMIT, (XCOL - FROM) / (TO - FROM), or the distance moved along the path over
+#               its length; time left at this rate elapsed x (1 - done) / done (an upper bound for
+#               a run that stops before XLIMIT); at 100 % "this phase done" instead
+#       YCOL    the column shown with its peak (stress_Pa, fh, ...), times YSCALE in YUNIT; whole
+#               numbers (counts) printed whole, others to 4 digits
 #       NOTE    appended (e.g. "stops after the peak")
 #       STOP    the run stops when YCOL falls below STOP x its peak after the peak: once falling,
 #               the time left is also estimated from its fall over the last 10 rows (the series'
@@ -27,14 +30,19 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
   awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" '
     function dur(s) { s = int(s + 0.5); return s < 60 ? s " s" : int(s / 60) " min " s % 60 " s" }
     function names(  i) { for (i = 3; i <= NF; i++) if ($i !~ /^[A-Za-z_][A-Za-z0-9_]*$/) return 0; return NF > 2 }
+    function abs(v) { return v < 0 ? -v : v }
+    function val(v) { return (v == int(v) && abs(v) < 1e15) ? sprintf("%d", v) : sprintf("%.4g", v) }  # counts whole
+    BEGIN { legs = split(xl, p, ":"); xp = p[1] + 0 }
     /^# [a-z]+ / && names() { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
     /^#/ { next }
     n && NF == n { x = $(col[xc]); y = $(col[yc]) * ys; if (y > peak || !seen) { peak = y; ipk = rows + 1 }
+                   if (legs == 3) { moved += abs(x - xp); xp = x }  # a path there and back: the distance along it
                    seen = 1; rows++; ty[rows] = y; tt[rows] = ("time" in col) ? $(col["time"]) : rows }
     END {
       if (!seen || !(xc in col) || !(yc in col)) exit
-      if (split(xl, r, ":") == 2) { x0 = r[1] + 0; x1 = r[2] + 0; path = "the path " r[1] " -> " r[2] } else { x0 = 0; x1 = xl + 0; path = xl }
-      done = (x - x0) / (x1 - x0)
+      if (legs == 3) { done = moved / (abs(p[2] - p[1]) + abs(p[3] - p[2])); path = "the path " p[1] " -> " p[2] " -> " p[3] }
+      else if (legs == 2) { x0 = p[1] + 0; x1 = p[2] + 0; path = "the path " p[1] " -> " p[2]; done = (x - x0) / (x1 - x0) }
+      else { path = xl; done = x / (xl + 0) }
       left = done > 0 ? t * (1 - done) / done : -1
       # after the peak, with STOP: the time until y falls to STOP x peak at its fall rate over the last rows
       k = rows - 10 > ipk ? rows - 10 : ipk
@@ -42,8 +50,9 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
         fall = (ty[k] - y) / (tt[rows] - tt[k]); soon = (y - stop * peak) / fall * t / tt[rows]
         if (left < 0 || soon < left) left = soon
       }
-      printf "%s: %s %.4g = %.0f %% of %s, %s %.4g %s (peak %.4g %s), %s%s%s\n", label, xc, x, 100 * done, path, yc, y, yu,
-             peak, yu, dur(t), (left >= 0 ? ", " dur(left) " left at this rate" : ""), (note == "" ? "" : " (" note ")")
+      when = done >= 1 ? ", this phase done" : (left >= 0 ? ", " dur(left) " left at this rate" : "")
+      printf "%s: %s %.4g = %.0f %% of %s, %s %s %s (peak %s %s), %s%s%s\n", label, xc, x, 100 * done, path, yc, val(y), yu,
+             val(peak), yu, dur(t), when, (note == "" ? "" : " (" note ")")
     }' "$2"
 }
 

@@ -97,18 +97,32 @@ fjpost_probe() {  # probe_file -> "E nu"
   awk '$1 == "E_mean_Pa" { e = $2 } $1 == "nu_mean" { n = $2 } END { print e, n }' "${1%.txt}.fjpost.txt"
 }
 
+# progress lines per phase of a case, each on its series, on one rhythm from the case's start: the
+# cooling (temperature along T_ref -> T_low), then the probes at T_low and, with the cycle, the
+# cycle (along T_low -> T_ref -> T_low); a phase's watcher stops when the next one's series starts
+watch_phases() {  # LABEL PID
+  progress_origin=$(date +%s)
+  local after="then the probes at $tlow K"
+  [ "$cycle" = 1 ] && after="$after and the cycle"
+  progress_start "$1, cooling" cool_raw.txt temperature "$tref:$tlow" failed_tension 1 elements "$after"
+  [ "$cycle" = 1 ] || return 0
+  progress_wait_for dil_raw.txt "$2"; progress_stop
+  progress_start "$1, cycle" dil_raw.txt temperature "$tlow:$tref:$tlow" failed_tension 1 elements "then the probes again"
+}
+
 one() {  # case
-  local c=$1 a1 a2 t0
+  local c=$1 a1 a2 t0 run progress_origin
   read -r a1 a2 < <(alphas "$c")
   mkdir -p "case_$c" && cd "case_$c"
   t0=$(date +%s.%N)
-  progress_start "thermal case $c" cool_raw.txt temperature "$tref:$tlow" failed_tension 1 "elements" "cooling; then the cycle or tension"
   # shellcheck disable=SC2086
   mpirun -np "$np" "$build/liggghts-fj" -log log -echo none -var data ../cell.data -var E1 "$E1" -var K1 "$K1" \
     -var E2 "$E2" -var K2 "$K2" -var E12 "$E12" -var K12 "$K12" -var alpha1 "$a1" -var alpha2 "$a2" \
     -var alpha0 "$(awk -v a="$a1" -v b="$a2" -v f="$fs" 'BEGIN { print (1 - f) * a + f * b }')" \
     -var tref "$tref" -var tlow "$tlow" -var dTstep "$dtstep" -var ramp "$ramp" -var cycle "$cycle" -var tension "$tension" $(casevars "$c") $extra \
-    -in "$here/in.cool" > screen 2>&1 || { tail -n 15 screen >&2; echo "thermal: case $c failed" >&2; return 1; }
+    -in "$here/in.cool" > screen 2>&1 & run=$!
+  watch_phases "thermal case $c" "$run"
+  wait "$run" || { progress_stop; tail -n 15 screen >&2; echo "thermal: case $c failed" >&2; return 1; }
   progress_stop
   awk -v s="$t0" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
   local nst n i

@@ -88,4 +88,15 @@ inline CLI::Validator identifier() {
       "ID");
 }
 
+// A line of text (a plot title): 1 to `most` printable characters, no control characters.
+inline CLI::Validator text_line(size_t most) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        bool ok = !text.empty() && text.size() <= most;
+        for (const char c : text) ok = ok && !std::iscntrl(static_cast<unsigned char>(c));
+        return ok ? std::string() : "'" + text.substr(0, most) + "': allowed 1 to " + std::to_string(most) + " characters, no control characters";
+      },
+      "TEXT");
+}
+
 }  // namespace fj::post::cli

@@ -29,15 +29,14 @@ int on_exit(PLCHAR_VECTOR message) {
   return 1;  // plexit then ends the process with this status
 }
 
-// Axis limits [lo - pad, hi + pad]: 5 % of the span, at least 1e-6 of the magnitude (PLplot
-// aborts on an empty range and loops on one below its tick resolution).
+// Axis limits of [lo, hi] (axis_limits), or an error naming the axis when the range overflows.
 void limits(double lo, double hi, double& a, double& b, const char* axis) {
-  const double span = hi - lo, mag = std::max({std::abs(lo), std::abs(hi), 1e-290});
-  if (!std::isfinite(span) || !std::isfinite(1.2 * mag))
+  const double mag = std::max(std::abs(lo), std::abs(hi));
+  if (!std::isfinite(hi - lo) || !std::isfinite(1.2 * mag))
     throw std::runtime_error(std::string(axis) + " values span " + std::to_string(lo) + " to " + std::to_string(hi) +
                              ": too wide to draw (allowed magnitudes up to 1e307)");
-  const double pad = std::max(0.05 * span, 0.5e-6 * mag);
-  a = lo - pad, b = hi + pad;
+  const auto ab = axis_limits(lo, hi);
+  a = ab[0], b = ab[1];
 }
 
 void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lcol, const std::vector<PLINT>& lsty,
@@ -49,7 +48,9 @@ void legend(const std::vector<std::string>& labels, const std::vector<PLINT>& lc
   for (PLINT c = 0; c < n; ++c) text[c] = labels[c].c_str();
   PLFLT w, h;
   plcol0(15);
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, (where == LegendAt::top_left ? PL_POSITION_LEFT : PL_POSITION_RIGHT) | (where == LegendAt::bottom_right ? PL_POSITION_BOTTOM : PL_POSITION_TOP), 0.02, 0.02,
+  const bool left = where == LegendAt::top_left || where == LegendAt::bottom_left;
+  const bool bottom = where == LegendAt::bottom_right || where == LegendAt::bottom_left;
+  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, (left ? PL_POSITION_LEFT : PL_POSITION_RIGHT) | (bottom ? PL_POSITION_BOTTOM : PL_POSITION_TOP), 0.02, 0.02,
            0.1, 0, 15, 1, 0, 0, n, opt.data(), 1.0, 1.0, 2.0, 1.0, tcol.data(), text.data(), zero.data(),
            zero.data(), fzero.data(), fzero.data(), lcol.data(), lsty.data(), lwid.data(), zero.data(), fzero.data(),
            zero.data(), sym.data());
@@ -86,7 +87,20 @@ void draw_error_bars(const Curve& cv) {
   plsmin(0, 1.0);
 }
 
-void draw_curves(const std::vector<Curve>& curves, LegendAt where = LegendAt::top_right) {
+// The legend box of `labels` in fractions of the current viewport (an estimate: 0.8 character
+// heights per character, a line sample of 4 and 1.6 character heights per entry).
+std::array<double, 2> legend_box(const std::vector<std::string>& labels) {
+  PLFLT def, ht, vx0, vx1, vy0, vy1, px0, px1, py0, py1;
+  plgchr(&def, &ht);
+  plgvpd(&vx0, &vx1, &vy0, &vy1);
+  plgspa(&px0, &px1, &py0, &py1);
+  size_t chars = 0;
+  for (const auto& l : labels) chars = std::max(chars, l.size());
+  const double w_mm = (vx1 - vx0) * (px1 - px0), h_mm = (vy1 - vy0) * (py1 - py0);
+  return {(5.0 + 0.8 * chars) * ht / w_mm, (0.6 + 1.6 * labels.size()) * ht / h_mm};
+}
+
+void draw_curves(const std::vector<Curve>& curves, LegendAt where, const std::array<double, 4>& window) {
   plwidth(2);
   std::vector<std::string> labels;
   std::vector<PLINT> lcol, lsty;
@@ -114,7 +128,25 @@ void draw_curves(const std::vector<Curve>& curves, LegendAt where = LegendAt::to
     if (!cv.yerr.empty()) draw_error_bars(cv);
     if (!cv.label.empty()) labels.push_back(cv.label), lcol.push_back(colour), lsty.push_back(cv.markers ? 1 : 2);
   }
-  if (!labels.empty()) legend(labels, lcol, lsty, where);
+  if (labels.empty()) return;
+  if (where == LegendAt::automatic) {
+    const auto box = legend_box(labels);
+    where = legend_corner(curves, window, box[0], box[1]);
+  }
+  legend(labels, lcol, lsty, where);
+}
+
+// Points along a curve in window fractions: its points and 8 samples on each segment between them.
+std::vector<std::array<double, 2>> curve_samples(const Curve& c, const std::array<double, 4>& w) {
+  std::vector<std::array<double, 2>> p;
+  const double sx = w[1] - w[0], sy = w[3] - w[2];
+  const auto at = [&](double x, double y) { p.push_back({(x - w[0]) / sx, (y - w[2]) / sy}); };
+  for (size_t i = 0; i < c.x.size(); ++i) {
+    at(c.x[i], c.y[i]);
+    if (i + 1 == c.x.size() || c.points) continue;
+    for (int k = 1; k < 8; ++k) at(c.x[i] + (c.x[i + 1] - c.x[i]) * k / 8.0, c.y[i] + (c.y[i + 1] - c.y[i]) * k / 8.0);
+  }
+  return p;
 }
 
 }  // namespace
@@ -135,17 +167,77 @@ std::string axis_number(double value, double span) {
   return t == "-0" ? "0" : t;
 }
 
-void plot_frame(double x0, double x1, double y0, double y1) {
+std::array<double, 2> axis_limits(double lo, double hi) {
+  const double span = hi - lo, mag = std::max(std::abs(lo), std::abs(hi));
+  if (mag == 0) return {-1, 1};
+  if (span < kFlatSpan * mag) {
+    const double mid = 0.5 * (lo + hi), half = kFlatHalfRange * mag;
+    return {mid - half, mid + half};
+  }
+  return {lo - 0.05 * span, hi + 0.05 * span};
+}
+
+double axis_tick(double span) {
+  double t1 = std::log10(std::abs(span));
+  int np = static_cast<int>(std::floor(t1));
+  t1 -= np;
+  double t2 = 2;  // pldtik's steps: 2 above log10(6), 1 above log10(3), 5 / 10 above log10(1.5), else 2 / 10
+  if (t1 > 0.7781512503) t2 = 2;
+  else if (t1 > 0.4771212549) t2 = 1;
+  else if (t1 > 0.1760912591) t2 = 5, --np;
+  else t2 = 2, --np;
+  return t2 * std::pow(10.0, np);
+}
+
+size_t widest_tick_label(double lo, double hi) {
+  const double span = hi - lo, tick = axis_tick(span);
+  size_t widest = 0;
+  const double first = std::ceil(lo / tick - 1e-9);
+  for (int k = 0; k < 100 && (first + k) * tick <= hi + 1e-9 * std::abs(tick); ++k)
+    widest = std::max(widest, axis_number((first + k) * tick, span).size());
+  return widest;
+}
+
+double ylabel_offset(size_t chars) { return std::max(5.0, 1.5 + 0.8 * static_cast<double>(chars)); }
+
+LegendAt legend_corner(const std::vector<Curve>& curves, const std::array<double, 4>& window, double box_w, double box_h) {
+  const LegendAt order[4] = {LegendAt::top_right, LegendAt::top_left, LegendAt::bottom_right, LegendAt::bottom_left};
+  long covered[4] = {0, 0, 0, 0};
+  const double m = 0.02;  // the legend's offset from the frame (pllegend's 0.02)
+  for (const Curve& c : curves)
+    for (const auto& p : curve_samples(c, window)) {
+      const bool right = p[0] >= 1 - m - box_w && p[0] <= 1, left = p[0] >= 0 && p[0] <= m + box_w;
+      const bool top = p[1] >= 1 - m - box_h && p[1] <= 1, bottom = p[1] >= 0 && p[1] <= m + box_h;
+      covered[0] += right && top, covered[1] += left && top, covered[2] += right && bottom, covered[3] += left && bottom;
+    }
+  int best = 0;
+  for (int k = 1; k < 4; ++k)
+    if (covered[k] < covered[best]) best = k;
+  return order[best];
+}
+
+void plot_frame(double x0, double x1, double y0, double y1, const std::string& xlabel, const std::string& ylabel,
+                const std::string& title) {
   pladv(0);
   plvsta();
+  const double disp = ylabel_offset(widest_tick_label(y0, y1));
+  PLFLT def, ht, vx0, vx1, vy0, vy1, px0, px1, py0, py1;
+  plgchr(&def, &ht);
+  plgvpd(&vx0, &vx1, &vy0, &vy1);
+  plgspa(&px0, &px1, &py0, &py1);
+  const double left = (disp + 1.5) * ht / (px1 - px0);  // room for the y label left of the axis
+  if (left > vx0) plvpor(left, vx1, vy0, vy1);
   plot_axes(x0, x1, y0, y1);
+  plmtex("b", 3.2, 0.5, 0.5, xlabel.c_str());
+  plmtex("t", 2.0, 0.5, 0.5, title.c_str());
+  plmtex("l", disp, 0.5, 0.5, ylabel.c_str());
 }
 
 void plot_axes(double x0, double x1, double y0, double y1) {
   g_span[0] = x1 - x0, g_span[1] = y1 - y0;
   plwind(x0, x1, y0, y1);
   plslabelfunc(plain_label, nullptr);
-  plbox("bcnsto", 0, 0, "bcnstvo", 0, 0);
+  plbox("bcnsto", axis_tick(x1 - x0), 0, "bcnstvo", axis_tick(y1 - y0), 0);
 }
 
 std::string png_problem(const std::string& path) {
@@ -207,9 +299,8 @@ void plot_png(const std::string& out, const std::vector<Curve>& curves, const st
   limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
   limits(lo[1], hi[1], y0, y1, (out + ": y").c_str());
   render_png(out, [&] {
-    plot_frame(x0, x1, y0, y1);
-    pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
-    draw_curves(curves, where);
+    plot_frame(x0, x1, y0, y1, xlabel, ylabel, title);
+    draw_curves(curves, where, {x0, x1, y0, y1});
   });
 }
 
@@ -230,8 +321,7 @@ void plot_histogram_png(const std::string& out, const std::vector<double>& low, 
   limits(lo[0], hi[0], x0, x1, (out + ": x").c_str());
   limits(0, hi[1], y0, y1, (out + ": y").c_str());
   render_png(out, [&] {
-    plot_frame(x0, x1, 0, y1);
-    pllab(xlabel.c_str(), ylabel.c_str(), title.c_str());
+    plot_frame(x0, x1, 0, y1, xlabel, ylabel, title);
     for (size_t b = 0; b < low.size(); ++b) {
       PLFLT bx[4] = {low[b], low[b], high[b], high[b]}, by[4] = {0, height[b], height[b], 0};
       plcol0(7);
@@ -240,7 +330,7 @@ void plot_histogram_png(const std::string& out, const std::vector<double>& low, 
       plwidth(1);
       plline(4, bx, by);
     }
-    draw_curves(over);
+    draw_curves(over, LegendAt::top_right, {x0, x1, 0, y1});
   });
 }
 

@@ -1,6 +1,7 @@
 // Headless PNG plots with PLplot's pngcairo driver (no display needed); written whole or not at all.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,7 +20,8 @@ struct Curve {
 };
 
 inline constexpr int kColours[6] = {9, 1, 3, 8, 12, 13};  // blue, red, green, brown, pink, grey-blue
-enum class LegendAt { top_right, bottom_right, top_left };
+// automatic: the corner whose legend box covers the fewest points of the curves (legend_corner).
+enum class LegendAt { top_right, bottom_right, top_left, bottom_left, automatic };
 
 inline constexpr size_t kMarkers = 80;  // markers per curve: every point up to this, else evenly spread
 
@@ -27,8 +29,29 @@ inline constexpr size_t kMarkers = 80;  // markers per curve: every point up to 
 // function; a value within 1e-9 of the axis span from zero prints "0".
 std::string axis_number(double value, double span);
 
-// The frame of a plot: the standard viewport, then plot_axes.
-void plot_frame(double x0, double x1, double y0, double y1);
+// Axis limits of data over [lo, hi]: 5 % of the span added on each side; a span below kFlatSpan of
+// the values' magnitude (a constant series, rounding) is drawn as its middle +- kFlatHalfRange of
+// the magnitude ([-1, 1] for zeros), not magnified. Throws for a range that overflows.
+inline constexpr double kFlatSpan = 1e-2, kFlatHalfRange = 0.05;
+std::array<double, 2> axis_limits(double lo, double hi);
+
+// The interval between major ticks over `span` (PLplot's own choice: 1, 2 or 5 x 10^n, 3 to 7 ticks).
+double axis_tick(double span);
+// Characters of the longest tick label over the window [lo, hi] (plain numbers, axis_number).
+size_t widest_tick_label(double lo, double hi);
+// Where the y label goes: its distance from the axis in character heights, clear of tick labels
+// `chars` wide (PLplot's own 5 unless they are wider).
+double ylabel_offset(size_t chars);
+
+// The corner for a legend box of box_w x box_h (fractions of the viewport) over the curves in the
+// window {x0, x1, y0, y1}: the one whose box covers the fewest points along the curves (lines
+// sampled between their points); ties in the order top right, top left, bottom right, bottom left.
+LegendAt legend_corner(const std::vector<Curve>& curves, const std::array<double, 4>& window, double box_w, double box_h);
+
+// The frame of a plot: the standard viewport (its left margin widened for long tick labels), the
+// axes, the labels (the y label clear of the tick labels) and the title.
+void plot_frame(double x0, double x1, double y0, double y1, const std::string& xlabel = "", const std::string& ylabel = "",
+                const std::string& title = "");
 // In the current viewport: window [x0, x1] x [y0, y1] and a box with plain axis numbers.
 void plot_axes(double x0, double x1, double y0, double y1);
 
@@ -37,7 +60,7 @@ void plot_axes(double x0, double x1, double y0, double y1);
 // or when the file is not whole (a PNG ending in its IEND chunk). Constant data is drawn with a
 // padded range.
 void plot_png(const std::string& out, const std::vector<Curve>& curves, const std::string& xlabel,
-              const std::string& ylabel, const std::string& title, LegendAt legend = LegendAt::top_right,
+              const std::string& ylabel, const std::string& title, LegendAt legend = LegendAt::automatic,
               double headroom = 0);  // headroom: the y range grows by this fraction of the data's span above (room for the legend)
 
 // A histogram as filled bars [low_i, high_i] x [0, height_i] (light blue, outlined) under the

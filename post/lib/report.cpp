@@ -102,7 +102,7 @@ void Outputs::text(const std::string& name, const std::string& body) {
 void Outputs::png(const std::string& name, const std::vector<Curve>& curves, const std::string& xlabel,
                   const std::string& ylabel, const std::string& title) {
   const std::string p = path(name);
-  plot_png(p, curves, xlabel, ylabel, title);
+  plot_png(p, curves, xlabel, ylabel, titled(title));
   written.push_back(p);
 }
 

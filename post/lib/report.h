@@ -54,7 +54,10 @@ class Outputs {
   void png(const std::string& name, const std::vector<Curve>& curves, const std::string& xlabel, const std::string& ylabel,
            const std::string& title);
   void polydata(const std::string& name, vtkPolyData* data);  // VTK XML PolyData (vtp.h)
+  // A plot title with the run's prefix (fjpost --title: the case and its load) in front.
+  std::string titled(const std::string& title) const { return title_prefix.empty() ? title : title_prefix + ": " + title; }
   std::vector<std::string>& written;  // whole files, in order
+  std::string title_prefix;
 
  private:
   std::string dir_;

@@ -19,6 +19,7 @@ struct PostOptions {
   std::vector<std::string> inputs;
   std::string out, kind, strain = "gauge", crack_axis = "z";
   std::string compute_id = "fjl";  // ID of compute flatjoint/local: dump columns c_<ID>[k]
+  std::string title;               // in front of every plot title (the case and its load)
   bool json = false, no_png = false, have_plane = false;
   std::set<std::string> given;  // options given on the command line
   double tension_e = 0;         // E_ap of a tension series analysed in this run (for B)
@@ -30,6 +31,9 @@ struct PostOptions {
   double weibull_m = 0, weibull_sigma0 = 0;  // the law the strengths are tested against (0: fitted)
   int bins = 30;                    // strength histogram bins
 };
+
+// Frames at most in a bond dump's crack_growth.pvd (the distinct first-failure steps, evenly thinned).
+inline constexpr size_t kGrowthFrames = 50;
 
 Report tension(const Series& s, PostOptions& o, Outputs& out);
 Report cyclic(const Series& s, const PostOptions& o, Outputs& out);

@@ -81,7 +81,7 @@ struct Spheres {
   int ctype = -1, crad = -1, ctemp = -1;
   bool with_damage = false;
   vtkNew<vtkIntArray> type;
-  vtkNew<vtkDoubleArray> temp, radius, damage;
+  vtkNew<vtkDoubleArray> temp, radius, diameter, damage;  // radius_m: Point Gaussian's scale; diameter_m: a Glyph sphere's
   double tmin = 1e300, tmax = -1e300, tsum = 0, dsum = 0;
   long damaged = 0;
 };
@@ -91,10 +91,11 @@ void sphere_arrays(const Snapshot& last, const std::vector<size_t>& rows, const 
     if (s.ctemp < 0) s.ctemp = last.index(n);
   s.ctype = last.index("type"), s.crad = last.index("radius"), s.with_damage = dmg != nullptr;
   s.type->SetName("type"), s.temp->SetName("temperature_K"), s.radius->SetName("radius_m"), s.damage->SetName("damage");
+  s.diameter->SetName("diameter_m");
   const int cid = last.index("id");
   for (size_t i : rows) {
     if (s.ctype >= 0) s.type->InsertNextValue(static_cast<int>(last.at(i, s.ctype)));
-    if (s.crad >= 0) s.radius->InsertNextValue(last.at(i, s.crad));
+    if (s.crad >= 0) s.radius->InsertNextValue(last.at(i, s.crad)), s.diameter->InsertNextValue(2 * last.at(i, s.crad));
     if (s.ctemp >= 0) {
       const double t = last.at(i, s.ctemp);
       s.temp->InsertNextValue(t);
@@ -162,7 +163,7 @@ Report atoms(const std::string& path, const PostOptions& o, Outputs& out) {
   std::vector<vtkIntArray*> ints = {d.ids};
   if (s.ctype >= 0) ints.push_back(s.type);
   std::vector<vtkDoubleArray*> doubles = {d.disp, d.mag};
-  if (s.crad >= 0) doubles.push_back(s.radius);
+  if (s.crad >= 0) doubles.push_back(s.radius), doubles.push_back(s.diameter);
   if (s.ctemp >= 0) doubles.push_back(s.temp);
   if (s.with_damage) doubles.push_back(s.damage);
   write_vtp(out, "spheres.vtp", d.pts, ints, doubles);

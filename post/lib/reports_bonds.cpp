@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <map>
+#include <set>
 
 #include "bond_columns.h"
 #include "reports_detail.h"
@@ -38,7 +41,7 @@ void add_crack_map(const std::vector<BondRow>& rows, const PostOptions& o, Repor
   out.text("crack_map.csv", csv({"u_m", "v_m", "pixel_column", "pixel_row", "mode_tension0_shear1_mixed2_softening3", "state"},
                                 {&u, &v, &col, &row, &mode, &state}));
   const std::string png = out.path("crack_map.png");
-  crack_map_png(png, map, o.outline, "crack map: " + std::to_string(map.points.size()) + " damaged bonds projected along " + "xyz"[normal]);
+  crack_map_png(png, map, o.outline, out.titled("crack map: " + std::to_string(map.points.size()) + " damaged bonds projected along " + "xyz"[normal]));
   out.written.push_back(png);
 }
 
@@ -83,7 +86,7 @@ void add_strength_histogram(const std::vector<double>& strength, const PostOptio
   }
   const std::string png = out.path("strengths.png");
   plot_histogram_png(png, lo_mpa, hi_mpa, dens_mpa, {curve}, "bond tensile strength t [MPa]",
-                     "probability density [1/MPa]", "drawn strengths (" + std::to_string(strength.size()) + " bonds), KS distance " + num(d));
+                     "probability density [1/MPa]", out.titled("drawn strengths (" + std::to_string(strength.size()) + " bonds), KS distance " + num(d)));
   out.written.push_back(png);
 }
 
@@ -198,6 +201,54 @@ void write_bonds_vtp(const Snapshot& last, const std::vector<BondRow>& rows, con
   else write_vtp(out, "bonds.vtp", all, {state}, {strength});
 }
 
+// The frames of the crack growth: the distinct first-failure steps, at most kGrowthFrames of them
+// evenly spread (the first and the last kept).
+std::vector<long> growth_steps(const Snapshot& last, int cfirst) {
+  std::set<long> all;
+  for (size_t i = 0; i < last.rows; ++i)
+    if (last.at(i, cfirst) >= 0) all.insert(static_cast<long>(last.at(i, cfirst)));
+  const std::vector<long> u(all.begin(), all.end());
+  if (u.size() <= kGrowthFrames) return u;
+  std::vector<long> picked;
+  for (size_t k = 0; k < kGrowthFrames; ++k) picked.push_back(u[(k * (u.size() - 1) + (kGrowthFrames - 1) / 2) / (kGrowthFrames - 1)]);
+  return picked;
+}
+
+// One frame: the bonds whose first failure came by `step`, with their state and mode of the last snapshot.
+void write_growth_frame(const Snapshot& last, const std::vector<BondRow>& rows, int cfirst, long step, const std::string& name,
+                        Outputs& out) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIntArray> state, mode;
+  vtkNew<vtkDoubleArray> first;
+  state->SetName("state"), mode->SetName("mode_tension0_shear1"), first->SetName("first_failure_step");
+  for (size_t i = 0; i < last.rows; ++i) {
+    const double f = last.at(i, cfirst);
+    if (f < 0 || f > step) continue;
+    pts->InsertNextPoint(rows[i].x);
+    state->InsertNextValue(rows[i].state);
+    mode->InsertNextValue(rows[i].tension >= rows[i].shear ? 0 : 1);
+    first->InsertNextValue(f);
+  }
+  write_vtp(out, name, pts, {state, mode}, {first});
+}
+
+// The growth of the cracks for ParaView's time slider, replayed from the last snapshot's first-failure
+// steps: crack_growth/step_<S>.vtp per frame, then crack_growth.pvd listing them with S as the time
+// (written last: the collection is whole or absent). Nothing when no bond failed.
+void write_crack_growth(const Snapshot& last, const std::vector<BondRow>& rows, int cfirst, Outputs& out) {
+  const std::vector<long> steps = growth_steps(last, cfirst);
+  if (steps.empty()) return;
+  std::filesystem::create_directories(std::filesystem::path(out.dir()) / "crack_growth");
+  std::string pvd = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  for (long step : steps) {
+    char name[64];
+    std::snprintf(name, sizeof name, "crack_growth/step_%010ld.vtp", step);
+    write_growth_frame(last, rows, cfirst, step, name, out);
+    pvd += "    <DataSet timestep=\"" + std::to_string(step) + "\" group=\"\" part=\"0\" file=\"" + name + "\"/>\n";
+  }
+  out.text("crack_growth.pvd", pvd + "  </Collection>\n</VTKFile>\n");
+}
+
 }  // namespace
 
 Report bonds(const std::string& path, const PostOptions& o, Outputs& out) {
@@ -212,6 +263,7 @@ Report bonds(const std::string& path, const PostOptions& o, Outputs& out) {
   write_failures_over_time(last, rows, c.first, out);
   write_cracks_vtp(last, rows, c, out);
   write_bonds_vtp(last, rows, c, out);
+  write_crack_growth(last, rows, c.first, out);
   // the pictures: the crack map and the drawn strengths against the Weibull law
   if (!o.no_png && !rows.empty()) add_crack_map(rows, o, r, out);
   if (c.strength >= 0) {

@@ -5,6 +5,35 @@
 #include "reports_detail.h"
 
 namespace fj::post {
+namespace {
+
+// Each branch's rows (those with a finite y) as a curve labelled "heating 300 -> 1500 K" or
+// "cooling 1500 -> 300 K"; the whole series unlabelled when it has no branch.
+std::vector<Curve> branch_curves(const DilatometryResult& d, const std::vector<double>& x, const std::vector<double>& y,
+                                 double yscale) {
+  std::vector<Curve> cs;
+  const auto rows = [&](size_t first, size_t last, const std::string& label) {
+    Curve c{{}, {}, label, false, false};
+    for (size_t i = first; i <= last && i < x.size(); ++i)
+      if (std::isfinite(y[i])) c.x.push_back(x[i]), c.y.push_back(y[i] * yscale);
+    if (!c.x.empty()) cs.push_back(std::move(c));
+  };
+  for (const ThermalBranch& b : d.branches)
+    rows(b.first, b.last, std::string(b.heating ? "heating " : "cooling ") + num(b.t_from) + " -> " + num(b.t_to) + " K");
+  if (cs.empty() && !x.empty()) rows(0, x.size() - 1, "");
+  return cs;
+}
+
+void thermal_plots(const Series& s, const DilatometryResult& d, Outputs& out) {
+  const auto& t = s.column("temperature");
+  out.png("strain_T.png", branch_curves(d, t, s.column("strain"), 1), "temperature [K]", "thermal strain", "dilatometry");
+  out.png("alpha_T.png", branch_curves(d, t, d.alpha, 1e6), "temperature [K]", "alpha [1e-6/K]", "expansion coefficient");
+  if (s.has("failed_elements"))
+    out.png("damage_T.png", branch_curves(d, t, s.column("failed_elements"), 1), "temperature [K]", "failed elements",
+            "damage against temperature");
+}
+
+}  // namespace
 
 // Dilatometry (kind "thermal"): temperature [K] and thermal strain per row, from a temperature
 // program (fix flatjoint/temperature); optional column failed_elements (damage against T).
@@ -35,16 +64,7 @@ Report thermal(const Series& s, const PostOptions& o, Outputs& out) {
     names.push_back("failed_elements");
   }
   out.text("dilatometry.csv", csv(names, cols));
-  if (!o.no_png) {
-    out.png("strain_T.png", {{t, e, "", false, false}}, "temperature [K]", "thermal strain", "dilatometry");
-    std::vector<double> ta, a;  // rows where alpha(T) is defined, in 1e-6/K
-    for (size_t i = 0; i < t.size(); ++i)
-      if (std::isfinite(d.alpha[i])) ta.push_back(t[i]), a.push_back(d.alpha[i] * 1e6);
-    out.png("alpha_T.png", {{ta, a, "", false, false}}, "temperature [K]", "alpha [1e-6/K]", "expansion coefficient");
-    if (damage)
-      out.png("damage_T.png", {{t, s.column("failed_elements"), "", false, false}}, "temperature [K]",
-              "failed elements", "damage against temperature");
-  }
+  if (!o.no_png) thermal_plots(s, d, out);
   return r;
 }
 

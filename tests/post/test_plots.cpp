@@ -4,9 +4,11 @@
 // maximum-likelihood Weibull law, and the calibration's achieved-over-target traces.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <filesystem>
+#include <png.h>
 
 #include "calibrate_plot.h"
 #include "calibrate_run.h"
@@ -120,4 +122,96 @@ TEST_CASE("fjcalibrate progress: the tension series so far gives percent of the 
   CHECK(progress_text(j, d, 10) ==
         "tension (0007): grip strain 0.00025 = 25 % of the 0.001 limit, stress 3 MPa (peak 8 MPa), 10 s, at most 30 s left "
         "(it stops after the peak)");
+}
+
+namespace {
+// The RGB pixels of a PNG (libpng's simplified API), row by row.
+struct Pixels {
+  unsigned width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  bool dark(unsigned x, unsigned y) const {
+    const unsigned char* p = &rgb[3 * (static_cast<size_t>(y) * width + x)];
+    return p[0] < 128 && p[1] < 128 && p[2] < 128;
+  }
+};
+Pixels read_png(const std::string& path) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_file(&img, path.c_str()) != 0);
+  img.format = PNG_FORMAT_RGB;
+  Pixels p{img.width, img.height, std::vector<unsigned char>(PNG_IMAGE_SIZE(img))};
+  REQUIRE(png_image_finish_read(&img, nullptr, p.rgb.data(), 0, nullptr) != 0);
+  return p;
+}
+// The frame's left edge: the first column dark over most of the middle rows.
+unsigned frame_left(const Pixels& p) {
+  const unsigned y0 = p.height / 5, y1 = 4 * p.height / 5;
+  for (unsigned x = 0; x < p.width / 2; ++x) {
+    unsigned dark = 0;
+    for (unsigned y = y0; y < y1; ++y) dark += p.dark(x, y);
+    if (dark > (y1 - y0) * 9 / 10) return x;
+  }
+  return 0;
+}
+// Pixels between the y label and the tick labels: the label's pixels are those dark in `with`
+// (the plot with its y label) and not in `without` (the same plot without it), left of the frame;
+// the gap is from its rightmost column to the leftmost dark column of the tick labels.
+int ylabel_gap(const Pixels& with, const Pixels& without) {
+  const unsigned frame = frame_left(without);
+  int label_right = -1, ticks_left = static_cast<int>(frame);
+  for (unsigned x = 0; x < frame; ++x)
+    for (unsigned y = 0; y < with.height; ++y) {
+      if (with.dark(x, y) && !without.dark(x, y)) label_right = std::max(label_right, static_cast<int>(x));
+      if (without.dark(x, y)) ticks_left = std::min(ticks_left, static_cast<int>(x));
+    }
+  return ticks_left - label_right - 1;
+}
+}  // namespace
+
+TEST_CASE("axis limits: a span below 1 % of the values is drawn around the value, not magnified", "[plots]") {
+  // damage_T.png of thermal case A: 7586 failed elements at every temperature
+  auto ab = axis_limits(7586, 7586);
+  CHECK(ab[0] == Approx(7586 * (1 - kFlatHalfRange)));
+  CHECK(ab[1] == Approx(7586 * (1 + kFlatHalfRange)));
+  CHECK(widest_tick_label(ab[0], ab[1]) <= 4);  // "7400", "7600", ...: no 7585.998
+  ab = axis_limits(8.607, 8.626);  // 0.2 % of alpha: the same rule
+  CHECK(ab[0] == Approx(8.6165 - 0.05 * 8.626));
+  CHECK(ab[1] == Approx(8.6165 + 0.05 * 8.626));
+  ab = axis_limits(-1.02, -1);  // 2 %: drawn as it is, 5 % of the span each side
+  CHECK(ab[0] == Approx(-1.021));
+  CHECK(ab[1] == Approx(-0.999));
+  CHECK(axis_limits(0, 0) == std::array<double, 2>{-1, 1});
+  CHECK(axis_limits(0, 1e-12)[1] == Approx(1e-12 * 1.05));  // a small span from zero is the whole range
+  const std::string png = fresh_test_dir("flat_png") + "/flat.png";
+  plot_png(png, {{{300, 800, 1500}, {7586, 7586, 7586}, "", false, false}}, "temperature [K]", "failed elements", "flat");
+  CHECK(png_problem(png).empty());
+}
+
+TEST_CASE("ticks as PLplot chooses them; the y label clear of long tick labels", "[plots]") {
+  CHECK(axis_tick(10) == Approx(2));
+  CHECK(axis_tick(4) == Approx(1));
+  CHECK(axis_tick(2) == Approx(0.5));
+  CHECK(axis_tick(1.2) == Approx(0.2));
+  CHECK(axis_tick(2.4e-4) == Approx(5e-5));
+  CHECK(widest_tick_label(-0.0105, -0.0100) == std::string("-0.0105").size());
+  CHECK(ylabel_offset(3) == 5);  // PLplot's own place for short labels
+  CHECK(ylabel_offset(9) > 0.8 * 9 + 0.5);
+  // a dilatometry strain of -0.01034 ... -0.01012: 8-character tick labels, apart from the y label
+  const std::string d = fresh_test_dir("ylabel_png");
+  const std::vector<Curve> strain = {{{300, 900, 1500}, {-0.01034, -0.01023, -0.01012}, "", false, false}};
+  plot_png(d + "/with.png", strain, "temperature [K]", "thermal strain", "");
+  plot_png(d + "/without.png", strain, "temperature [K]", "", "");
+  CHECK(widest_tick_label(-0.010351, -0.010109) == 8);
+  CHECK(ylabel_gap(read_png(d + "/with.png"), read_png(d + "/without.png")) >= 3);
+}
+
+TEST_CASE("legend corner: the one whose box covers the fewest points of the curves", "[plots]") {
+  const std::array<double, 4> unit{0, 1, 0, 1};
+  const Curve rising{{0, 1}, {0, 1}, "a", false, false}, falling{{0, 1}, {1, 0}, "b", false, false};
+  CHECK(legend_corner({rising}, unit, 0.3, 0.2) == LegendAt::top_left);
+  CHECK(legend_corner({falling}, unit, 0.3, 0.2) == LegendAt::top_right);
+  CHECK(legend_corner({rising, falling}, unit, 0.3, 0.2) == LegendAt::top_right);  // a tie: the first corner
+  // a curve along the top and one down the right side: only the bottom left is free
+  const Curve top{{0, 1}, {0.95, 0.95}, "top", false, false}, side{{0.95, 0.95}, {0, 1}, "side", false, false};
+  CHECK(legend_corner({top, side}, unit, 0.3, 0.2) == LegendAt::bottom_left);
 }

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -100,4 +102,68 @@ TEST_CASE("report: bond columns of another compute ID with --compute-id, else na
   CHECK(r.text("broken") == "1");
   CHECK(r.text("element_failures_tension") == "12");
   CHECK(r.text("snapshot_step") == "5");
+}
+
+TEST_CASE("report: crack_growth.pvd lists a frame per first-failure step with its file, each frame the bonds failed by then", "[report]") {
+  const std::string d = fresh_test_dir("report_growth");
+  const std::string dump = d + "/bd.dump";
+  // five bonds: first failures at steps 100, 100, 250, none, 400
+  std::string head = "ITEM: TIMESTEP\n500\nITEM: NUMBER OF ENTRIES\n5\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 1\n0 1\nITEM: ENTRIES";
+  for (int k = 1; k <= 13; ++k) head += " c_fjl[" + std::to_string(k) + "]";
+  std::ofstream(dump) << head << "\n"
+                      << "1 2 0.1 0 0.5 0 0 1 0 16 0 2 100\n"
+                      << "2 3 0.2 0 0.5 0 0 1 0 16 0 2 100\n"
+                      << "3 4 0.3 0 0.5 0 0 1 8 4 4 1 250\n"
+                      << "4 5 0.4 0 0.5 0 0 1 16 0 0 0 -1\n"
+                      << "5 6 0.5 0 0.5 0 0 1 8 8 0 1 400\n";
+  std::vector<std::string> written;
+  PostOptions o;
+  o.no_png = true;
+  Outputs out(d + "/out", written);
+  bonds(dump, o, out);
+  std::ifstream pvd(out.dir() + "/crack_growth.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  const std::regex entry("<DataSet timestep=\"([0-9]+)\" group=\"\" part=\"0\" file=\"([^\"]+)\"/>");
+  std::vector<long> steps;
+  std::vector<int> points;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
+    steps.push_back(std::stol((*it)[1]));
+    std::ifstream vtp(out.dir() + "/" + (*it)[2].str());
+    REQUIRE(vtp.good());
+    const std::string body((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
+    std::smatch n;
+    REQUIRE(std::regex_search(body, n, std::regex("NumberOfPoints=\"([0-9]+)\"")));
+    points.push_back(std::stoi(n[1]));
+  }
+  CHECK(text.rfind("<VTKFile type=\"Collection\"", 30) != std::string::npos);
+  CHECK(steps == std::vector<long>{100, 250, 400});
+  CHECK(points == std::vector<int>{2, 3, 4});
+  CHECK(written.back() == out.dir() + "/crack_growth.pvd");  // the collection after its frames
+}
+
+TEST_CASE("report: crack growth of many failure steps thinned to kGrowthFrames frames, the first and last kept", "[report]") {
+  const std::string d = fresh_test_dir("report_growth_many");
+  const std::string dump = d + "/bd.dump";
+  const int n = 3 * static_cast<int>(kGrowthFrames) + 1;
+  std::ofstream f(dump);
+  f << "ITEM: TIMESTEP\n9000\nITEM: NUMBER OF ENTRIES\n" << n << "\nITEM: BOX BOUNDS mm mm mm\n0 1\n0 1\n0 1\nITEM: ENTRIES";
+  for (int k = 1; k <= 13; ++k) f << " c_fjl[" << k << "]";
+  f << "\n";
+  for (int i = 0; i < n; ++i) f << i + 1 << " " << i + 2 << " 0.5 0.5 0.5 0 0 1 0 16 0 2 " << 10 * (i + 1) << "\n";
+  f.close();
+  std::vector<std::string> written;
+  PostOptions o;
+  o.no_png = true;
+  Outputs out(d + "/out", written);
+  bonds(dump, o, out);
+  std::ifstream pvd(out.dir() + "/crack_growth.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  const std::regex entry("timestep=\"([0-9]+)\"");
+  std::vector<long> steps;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
+    steps.push_back(std::stol((*it)[1]));
+  REQUIRE(steps.size() == kGrowthFrames);
+  CHECK(steps.front() == 10);
+  CHECK(steps.back() == 10L * n);
+  CHECK(std::is_sorted(steps.begin(), steps.end()));
 }
