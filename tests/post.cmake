@@ -28,6 +28,9 @@ find_package(PNG REQUIRED)  # the plot tests read pixels back (libpng's simplifi
 target_link_libraries(fjpost_tests PRIVATE fjpost_report Catch2::Catch2 nlohmann_json::nlohmann_json PNG::PNG)
 target_include_directories(fjpost_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/kernel)  # fnv1a.h
 target_compile_definitions(fjpost_tests PRIVATE FJ_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}" FJ_POST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/post/data")
+# the docs test runs `fjpost -h` against docs/fjpost.md's synopsis and options table
+target_compile_definitions(fjpost_tests PRIVATE FJ_FJPOST="$<TARGET_FILE:fjpost>" FJ_DOCS="${CMAKE_SOURCE_DIR}/docs")
+add_dependencies(fjpost_tests fjpost)
 catch_discover_tests(fjpost_tests TEST_PREFIX "fjpost: ")
 set(FJ_POST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/post/data")
 set(FJ_POST_OUT "${CMAKE_CURRENT_BINARY_DIR}/fjpost_out")
@@ -126,3 +129,9 @@ add_test(NAME "examples: progress line of a series without a step column"
          COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && progress_line 'thermal_shock m = inf, dT = 40 K, quench' '${FJ_POST_DATA}/shock_series.txt' time_s 0.8 failures_tension 1 elements 'then the soak' 10")
 set_tests_properties("examples: progress line of a series without a step column" PROPERTIES PASS_REGULAR_EXPRESSION
   "^thermal_shock m = inf, dT = 40 K, quench: time_s 0.4 = 50 % of 0.8, failures_tension 40 elements \\(peak 40 elements\\), 10 s, 10 s left at this rate \\(then the soak\\)\n$")
+# a there-and-back path (the dilatometry cycle 300 -> 1500 -> 300 K): 1,800 K of 2,400 moved = 75 %,
+# 30 s in: 10 s left; counts printed whole (26275, not 2.628e+04); at the end of the path "this phase done"
+add_test(NAME "examples: progress line along a there-and-back path, counts whole, a phase done"
+         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && f=\$(mktemp) && printf '# raw step temperature failed_tension\\n1 300 26230\\n2 900 26231\\n3 1500 26250\\n4 900 26275\\n' > \$f && progress_line c \$f temperature 300:1500:300 failed_tension 1 elements n 30 && echo '5 300 26311' >> \$f && progress_line c \$f temperature 300:1500:300 failed_tension 1 elements n 40; rm -f \$f")
+set_tests_properties("examples: progress line along a there-and-back path, counts whole, a phase done" PROPERTIES PASS_REGULAR_EXPRESSION
+  "^c: temperature 900 = 75 % of the path 300 -> 1500 -> 300, failed_tension 26275 elements \\(peak 26275 elements\\), 30 s, 10 s left at this rate \\(n\\)\nc: temperature 300 = 100 % of the path 300 -> 1500 -> 300, failed_tension 26311 elements \\(peak 26311 elements\\), 40 s, this phase done \\(n\\)\n$")

@@ -125,7 +125,7 @@ one() {  # case
   wait "$run" || { progress_stop; tail -n 15 screen >&2; echo "thermal: case $c failed" >&2; return 1; }
   progress_stop
   awk -v s="$t0" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
-  local nst n i
+  local nst n i title
   rm -f screen && gzip -9f log   # screen = log; the log kept compressed
   if [ -f tension_series.txt ]; then
     "$build/fjpost" tension_series.txt --out tension.fjpost > tension.fjpost.txt || echo "thermal: fjpost on the tension series of case $c failed" >&2
@@ -133,12 +133,13 @@ one() {  # case
   if [ ! -f cool_raw.txt ]; then cd .. && return 0; fi
   nst=$(awk 'END { print NR - 2 }' cool_raw.txt)
   series cool_raw.txt $(for ((i = 0; i <= nst; i++)); do echo "bd_1_$i.dump"; done) > cool_series.txt
-  "$build/fjpost" cool_series.txt --out cool.fjpost --alpha-window $((2 * dtstep)) > cool.fjpost.txt
+  title="case $c: alpha matrix $a1, inclusion $a2 /K"
+  "$build/fjpost" cool_series.txt --out cool.fjpost --alpha-window $((2 * dtstep)) --title "$title, cooled $tref -> $tlow K" > cool.fjpost.txt
   if [ "$cycle" = 1 ]; then
     n=$(awk 'END { print NR - 2 }' dil_raw.txt) nst=$((n / 2))
     series dil_raw.txt $(for ((i = 0; i <= nst; i++)); do echo "bd_2_$i.dump"; done) \
       $(for ((i = 1; i <= nst; i++)); do echo "bd_3_$i.dump"; done) > dil_series.txt
-    "$build/fjpost" dil_series.txt --out dil.fjpost --alpha-window $((2 * dtstep)) > dil.fjpost.txt
+    "$build/fjpost" dil_series.txt --out dil.fjpost --alpha-window $((2 * dtstep)) --title "$title, cycle $tlow -> $tref -> $tlow K" > dil.fjpost.txt
   fi
   crackmap cracks_cooled.dump "$R" "$L0" > cracks_by_shell.md || echo "thermal: crack map of case $c failed" >&2
   gzip -9f cracks_cooled.dump
@@ -151,7 +152,7 @@ one() {  # case
     --also pair_interface_shear.txt --also pair_inclusion_tension.txt --also pair_inclusion_shear.txt \
     --label "matrix, tension" --label "matrix, shear" --label "interface, tension" --label "interface, shear" \
     --label "inclusion, tension" --label "inclusion, shear" --xlabel "temperature [K]" --ylabel "failed elements" \
-    --title "case $c: alpha matrix $a1, inclusion $a2 /K" > /dev/null
+    --title "$title, cooled $tref -> $tlow K" > /dev/null
   mv "bd_1_$(awk 'END { print NR - 2 }' cool_raw.txt).dump" bonds_cooled.dump && rm -f bd_*.dump   # kept: the cooled cell's bonds
   cd ..
 }

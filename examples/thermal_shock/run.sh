@@ -52,7 +52,7 @@ one_bar() {  # "m dT": runs in m_<m>_dT_<dT>
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
   "$build/fjpost" tension_series.txt --out fjpost --no-png > fjpost.txt
   # the quench: temperatures and failures against time; spheres.vtp with temperature and damage
-  "$build/fjpost" shock_series.txt shock_atoms.dump shock_bonds.dump --out shock_fjpost > shock_fjpost.txt
+  "$build/fjpost" shock_series.txt shock_atoms.dump shock_bonds.dump --out shock_fjpost --title "m = $m, dT = $dT K, h $h W/(m^2 K)" > shock_fjpost.txt
 }
 # the apparent conductivity of this packing (a periodic cell of the same spheres and gap): the Biot number
 read -r rmin rmax _ < <(awk -v n="$count" 'BEGIN { s = (5000 / n) ^ (1 / 3); printf "%.6g %.6g %.6g\n", 0.5e-3 * s, 0.83e-3 * s, 1e-4 * s }')

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <cstdio>
+#include <map>
 #include <regex>
 #include <string>
 #include <vector>
@@ -166,4 +168,52 @@ TEST_CASE("report: crack growth of many failure steps thinned to kGrowthFrames f
   CHECK(steps.front() == 10);
   CHECK(steps.back() == 10L * n);
   CHECK(std::is_sorted(steps.begin(), steps.end()));
+}
+
+namespace {
+std::string file_text(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+// What a command prints on stdout.
+std::string command_output(const std::string& command) {
+  std::string text;
+  FILE* p = popen(command.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char b[4096];
+  for (size_t n; (n = std::fread(b, 1, sizeof b, p)) > 0;) text.append(b, n);
+  pclose(p);
+  return text;
+}
+// Each option of a text and its choices ("a|b|c" or CLI11's "{a,b,c}" written as "a|b|c"; "" without).
+std::map<std::string, std::string> options_in(const std::string& text, const std::regex& pattern) {
+  std::map<std::string, std::string> o;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern); it != std::sregex_iterator(); ++it) {
+    std::string choices = (*it)[2];
+    std::replace(choices.begin(), choices.end(), ',', '|');
+    o[(*it)[1]] = choices;
+  }
+  return o;
+}
+}  // namespace
+
+TEST_CASE("docs/fjpost.md: the synopsis has the options and choices of fjpost -h, each in the options table", "[report]") {
+  const std::string help = command_output(std::string("'") + FJ_FJPOST + "' -h");
+  const std::string doc = file_text(std::string(FJ_DOCS) + "/fjpost.md");
+  const size_t a = doc.find("```\n"), b = doc.find("```", a + 4);
+  REQUIRE(b != std::string::npos);
+  const std::string synopsis = doc.substr(a, b - a);
+  // -h: "  --kind TEXT:{tension,cyclic,...}"; the synopsis: "[--kind tension|cyclic|...]" (a value in
+  // capitals or digits is a placeholder, not a choice)
+  auto from_help = options_in(help, std::regex("\n +(--[a-zA-Z0-9-]+|-h,--help)(?: [A-Z]+:\\{([^}]*)\\})?"));
+  from_help.erase("-h,--help");
+  const auto from_doc = options_in(synopsis, std::regex("\\[?(--[a-zA-Z0-9-]+)(?: ([a-z]+(?:\\|[a-z]+)+))?"));
+  REQUIRE(from_help.size() > 20);
+  CHECK(from_doc == from_help);
+  const size_t t0 = doc.find("## Options"), t1 = doc.find("\n## ", t0 + 4);
+  const std::string table = doc.substr(t0, t1 - t0);
+  for (const auto& [option, choices] : from_help) {
+    INFO(option);
+    CHECK(std::regex_search(table, std::regex("`" + option + "`")));
+  }
 }
