@@ -133,7 +133,7 @@ one() {  # case
   if [ ! -f cool_raw.txt ]; then cd .. && return 0; fi
   nst=$(awk 'END { print NR - 2 }' cool_raw.txt)
   series cool_raw.txt $(for ((i = 0; i <= nst; i++)); do echo "bd_1_$i.dump"; done) > cool_series.txt
-  title="case $c: alpha matrix $a1, inclusion $a2 /K"
+  title="case $c"
   "$build/fjpost" cool_series.txt --out cool.fjpost --alpha-window $((2 * dtstep)) --title "$title, cooled $tref -> $tlow K" > cool.fjpost.txt
   if [ "$cycle" = 1 ]; then
     n=$(awk 'END { print NR - 2 }' dil_raw.txt) nst=$((n / 2))
@@ -152,7 +152,7 @@ one() {  # case
     --also pair_interface_shear.txt --also pair_inclusion_tension.txt --also pair_inclusion_shear.txt \
     --label "matrix, tension" --label "matrix, shear" --label "interface, tension" --label "interface, shear" \
     --label "inclusion, tension" --label "inclusion, shear" --xlabel "temperature [K]" --ylabel "failed elements" \
-    --title "$title, cooled $tref -> $tlow K" > /dev/null
+    --title "$title (alpha matrix $a1, inclusion $a2 /K), cooled $tref -> $tlow K" --headroom 0.9 > /dev/null
   mv "bd_1_$(awk 'END { print NR - 2 }' cool_raw.txt).dump" bonds_cooled.dump && rm -f bd_*.dump   # kept: the cooled cell's bonds
   cd ..
 }
