@@ -1,7 +1,8 @@
 // Plots and the pictures of issue 19 (post/lib/plot.h, crack_map.h, weibull_fit.h,
 // calibrate_plot.h) against closed forms: plain axis numbers, the crack map's modes, axes and
 // pixels, the Kolmogorov-Smirnov distance of a quantile sample (1 / (2 n) exactly), the
-// maximum-likelihood Weibull law, and the calibration's achieved-over-target traces.
+// maximum-likelihood Weibull law, the calibration's achieved-over-target traces, and the plot
+// rules of issue 30: flat ranges, PLplot's ticks, the y label clear of the ticks (pixels), the legend corner.
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 // fjpost's reports (post/lib/report.h, reports.h): the table and the JSON of a report, the JSON
-// values parsed back, the analyses of whole inputs, and bond dumps of another compute ID.
+// values parsed back, the analyses of whole inputs, bond dumps of another compute ID, the crack
+// growth collection parsed back, the spheres' sizes for ParaView, and docs/fjpost.md against -h.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -12,6 +13,12 @@
 #include <regex>
 #include <string>
 #include <vector>
+
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include "report.h"
 #include "reports.h"
@@ -215,5 +222,28 @@ TEST_CASE("docs/fjpost.md: the synopsis has the options and choices of fjpost -h
   for (const auto& [option, choices] : from_help) {
     INFO(option);
     CHECK(std::regex_search(table, std::regex("`" + option + "`")));
+  }
+}
+
+TEST_CASE("report: spheres.vtp sizes the spheres for ParaView: diameter_m (a Glyph sphere of radius 0.5) is twice radius_m", "[report]") {
+  std::vector<std::string> written;
+  Outputs out(fresh_dir("spheres_size"), written);
+  PostOptions o;
+  o.no_png = true;
+  const std::string dump = std::string(FJ_POST_DATA) + "/shock_atoms.dump";
+  o.inputs = {dump};
+  atoms(dump, o, out);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((out.dir() + "/spheres.vtp").c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  vtkDataArray* r = pd->GetPointData()->GetArray("radius_m");
+  vtkDataArray* d = pd->GetPointData()->GetArray("diameter_m");
+  REQUIRE(r != nullptr);
+  REQUIRE(d != nullptr);
+  REQUIRE(pd->GetNumberOfPoints() == 3);
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) {
+    CHECK(r->GetTuple1(i) > 0);
+    CHECK(d->GetTuple1(i) == 2 * r->GetTuple1(i));
   }
 }
