@@ -9,9 +9,13 @@
 # per bond ((b) - (a)) / bonds; then 2 ranks against 1 (parallel efficiency = T1 / (2 T2), best
 # of each), the element-count table (1, 4, 16, 32 elements) and the cost against specimen size.
 # YADE (JCFpm, one thread, its peak memory) runs on the same spheres and pairs when `yade` is installed (Debian: apt-get
-# install yade; not a set-up requirement).
+# install yade; not a set-up requirement). ESyS-Particle (BrittleBeamPrms bonds, bench/esys_bonded.py; 1 master + 1
+# worker under mpirun against 1 liggghts-fj rank) runs interleaved with the intact flat joints on a touching FCC
+# lattice (CELLS^3 x 4 spheres, R = 1 mm, no jitter: ESyS's bonds rest at r_i + r_j, so only touching pairs are
+# stress-free in both codes) when `esysparticle` is installed (Debian: apt-get install esys-particle; not a set-up
+# requirement).
 #   usage: bench/run_side_by_side.sh [BUILD=build] [CELLS=17] [STEPS=500] [ROUNDS=5]
-#   FJ_SIDE_PARTS="pairs ranks elements sizes yade softening" (default: all), FJ_SIDE_SIZES="11 17 27 37"
+#   FJ_SIDE_PARTS="pairs ranks elements sizes yade esys softening" (default: all), FJ_SIDE_SIZES="11 17 27 37"
 #   part softening: the failing case (c) with brittle elements and with softening ones (bench.in -var soft 1),
 #   interleaved, for each fracture-energy pair of FJ_SIDE_SOFT="G_I:G_II ..." (default "1:5 5:25" J/m^2):
 #   time, peak memory, damaged bonds, bytes per damaged bond
@@ -23,7 +27,7 @@ build=$(cd "${1:-$here/../build}" && pwd)
 cells=${2:-17}
 steps=${3:-500}
 rounds=${4:-5}
-parts=${FJ_SIDE_PARTS:-pairs ranks elements sizes yade softening}
+parts=${FJ_SIDE_PARTS:-pairs ranks elements sizes yade esys softening}
 sizes=${FJ_SIDE_SIZES:-11 17 27 37}
 work=${FJ_BENCH_DIR:-$here/out/side_by_side}
 mkdir -p "$work" && cd "$work"
@@ -188,5 +192,56 @@ if has yade; then
             printf "\n" }' yade.log | tee yade_table.txt
   else
     echo "yade: not installed (apt-get install yade), skipped"
+  fi
+fi
+
+# ---- ESyS-Particle BrittleBeam bonds against the intact flat joints, touching FCC lattice, interleaved
+# (the order of the two codes flips every round); one liggghts-fj rank against ESyS's 1 master + 1 worker.
+# Wall: the loop times. CPU: ESyS's worker over its loop (bench/esys_bonded.py), liggghts-fj's process CPU of a
+# STEPS-step run less that of a 0-step run of the same deck (set-up alike), so that a loaded machine's share of
+# the cores, which hits the two codes' wall times unevenly (ESyS runs two busy processes), drops out.
+if has esys; then
+  if command -v esysparticle > /dev/null; then
+    fcc=fcc_$cells.data
+    [ -f "$fcc" ] || "$build/fj_lattice" "$fcc" "$cells" "$cells" "$cells" 0.001 0 1 > /dev/null
+    fj_cpu() {  # fj_cpu STEPS LOG: one intact run on the FCC lattice; prints its process CPU seconds
+      /usr/bin/time -f "CPU_S %U %S %M" "$build/liggghts-fj" -log none -echo none -var case 1 -var data "$fcc" \
+        -var steps "$1" -in "$here/bench.in" > "$2" 2>&1
+      awk '/^CPU_S/ { print $2 + $3 }' "$2"
+    }
+    fj_rss() {  # fj_rss LOG: the run's peak RSS [kB]
+      awk '/^CPU_S/ { print $4 }' "$1"
+    }
+    : > esys.txt
+    for r in $(seq "$rounds"); do
+      order="fj esys"; [ $((r % 2)) = 0 ] && order="esys fj"
+      for code in $order; do
+        if [ "$code" = fj ]; then
+          c0=$(fj_cpu 0 "esys_fj0.r$r.log"); c1=$(fj_cpu "$steps" "esys_fj.r$r.log")
+        else
+          mpirun -np 2 esysparticle "$here/esys_bonded.py" "$fcc" "$steps" > "esys.r$r.log" 2>&1 || true
+        fi
+      done
+      echo "$(awk '/^Loop time of/ { print $4, $12 } /installed [0-9]+ bonds/ { print $3 }' "esys_fj.r$r.log" | xargs) $c1 $c0 $(fj_rss "esys_fj.r$r.log")" \
+        "$(awk '/^ESYS BrittleBeam/ { gsub(/,/, ""); print $12, $5, $18, $22, $26, $33, $37 }' "esys.r$r.log")" >> esys.txt
+    done
+    # per round: fj bonds loop atoms cpu_run cpu_setup rss_kb, esys loop bonds worker_cpu master_cpu worker_MB displacement master_MB
+    awk -v steps="$steps" '
+      NF < 13 { bad++; next }
+      { n++; fjc = $4 - $5; if (n == 1 || $2 < fj) fj = $2; if (n == 1 || $7 < es) es = $7; if (n == 1 || fjc < fjcpu) fjcpu = fjc
+        if (n == 1 || $9 < escpu) escpu = $9; ratio[n] = $7 / $2; cratio[n] = $9 / fjc; if ($6 > rss) rss = $6
+        atoms = $3; fjb = $1; esb = $8; if ($11 > wmb) wmb = $11; if ($13 > mmb) mmb = $13; mshare += $10 / $7; wshare += $9 / $7; disp = $12 }
+      END { if (n == 0) { print "esys: no result (esys.r*.log)"; exit }
+        printf "ESyS-Particle on the touching FCC lattice: %d spheres, %d flat joints, %d ESyS bonds, %d steps, %d rounds%s\n", atoms, fjb, esb, steps, n, bad ? sprintf(" (%d failed)", bad) : ""
+        printf "  %-40s %14s %14s %20s %20s %10s\n", "code", "wall us/p-s", "CPU us/p-s", "x fj, wall (bests)", "x fj, CPU (bests)", "peak MB"
+        printf "  %-40s %14.3f %14.3f %20s %20s %10.1f\n", "liggghts-fj intact, 1 rank", fj / steps / atoms * 1e6, fjcpu / steps / atoms * 1e6, "1", "1", rss / 1024
+        printf "  %-40s %14.3f %14.3f %20.2f %20.2f %10.1f\n", "ESyS BrittleBeam, 1 master + 1 worker", es / steps / atoms * 1e6, escpu / steps / atoms * 1e6, es / fj, escpu / fjcpu, wmb
+        printf "  medians of the per-round ratios: wall %.2f, CPU %.2f\n", median(ratio, n), median(cratio, n)
+        printf "  ESyS CPU over its loop time (means of the rounds): worker %.2f, master %.2f (ESyS peak MB: the worker'"'"'s; the master'"'"'s %.1f MB besides); largest displacement after 22 steps %s m\n", wshare / n, mshare / n, mmb, disp }
+      function median(v, n,   i, j, x) { for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (v[j] < v[i]) { x = v[i]; v[i] = v[j]; v[j] = x }
+        return n % 2 ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1]) }' \
+      esys.txt | tee esys_table.txt
+  else
+    echo "esys: not installed (apt-get install esys-particle), skipped"
   fi
 fi
