@@ -17,6 +17,9 @@ extern "C" __attribute__((visibility("default"))) int MPI_Abort(MPI_Comm comm, i
   return PMPI_Abort(comm, code);
 }
 
+volatile std::sig_atomic_t file_size_limit_hit = 0;
+void remember_file_size_limit(int) { file_size_limit_hit = 1; }
+
 // Whether every line LIGGGHTS wrote to the log reached the file (nullptr: no log).
 bool log_written(FILE* log) { return !log || (std::fflush(log) == 0 && !std::ferror(log)); }
 
@@ -29,9 +32,13 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &int_action, nullptr);
   usr1_action.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
   sigaction(SIGUSR1, &usr1_action, nullptr);
-  // a file-size limit (ulimit -f) fails a write with EFBIG, which the writers check and report,
-  // instead of killing the run with SIGXFSZ (as fjpost, fj_pack and fjcalibrate do)
-  std::signal(SIGXFSZ, SIG_IGN);
+  // a file-size limit (ulimit -f) fails a write with EFBIG, which the add-on's writers check and
+  // report, instead of killing the run with SIGXFSZ (as fjpost, fj_pack and fjcalibrate do); LIGGGHTS'
+  // own writers (dump, write_restart, fix print) do not check theirs: the signal is remembered and
+  // the run's end says a file was cut short, exit 1
+  struct sigaction xfsz_action {};
+  xfsz_action.sa_handler = remember_file_size_limit;
+  sigaction(SIGXFSZ, &xfsz_action, nullptr);
 
   MPI_Init(&argc, &argv);
   int rank = 0;
@@ -52,6 +59,9 @@ int main(int argc, char** argv) {
   if (!log_whole || !screen_whole)
     std::fprintf(stderr, "liggghts-fj: the %s could not be written whole (a full disk or a file-size limit); "
                  "the run itself ended\n", !log_whole ? "log file" : "screen output");
+  if (file_size_limit_hit)
+    std::fprintf(stderr, "liggghts-fj: a file reached the file-size limit (ulimit -f): dumps, restart files "
+                 "and series written in this run may be cut short; the run itself ended\n");
   MPI_Finalize();
-  return log_whole && screen_whole ? 0 : 1;
+  return log_whole && screen_whole && !file_size_limit_hit ? 0 : 1;
 }

@@ -96,6 +96,7 @@ fj_bad_input("softening law that would snap back" "the softening law of atom typ
 fj_bad_input("misspelt per-pair property" "fix fj8 all property/global flatjointRadiusMultipler: no flat-joint property is called flatjointRadiusMultipler; did you mean flatjointRadiusMultiplier\\?" -var rmul_name flatjointRadiusMultipler)
 fj_bad_input("misspelt vector property" "no flat-joint property is called flatjointElement; did you mean flatjointElements\\?" -var elements_name flatjointElement)
 fj_bad_input("nan for a property" "fix fj1 all property/global flatjointYoungsModulus: 'nan' \\(value 1 of 1 \\(types 1 1\\)\\) is not a finite number; allowed > 0 Pa" -var emod nan)
+fj_bad_input("flat-joint property under an alias of property/global" "fix fj8 all property/atomtypepair flatjointRadiusMultiplier: flat-joint properties are read from fix property/global only" -var rmul_style property/atomtypepair)
 fj_bad_input("inf for a property" "flatjointInstallGap: 'inf' \\(value 1 of 1 \\(types 1 1\\)\\) is not a finite number; allowed >= 0 m" -var gap inf)
 fj_bad_input("unsupported tangential model" "tangential tan_luding .* is not supported with cohesion flatjoint" -var tangential tan_luding)
 

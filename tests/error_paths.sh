@@ -17,8 +17,9 @@ cases=(
   "refusal|-var dt 1 -in $decks/bad_input.in|ERROR: flatjoint: timestep 1 s is above the stable limit|yes"
   "stop0|-var same 1 -var same_at -0.005 -in $decks/bad_input.in|ERROR on proc 0: flatjoint: non-finite force or torque .* at step 0|yes"
   "stop1|-var same 1 -var same_at 0.005 -in $decks/bad_input.in|ERROR on proc [01]: flatjoint: non-finite force or torque .* at step 0|${FJ_LOG_RANK1:-no}"
-  "own_one|-in own_one.in|ERROR on proc 0: Cannot open input script no_such_file.in|${FJ_LOG_OWN_ONE:-no}"
+  "own_one|-in own_one.in|ERROR on proc 0: Cannot open input script no_such_file.in|${FJ_LOG_OWN_ONE:-yes}"
   "own_all|-in own_all.in|ERROR: Unknown command: no_such_command 1|yes"
+  "own_universe|-nosuchflag -in own_all.in|ERROR: Invalid command-line argument|no"
   "own_fix|-var thermal 7 -in $decks/bad_input.in|ERROR: Fix property/global \\(id th3\\): There is already a fix|yes"
 )
 fail=0
@@ -45,7 +46,7 @@ for c in "${cases[@]}"; do
       [ $rc != 0 ] || { echo "FAIL $n: exit status 0"; fail=1; }
       check "$n" "screen.$n" "$re"
       # the log: LIGGGHTS' first line survives the abort; the message in it where it can be
-      if ! grep -aq '^LIGGGHTS (Version' "log.$n" 2>/dev/null; then echo "FAIL $n: log.$n lost its first line"; fail=1; fi
+      if [ "$name" != own_universe ] && ! grep -aq '^LIGGGHTS (Version' "log.$n" 2>/dev/null; then echo "FAIL $n: log.$n lost its first line"; fail=1; fi
       [ "$want_log" = yes ] && [ ! "$name" = stop1 -o "$how" != mpirun2 ] && check "$n" "log.$n" "$re"
       [ "$name" = stop1 ] && [ "$how" = mpirun2 ] && [ "$want_log" = yes ] && check "$n" "log.$n" "$re"
     done

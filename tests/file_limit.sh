@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Under a file-size limit (ulimit -f) liggghts-fj reports the failed write and exits 1: the JSON of
-# flatjoint/stiffness is whole or absent (no .part left, the moduli still printed), and a log file cut
-# short is reported at the end. Before, SIGXFSZ killed the run with no message and left t.json.part.
+# flatjoint/stiffness is whole or absent (no .part left, the moduli still printed), and a log file or
+# a LIGGGHTS dump cut short is reported at the end. Before, SIGXFSZ killed the run with no message and left t.json.part.
 # Usage: file_limit.sh BUILD_DIR DECKS_DIR
 set -u
 build=$1 decks=$2
@@ -39,4 +39,8 @@ run_limited log -log log.txt "${cell[@]}" -var opts "tension bot top z"
 grep -q '^rc=1$' out.txt || fail "exit status not 1 with the log cut short"
 grep -q 'liggghts-fj: the log file could not be written whole' out.txt || fail "no message for the log"
 grep -q 'STATIC: done' out.txt || fail "the run did not end"
+# 3. a LIGGGHTS dump (600 bytes; its writer checks nothing) above a 256-byte limit: reported at the end, exit 1
+run_limited 256 -log none "${cell[@]}" -var opts "tension bot top z" -var dump 1
+grep -q '^rc=1$' out.txt || fail "exit status not 1 with the dump cut short"
+grep -q 'liggghts-fj: a file reached the file-size limit (ulimit -f): dumps, restart files' out.txt || fail "no message for the dump"
 echo "PASS: file-size limit reported (JSON whole or absent, log cut short reported)"

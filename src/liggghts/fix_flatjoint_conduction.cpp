@@ -169,7 +169,8 @@ void FixFlatJointConduction::refuse_held_atoms() const {
       refuse(lmp, std::string(kMe) + "group " + group->names[igroup] + " and the group " + group->names[f->igroup] +
                       " whose temperatures fix " + f->id + " flatjoint/temperature prescribes share " +
                       std::to_string(both) + " atoms: a prescribed temperature is held, not conducted; give the "
-                      "conduction the other atoms (group free subtract all " + group->names[f->igroup] + ")");
+                      "conduction the other atoms (group free subtract " + group->names[igroup] + " " +
+                      group->names[f->igroup] + ")");
   }
 }
 

@@ -300,7 +300,11 @@ void FlatJointBond::retire_departed(bool in_run) {
       // stiffness (docs: "Bond range")
       const int jtype = j >= 0 ? atom->type[j] : atom->type[i];
       const bool i_first = atom->tag[i] < tag_j;
-      const fj::Pair now = j >= 0 ? canonical_pair_ordered(i_first ? i : j, i_first ? j : i) : canonical_pair_ordered(i, i);
+      fj::Pair now = j >= 0 ? canonical_pair_ordered(i_first ? i : j, i_first ? j : i) : canonical_pair_ordered(i, i);
+      // a ghost's thermal strain is not forwarded yet at this point (the thermal fix does it before
+      // the forces): take atom i's for both ends, as for a partner not found
+      if (j >= nlocal && i_first) now.e2 = now.e1;
+      if (j >= nlocal && !i_first) now.e1 = now.e2;
       const fj::Result r = fj::retire(bond, now, params(atom->type[i], jtype, now.r1, now.r2), layout_, step);
       // each bond once: on its lower tag's owner, or where its one record is shared by both owners
       if (atom->tag[i] < tag_j || (j >= 0 && j < nlocal)) count_failures(r);

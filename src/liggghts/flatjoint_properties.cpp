@@ -116,17 +116,20 @@ std::string value_place(const fj::PropertySpec& s, int k, int count, int columns
 
 }  // namespace
 
-void check_property_global(LAMMPS* lmp, int narg, char** arg) {
+void check_property_global(LAMMPS* lmp, int narg, char** arg, const char* style) {
   if (narg < 5 || strncmp(arg[3], "flatjoint", 9) != 0) return;
-  const std::string command = std::string("fix ") + arg[0] + " " + arg[1] + " property/global " + arg[3];
+  const std::string command = std::string("fix ") + arg[0] + " " + arg[1] + " " + style + " " + arg[3];
+  if (strcmp(style, "property/global") != 0)
+    refuse(lmp, command + ": flat-joint properties are read from fix property/global only; give 'fix " + arg[0] + " " +
+                    arg[1] + " property/global " + arg[3] + " ...'");
   const fj::PropertySpec* s = fj::find_property(arg[3]);
   if (!s)
     refuse(lmp, command + ": no flat-joint property is called " + arg[3] + "; did you mean " +
                     fj::closest_property(arg[3]).name + "? (liggghts-fj -h lists them, docs/cohesion_flatjoint.md)");
   const int first = first_value(arg[4]);
   double columns = 0;
-  if (first == 6 && narg > 5 && !parse_number(arg[5], columns))
-    refuse(lmp, command + " " + arg[4] + ": the number of types '" + arg[5] + "' is not a number");
+  if (first == 6 && narg > 5 && (!parse_number(arg[5], columns) || columns != std::floor(columns) || columns < 1 || columns > 1e4))
+    refuse(lmp, command + " " + arg[4] + ": the number of types '" + arg[5] + "': allowed a whole number in 1..10000");
   const int count = narg - first;
   for (int k = 0; k < count; ++k) {
     double v = 0;

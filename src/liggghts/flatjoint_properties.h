@@ -53,7 +53,8 @@ DeckProperties read_properties(LAMMPS_NS::LAMMPS* lmp);
 // made: a NAME that starts with "flatjoint" must be a flat-joint property (else refused, naming the
 // nearest one) and its values must be finite numbers (else refused, naming the property, the value
 // and its place). Other names are LIGGGHTS' business and pass unchecked.
-void check_property_global(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
+// `style` is the fix style the deck used: a flat-joint NAME under another than property/global is refused.
+void check_property_global(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg, const char* style);
 
 // What the forces depend on besides the atoms, for the exact continuation of a run: the
 // element layout, the flat-joint laws and the values of every property/global fix (the deck's

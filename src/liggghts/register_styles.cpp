@@ -65,23 +65,31 @@ Compute* make_compute(LAMMPS* lmp, int, int narg, char** arg) {
 }
 
 // fix property/global: a flat-joint property's name and values are checked before LIGGGHTS' own
-// constructor reads them (a misspelt name would otherwise be ignored and its default used).
-FixCreator& original_property_global() {
-  static FixCreator creator = nullptr;
-  return creator;
+// constructor reads them (a misspelt name would otherwise be ignored and its default used); its
+// aliases (custom_property/global, property/atomtype, property/atomtypepair) refuse a flat-joint
+// name, which the pair style reads from property/global alone.
+const char* const kPropertyStyles[] = {"property/global", "custom_property/global", "property/atomtype",
+                                       "property/atomtypepair"};
+FixCreator& original_property_fix(int k) {
+  static FixCreator creators[4] = {nullptr, nullptr, nullptr, nullptr};
+  return creators[k];
 }
-Fix* make_property_global(LAMMPS* lmp, int narg, char** arg) {
-  check_property_global(lmp, narg, arg);
-  return original_property_global()(lmp, narg, arg);
+template <int K>
+Fix* make_property_fix(LAMMPS* lmp, int narg, char** arg) {
+  check_property_global(lmp, narg, arg, kPropertyStyles[K]);
+  return original_property_fix(K)(lmp, narg, arg);
 }
+const FixCreator kPropertyWrappers[] = {&make_property_fix<0>, &make_property_fix<1>, &make_property_fix<2>,
+                                        &make_property_fix<3>};
 
 void add_modify_styles(LAMMPS* lmp) {
   if (!lmp->modify) return;
   std::map<std::string, FixCreator>& fixes = *(lmp->modify->*member(FixMapTag()));
-  if (fixes["property/global"] != &make_property_global) {
-    original_property_global() = fixes["property/global"];
-    fixes["property/global"] = &make_property_global;
-  }
+  for (int k = 0; k < 4; ++k)
+    if (fixes.count(kPropertyStyles[k]) && fixes[kPropertyStyles[k]] != kPropertyWrappers[k]) {
+      original_property_fix(k) = fixes[kPropertyStyles[k]];
+      fixes[kPropertyStyles[k]] = kPropertyWrappers[k];
+    }
   fixes["flatjoint/ledger"] = &make_fix<FixFlatJointLedger>;
   fixes["flatjoint/bonds"] = &make_fix<FixFlatJointBonds>;
   fixes["flatjoint/continuation"] = &make_fix<FixFlatJointContinuation>;
