@@ -79,7 +79,7 @@ void FlatJointBond::beginPass(SurfacesIntersectData& sidata) {
   installed_here_ = 0;
   // the sums replace the pair style's own force update, unless something reads the per-contact
   // forces on their way (compute pair/gran/local, contact-force storage, CFD coupling, relax)
-  PairGran* pg = static_cast<PairGran*>(force->pair);
+  PairGran* pg = pair_ = static_cast<PairGran*>(force->pair);
   // (and not before the sums' scales are known: a deck that starts without atoms)
   exact_ = deck_.settings.exact_sums && scales_set_ && sidata.computeflag && !pg->cpl() && !pg->storeContactForces() &&
            !pg->storeContactForcesStress() && !pg->store_sum_normal_force();
@@ -159,12 +159,6 @@ fj::Pair FlatJointBond::canonical_pair_ordered(int a, int b) const {
   fj::Pair p;
   canonical_pair_into(a, b, p);
   return p;
-}
-
-bool FlatJointBond::is_owner_copy(int i, int j) const {
-  // newton off: a pair with a ghost partner is computed on two ranks (or twice across a
-  // periodic boundary); the copy whose owned atom has the lower tag is the one that counts
-  return j < atom->nlocal || atom->tag[i] < atom->tag[j];
 }
 
 bool FlatJointBond::bonded_or_installed(SurfacesCloseData& d) {
@@ -326,44 +320,9 @@ FlatJointBond::BondStep FlatJointBond::step_bond(int rec, int i, int j, bool com
   return s;
 }
 
-// What follows a bond's kernel step: the checks, the range, the counts (s.r holds its result).
-// (nothing_to_check, canonical_pair_into and deliver_forces are in flatjoint_own_loop.cpp, beside
-// the loop that calls them for every bond of every step, so that they inline there.)
-void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp,
-                                BondStep& s) {
-  fj::BondStore& store = bonds_->store();
-  const fj::BondView bond = store.view(rec);
-  const long step = static_cast<long>(update->ntimestep);
-  fj::Result& r = s.r;
-  // a bond that jumps a good part of its range in one step is integrating unstably (the first
-  // step of a run may carry a displacement the deck made between runs)
-  if (commit && r.motion > kBlowUpFraction * range_gap_ && update->ntimestep > update->firststep + 1)
-    blow_up(i, atom->tag[j], "moved by " + num(r.motion) + " m in one step, more than " + num(kBlowUpFraction) +
-                                 " of its range " + num(range_gap_) + " m");
-  if (commit && r.gap > range_gap_) {  // leaving the tracked range: whatever holds breaks
-    const fj::Result br = fj::break_remaining(bond, p, bp, layout_, step);
-    r.new_tension += br.new_tension;
-    r.released += br.released;
-    r.force1 = br.force1;
-    r.force2 = br.force2;
-    r.torque1 = br.torque1;
-    r.torque2 = br.torque2;
-    s.retire = true;
-  }
-  if (commit) store.keep_shears(rec);  // a bond whose first element failed gets its shear block
-  if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
-    non_finite(i, j);
-  if (r.snap_back && !setup_pass_) snapped_back(i, j);  // (the set-up's own check names the worst bond)
-  if (commit && (r.new_tension || r.new_shear || r.new_softening || r.friction > 0 || r.released > 0) &&
-      is_owner_copy(i, j))
-    count_failures(r);
-  if (setup_pass_) timestep_.add(s.i_first ? i : j, s.i_first ? j : i, atom->nlocal, p, bp);
-  if (setup_pass_ && bp.soft) snap_back_.add(p, bp, bond.tensile_strength(), bond.cohesion(), atom->type[i], atom->type[j]);
-  // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
-  // contact of the deck's models, and LIGGGHTS drops the history at the next build
-  if (s.retire) bond.forget();
-}
-
+// (finish_step, is_owner_copy, nothing_to_check, canonical_pair_into and
+// deliver_forces are in flatjoint_own_loop.cpp, beside the loop that calls them for every bond of
+// every step, so that they inline there.)
 void FlatJointBond::apply_bond(SurfacesCloseData& d, ForceData& fi, ForceData& fj_forces) {
   const BondStep s = step_bond(current_, d.i, d.j, d.computeflag && d.shearupdate);
   ForceData& f1 = s.i_first ? fi : fj_forces;

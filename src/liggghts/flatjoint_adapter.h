@@ -150,6 +150,7 @@ private:
   long installed_here_ = 0;   // bonds installed in this pass (owner copies)
   bool exact_ = false;        // order-independent force sums in this pass
   bool own_loop_ = false;     // the bonds were advanced outside the pair style's loop in this pass
+  LAMMPS_NS::PairGran* pair_ = nullptr;  // the pair style of this pass
   fj::ExactSum sums_;
   long serial_ = 0;     // which pair style this is (a re-issued pair_style gets a new one)
 };

@@ -7,6 +7,8 @@
 #include "atom.h"
 #include "fix_flatjoint_bonds.h"
 #include "fix_flatjoint_thermal.h"
+#include "flatjoint_messages.h"
+#include "update.h"
 #include "force.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -43,7 +45,7 @@ bool FlatJointBond::nothing_to_check(const fj::Result& r) const {
 // the atoms, j's share only when j is owned. The one delivery of the pair loop and the own loop.
 void FlatJointBond::deliver_forces(int i, int j, const double* fi, const double* ti, const double* fj,
                                    const double* tj, const double* delta, bool computeflag, bool opposite) {
-  PairGran* pg = static_cast<PairGran*>(force->pair);
+  PairGran* pg = pair_;
   const int nlocal = atom->nlocal;
   if (pg->evflag) pg->ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fi[0], fi[1], fi[2], delta[0], delta[1], delta[2]);
   if (!computeflag) return;
@@ -66,6 +68,48 @@ void FlatJointBond::deliver_forces(int i, int j, const double* fi, const double*
     return true;
   };
   if (!add(i, fi, ti, relax_i) || (j < nlocal && !add(j, fj, tj, relax_j))) non_finite(i, j);
+}
+
+bool FlatJointBond::is_owner_copy(int i, int j) const {
+  // newton off: a pair with a ghost partner is computed on two ranks (or twice across a
+  // periodic boundary); the copy whose owned atom has the lower tag is the one that counts
+  return j < atom->nlocal || atom->tag[i] < atom->tag[j];
+}
+
+// What follows a bond's kernel step: the checks, the range, the counts (s.r holds its result).
+void FlatJointBond::finish_step(int rec, int i, int j, bool commit, const fj::Pair& p, const fj::BondParams& bp,
+                                BondStep& s) {
+  fj::BondStore& store = bonds_->store();
+  const fj::BondView bond = store.view(rec);
+  const long step = static_cast<long>(update->ntimestep);
+  fj::Result& r = s.r;
+  // a bond that jumps a good part of its range in one step is integrating unstably (the first
+  // step of a run may carry a displacement the deck made between runs)
+  if (commit && r.motion > kBlowUpFraction * range_gap_ && update->ntimestep > update->firststep + 1)
+    blow_up(i, atom->tag[j], "moved by " + num(r.motion) + " m in one step, more than " + num(kBlowUpFraction) +
+                                 " of its range " + num(range_gap_) + " m");
+  if (commit && r.gap > range_gap_) {  // leaving the tracked range: whatever holds breaks
+    const fj::Result br = fj::break_remaining(bond, p, bp, layout_, step);
+    r.new_tension += br.new_tension;
+    r.released += br.released;
+    r.force1 = br.force1;
+    r.force2 = br.force2;
+    r.torque1 = br.torque1;
+    r.torque2 = br.torque2;
+    s.retire = true;
+  }
+  if (commit) store.keep_shears(rec);  // a bond whose first element failed gets its shear block
+  if (!std::isfinite(r.force2.squaredNorm() + r.torque1.squaredNorm() + r.torque2.squaredNorm()))
+    non_finite(i, j);
+  if (r.snap_back && !setup_pass_) snapped_back(i, j);  // (the set-up's own check names the worst bond)
+  if (commit && (r.new_tension || r.new_shear || r.new_softening || r.friction > 0 || r.released > 0) &&
+      is_owner_copy(i, j))
+    count_failures(r);
+  if (setup_pass_) timestep_.add(s.i_first ? i : j, s.i_first ? j : i, atom->nlocal, p, bp);
+  if (setup_pass_ && bp.soft) snap_back_.add(p, bp, bond.tensile_strength(), bond.cohesion(), atom->type[i], atom->type[j]);
+  // a fully broken bond out of range is forgotten: the pair meets again, if ever, as an unbonded
+  // contact of the deck's models, and LIGGGHTS drops the history at the next build
+  if (s.retire) bond.forget();
 }
 
 // ---- the own loop
