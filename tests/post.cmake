@@ -10,6 +10,12 @@ function(fj_pack_case name regex)
 endfunction()
 fj_pack_case("phi out of range" "--phi 0.7: allowed \\(0, 0.66\\]" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --phi 0.7)
 fj_pack_case("bad periodic axes" "--periodic: xq: allowed none or letters x, y, z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xq)
+fj_pack_case("image dims out of range" "--image-dims 0 along y: allowed 1..4096 voxels" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --image "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" --image-dims 2 0 2 --voxel 1e-3)
+fj_pack_case("image of the wrong size" "--image .*CMakeLists.txt: [0-9]+ bytes, where 2 x 2 x 2 one-byte voxels are 8" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --image "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt" --image-dims 2 2 2 --voxel 1e-3)
+# a synthetic 2 x 2 x 2 image over a periodic cell: label 0 in x < L/2, 1 above; each half takes its phase
+add_test(NAME "fj_pack: phases from a segmented image, fractions reported"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/image_phases.sh" "$<TARGET_FILE:fj_pack>" "${CMAKE_CURRENT_BINARY_DIR}/image_phases")
+set_tests_properties("fj_pack: phases from a segmented image, fractions reported" PROPERTIES PASS_REGULAR_EXPRESSION "^PASS")
 fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
 fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
              "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)

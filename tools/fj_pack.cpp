@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "output.h"
 #include "packing.h"
+#include "image_phases.h"
 #include "phases.h"
 
 namespace {
@@ -48,6 +49,10 @@ struct Options {
   double gap = 0, density = 2500, inclusions = 0, pores = 0;
   bool force = false;
   int inclusion_cells = 1;
+  std::string image;                         // --image: phases from a segmented raw image
+  std::array<int, 3> image_dims{0, 0, 0};
+  double voxel = 0;
+  std::array<double, 3> image_origin{0, 0, 0};
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -81,6 +86,11 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str()->check(fj::post::cli::whole(1, 1000));
   app.add_option("--pores", o.pores, "porosity: volume fraction of the solid removed as random spheres, [0, 0.5)")
       ->capture_default_str()->check(finite(0, 0.5, false, true));
+  app.add_option("--image", o.image, "phases from a segmented image: raw one-byte labels, x fastest; a sphere "
+                 "takes type 1 + the label of the voxel at its centre")->check(CLI::ExistingFile);
+  app.add_option("--image-dims", o.image_dims, "the image's voxels along x y z");
+  app.add_option("--voxel", o.voxel, "the image's voxel edge [m]");
+  app.add_option("--image-origin", o.image_origin, "the corner of the image's first voxel [m] (default 0 0 0)");
   app.add_flag("--force", o.force, "overwrite an existing output file");
 }
 
@@ -101,6 +111,14 @@ bool refused(const Options& o) {
   if (const std::string e = fj::pack::validate_inclusions(o.spec, o.inclusions, o.inclusion_cells); !e.empty()) {
     std::fprintf(stderr, "fj_pack: --%s\n", e.c_str());
     return true;
+  }
+  if (!o.image.empty() || o.voxel != 0 || o.image_dims[0] != 0) {
+    std::string e = o.image.empty() ? "--image-dims and --voxel need --image FILE" : fj::pack::validate_image(o.image_dims, o.voxel);
+    if (e.empty() && o.inclusions > 0) e = "--image and --inclusions: give the phases one way";
+    if (!e.empty()) {
+      std::fprintf(stderr, "fj_pack: %s%s\n", e[0] == '-' ? "" : "--", e.c_str());
+      return true;
+    }
   }
   if (!o.force && std::filesystem::exists(o.out)) {
     std::fprintf(stderr, "fj_pack: %s exists; give --force to overwrite it\n", o.out.c_str());
@@ -147,6 +165,13 @@ int main(int argc, char** argv) {
   if (const int status = fj::post::cli::parse(app, argc, argv, "fj_pack"); status >= 0) return status;
   apply_words(o);
   if (refused(o)) return 2;
+  fj::pack::VoxelImage image;  // read before the packing: a bad image is refused before any work
+  if (!o.image.empty()) try {
+      image = fj::pack::read_raw_image(o.image, o.image_dims, o.voxel, o.image_origin);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fj_pack: --image %s\n", e.what());
+      return 2;
+    }
   const auto t0 = std::chrono::steady_clock::now();
   fj::pack::Packing p;
   try {
@@ -164,6 +189,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   const fj::pack::InclusionReport inc = fj::pack::assign_fcc_inclusions(p, o.inclusions, o.inclusion_cells);
+  fj::pack::ImageReport from_image;
+  if (!o.image.empty()) try {
+      from_image = fj::pack::assign_image_phases(p, image);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fj_pack: --image %s: %s; nothing written\n", o.image.c_str(), e.what());
+      return 1;
+    }
   const fj::pack::PoreReport pore = fj::pack::remove_pores(p, o.pores, o.spec.seed);
   try {
     write_data(o.out, p, title_of(o, p), o.density);
@@ -172,5 +204,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   report(o, p, inc, pore, seconds);
+  for (std::size_t l = 0; l < from_image.spheres.size(); ++l)
+    std::printf("fj_pack: image label %zu -> type %zu: %d spheres, solid volume fraction %.4f (voxel fraction %.4f)\n", l,
+                l + 1, from_image.spheres[l], from_image.volume[l], from_image.voxels[l]);
   return fj::post::finish("fj_pack", 0);
 }

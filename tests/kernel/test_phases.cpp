@@ -76,3 +76,66 @@ TEST_CASE("inclusions are refused on a cell that is not a periodic cube", "[phas
   CHECK(!fj::pack::validate_inclusions(s, 0.2, 1).empty());
   CHECK(fj::pack::validate_inclusions(s, 0, 1).empty());  // no inclusions: any cell
 }
+
+#include <cstdio>
+#include <fstream>
+
+#include "image_phases.h"
+
+TEST_CASE("image phases: each sphere takes the label of the voxel at its centre; fractions follow the image",
+          "[phases][image]") {
+  // a synthetic 20^3 image over the default cell: label 1 in the voxels with i + j + k divisible by 4
+  // (a known voxel fraction) and label 2 in the slab i < 5 (a quarter of the image)
+  const Packing& base = cell();
+  fj::pack::VoxelImage im;
+  im.dims = {20, 20, 20};
+  im.voxel = base.box[0] / 20;
+  im.labels.resize(8000);
+  int ones = 0, twos = 0;
+  for (int k = 0; k < 20; ++k)
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 20; ++i) {
+        const std::uint8_t l = i < 5 ? 2 : (i + j + k) % 4 == 0 ? 1 : 0;
+        im.labels[i + 20 * (j + 20 * k)] = l;
+        ones += l == 1, twos += l == 2;
+      }
+  Packing p = base;
+  const fj::pack::ImageReport r = fj::pack::assign_image_phases(p, im);
+  REQUIRE(r.spheres.size() == 3);
+  CHECK(r.voxels[1] == Approx(ones / 8000.0));
+  CHECK(r.voxels[2] == Approx(0.25));
+  // every sphere has the label of its centre's voxel, exactly
+  for (const fj::pack::Sphere& s : p.spheres) {
+    const int i = static_cast<int>(std::floor(s.x[0] / im.voxel)), j = static_cast<int>(std::floor(s.x[1] / im.voxel)),
+              k = static_cast<int>(std::floor(s.x[2] / im.voxel));
+    REQUIRE(s.type == im.at(i, j, k) + 1);
+  }
+  // the fractions of spheres follow the voxel fractions within 4 binomial standard errors
+  const double n = static_cast<double>(p.spheres.size());
+  for (int l = 0; l < 3; ++l) {
+    const double f = r.voxels[l], se = std::sqrt(f * (1 - f) / n);
+    INFO("label " << l);
+    CHECK(std::fabs(r.spheres[l] / n - f) < 4 * se);
+  }
+  CHECK(r.spheres[0] + r.spheres[1] + r.spheres[2] == static_cast<int>(n));
+}
+
+TEST_CASE("image phases: a centre outside the image, a file of the wrong size and a label beyond the range are refused",
+          "[phases][image]") {
+  Packing p = cell();
+  fj::pack::VoxelImage small;
+  small.dims = {2, 2, 2};
+  small.voxel = p.box[0] / 4;  // covers half the cell
+  small.labels.assign(8, 0);
+  CHECK_THROWS_WITH(fj::pack::assign_image_phases(p, small), Catch::Contains("lies outside the image"));
+  const std::string path = "fj_test_image.raw";
+  { std::ofstream f(path, std::ios::binary); f << std::string(7, '\0'); }
+  CHECK_THROWS_WITH(fj::pack::read_raw_image(path, {2, 2, 2}, 1e-3, {0, 0, 0}),
+                    Catch::Contains("7 bytes, where 2 x 2 x 2 one-byte voxels are 8"));
+  { std::ofstream f(path, std::ios::binary); f << std::string(7, '\0') << '\x40'; }
+  CHECK_THROWS_WITH(fj::pack::read_raw_image(path, {2, 2, 2}, 1e-3, {0, 0, 0}),
+                    Catch::Contains("voxel 7 has the label 64: allowed 0..63"));
+  std::remove(path.c_str());
+  CHECK(fj::pack::validate_image({0, 2, 2}, 1e-3).find("image-dims 0 along x: allowed 1..4096") == 0);
+  CHECK(fj::pack::validate_image({2, 2, 2}, -1).find("voxel") == 0);
+}
