@@ -15,7 +15,7 @@ fj_pack_case("image of the wrong size" "--image .*CMakeLists.txt: [0-9]+ bytes, 
 # a synthetic 2 x 2 x 2 image over a periodic cell: label 0 in x < L/2, 1 above; each half takes its phase
 add_test(NAME "fj_pack: phases from a segmented image, fractions reported"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/image_phases.sh" "$<TARGET_FILE:fj_pack>" "${CMAKE_CURRENT_BINARY_DIR}/image_phases")
-set_tests_properties("fj_pack: phases from a segmented image, fractions reported" PROPERTIES PASS_REGULAR_EXPRESSION "^PASS")
+set_tests_properties("fj_pack: phases from a segmented image, fractions reported" PROPERTIES PASS_REGULAR_EXPRESSION "PASS: [0-9]+ spheres, each with its half" FAIL_REGULAR_EXPRESSION "FAIL")
 fj_pack_case("existing output kept" "exists; give --force to overwrite it" "${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt")
 fj_pack_case("no convergence, nothing written" "no overlap-free packing at phi 0.66 after 10 FIRE steps.*nothing written"
              "${CMAKE_CURRENT_BINARY_DIR}/never.data" --count 500 --phi 0.66 --max-steps 10 --periodic xyz)
