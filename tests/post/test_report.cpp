@@ -113,6 +113,16 @@ TEST_CASE("report: bond columns of another compute ID with --compute-id, else na
   CHECK(r.text("snapshot_step") == "5");
 }
 
+// fjpost's bond report (no PNG) of `dump` into DIR/out; the text of its crack_growth.pvd.
+std::string crack_growth_of(const std::string& dump, const std::string& dir, std::vector<std::string>& written) {
+  PostOptions o;
+  o.no_png = true;
+  Outputs out(dir + "/out", written);
+  bonds(dump, o, out);
+  std::ifstream pvd(out.dir() + "/crack_growth.pvd");
+  return std::string((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+}
+
 TEST_CASE("report: crack_growth.pvd lists a frame per first-failure step with its file, each frame the bonds failed by then", "[report]") {
   const std::string d = fresh_test_dir("report_growth");
   const std::string dump = d + "/bd.dump";
@@ -126,18 +136,14 @@ TEST_CASE("report: crack_growth.pvd lists a frame per first-failure step with it
                       << "4 5 0.4 0 0.5 0 0 1 16 0 0 0 -1\n"
                       << "5 6 0.5 0 0.5 0 0 1 8 8 0 1 400\n";
   std::vector<std::string> written;
-  PostOptions o;
-  o.no_png = true;
-  Outputs out(d + "/out", written);
-  bonds(dump, o, out);
-  std::ifstream pvd(out.dir() + "/crack_growth.pvd");
-  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  const std::string text = crack_growth_of(dump, d, written);
+  const std::string outdir = d + "/out";
   const std::regex entry("<DataSet timestep=\"([0-9]+)\" group=\"\" part=\"0\" file=\"([^\"]+)\"/>");
   std::vector<long> steps;
   std::vector<int> points;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
     steps.push_back(std::stol((*it)[1]));
-    std::ifstream vtp(out.dir() + "/" + (*it)[2].str());
+    std::ifstream vtp(outdir + "/" + (*it)[2].str());
     REQUIRE(vtp.good());
     const std::string body((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
     std::smatch n;
@@ -147,7 +153,7 @@ TEST_CASE("report: crack_growth.pvd lists a frame per first-failure step with it
   CHECK(text.rfind("<VTKFile type=\"Collection\"", 30) != std::string::npos);
   CHECK(steps == std::vector<long>{100, 250, 400});
   CHECK(points == std::vector<int>{2, 3, 4});
-  CHECK(written.back() == out.dir() + "/crack_growth.pvd");  // the collection after its frames
+  CHECK(written.back() == outdir + "/crack_growth.pvd");  // the collection after its frames
 }
 
 TEST_CASE("report: crack growth of many failure steps thinned to kGrowthFrames frames, the first and last kept", "[report]") {
@@ -161,12 +167,7 @@ TEST_CASE("report: crack growth of many failure steps thinned to kGrowthFrames f
   for (int i = 0; i < n; ++i) f << i + 1 << " " << i + 2 << " 0.5 0.5 0.5 0 0 1 0 16 0 2 " << 10 * (i + 1) << "\n";
   f.close();
   std::vector<std::string> written;
-  PostOptions o;
-  o.no_png = true;
-  Outputs out(d + "/out", written);
-  bonds(dump, o, out);
-  std::ifstream pvd(out.dir() + "/crack_growth.pvd");
-  const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  const std::string text = crack_growth_of(dump, d, written);
   const std::regex entry("timestep=\"([0-9]+)\"");
   std::vector<long> steps;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
