@@ -113,9 +113,9 @@ fjpost_case("WST outline needs six numbers" "--wst-outline: .*6"
 add_test(NAME "fjcalibrate: round trip, resume, unreachable target"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate")
 set_tests_properties("fjcalibrate: round trip, resume, unreachable target" PROPERTIES PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
-add_test(NAME "fjcalibrate: a G_f target runs the WST with softening elements; G_f as fjpost's; resumed from the log"
+add_test(NAME "fjcalibrate: a G_f target runs the WSTs of two packings with softening elements, G_f as fjpost's, resumed from the log"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate_gf.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate_gf")
-set_tests_properties("fjcalibrate: a G_f target runs the WST with softening elements; G_f as fjpost's; resumed from the log" PROPERTIES
+set_tests_properties("fjcalibrate: a G_f target runs the WSTs of two packings with softening elements, G_f as fjpost's, resumed from the log" PROPERTIES
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
 fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
 fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
@@ -149,6 +149,9 @@ set_tests_properties("fjcalibrate: G_f with brittle elements refused" PROPERTIES
 add_test(NAME "fjcalibrate: a WST prism without a G_f target refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nowst"
          --strength 6e6 --specimen "${CMAKE_SOURCE_DIR}/CMakeLists.txt" --wst-specimen "${CMAKE_SOURCE_DIR}/CMakeLists.txt")
 set_tests_properties("fjcalibrate: a WST prism without a G_f target refused" PROPERTIES PASS_REGULAR_EXPRESSION "--wst-specimen is used by --gf only")
+add_test(NAME "fjcalibrate: the same WST prism twice refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nowst"
+         --gf 60 --wst-specimen "${CMAKE_SOURCE_DIR}/CMakeLists.txt" "${CMAKE_SOURCE_DIR}/CMakeLists.txt")
+set_tests_properties("fjcalibrate: the same WST prism twice refused" PROPERTIES PASS_REGULAR_EXPRESSION "are the same prism \\(equal content\\)")
 add_test(NAME "fjcalibrate: G_f out of range refused" COMMAND fjcalibrate --work "${CMAKE_CURRENT_BINARY_DIR}/nowst" --gf -3)
 set_tests_properties("fjcalibrate: G_f out of range refused" PROPERTIES PASS_REGULAR_EXPRESSION "--gf: -3: allowed")
 add_test(NAME "fj_bounds: glass / 30 % alumina HS bounds" COMMAND fj_bounds 78e9 0.206 340e9 0.24 --from 0.3 --to 0.3 --steps 1)

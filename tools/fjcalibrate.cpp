@@ -72,7 +72,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--es-ratio", tg.es_ratio.value, "target E_s / E_ap (non-linearity; Weibull m)")->check(finite(0, 1, true));
   app.add_option("--gf", tg.gf.value, "target fracture energy G_f of the wedge splitting test [J/m^2] (softening elements' G_I)")
       ->check(finite(0, 1e7, true, true, "J/m^2"));
-  app.add_option("--wst-specimen", s.wst_specimen, "WST prism (examples/wst/make_wst_specimen.sh) for --gf")->check(CLI::ExistingFile);
+  app.add_option("--wst-specimen", s.wst_specimens,
+                 "WST prism(s) (examples/wst/make_wst_specimen.sh) for --gf; several (other packings): G_f is their mean")
+      ->check(CLI::ExistingFile);
   app.add_option("--tol-gf", tg.gf.tol, "relative tolerance on G_f")->default_val(0.05)->check(positive);
   app.add_option("--tol-E", tg.E.tol, "relative tolerance on E")->default_val(0.01)->check(positive);
   app.add_option("--tol-nu", tg.nu.tol, "absolute tolerance on nu")->default_val(0.005)->check(positive);
@@ -122,9 +124,14 @@ bool consistent(const Options& o) {
   const auto refuse = [&](const std::string& why) { std::fprintf(stderr, "fjcalibrate: %s\n", why.c_str()), ok = false; };
   if (!tg.E.set && !tg.nu.set && !tg.strength.set && !tg.es_ratio.set && !tg.gf.set && !tg.match_gap)
     refuse("no target: give --E, --nu, --strength, --es-ratio, --gf or --match-gap");
-  if (tg.gf.set && s.wst_specimen.empty()) refuse("--gf needs --wst-specimen (a WST prism: examples/wst/make_wst_specimen.sh)");
+  if (tg.gf.set && s.wst_specimens.empty()) refuse("--gf needs --wst-specimen (a WST prism: examples/wst/make_wst_specimen.sh)");
   if (tg.gf.set && !(o.start.gI > 0)) refuse("--start-gI 0 with --gf: a fracture energy target needs softening elements (G_I > 0)");
-  if (!tg.gf.set && !s.wst_specimen.empty()) refuse("--wst-specimen is used by --gf only: give --gf or leave it out");
+  if (!tg.gf.set && !s.wst_specimens.empty()) refuse("--wst-specimen is used by --gf only: give --gf or leave it out");
+  for (size_t i = 0; i < s.wst_specimens.size(); ++i)
+    for (size_t k = 0; k < i; ++k)
+      if (file_hash(s.wst_specimens[i]) == file_hash(s.wst_specimens[k]))
+        refuse("--wst-specimen: " + s.wst_specimens[k] + " and " + s.wst_specimens[i] +
+               " are the same prism (equal content): give each packing once");
   if (o.start.gI > 0 && !(tg.strength.set || tg.es_ratio.set || tg.gf.set || (tg.E.set && tg.elastic == Test::tension)))
     refuse("--start-gI " + number_text(o.start.gI) + ": softening elements act in the tension and WST tests only; "
            "give --strength, --es-ratio, --gf or --E with --elastic tension");
@@ -154,6 +161,7 @@ void complete(const CLI::App& app, Options& o) {
   tg.E.set = app.count("--E") > 0, tg.nu.set = app.count("--nu") > 0;
   tg.strength.set = app.count("--strength") > 0, tg.es_ratio.set = app.count("--es-ratio") > 0;
   tg.gf.set = app.count("--gf") > 0;
+  tg.wst_packings = std::max<int>(1, static_cast<int>(s.wst_specimens.size()));
   tg.nu.relative = tg.es_ratio.relative = false;
   if (tg.gf.set && !app.count("--start-gI")) o.start.gI = tg.gf.value / 3;  // the WST's G_f is ~3 G_I (docs/fjcalibrate.md)
   s.softening = o.start.gI > 0;
@@ -223,7 +231,7 @@ int main(int argc, char** argv) {
   RunSetup& s = o.run;
   if (!s.cell.empty()) s.cell = fs::absolute(s.cell).string();
   if (!s.specimen.empty()) s.specimen = fs::absolute(s.specimen).string();
-  if (!s.wst_specimen.empty()) s.wst_specimen = fs::absolute(s.wst_specimen).string();
+  for (std::string& f : s.wst_specimens) f = fs::absolute(f).string();
   s.work = fs::absolute(s.work).string();
   s.liggghts = (fs::path(fs::canonical("/proc/self/exe")).parent_path() / "liggghts-fj").string();
   if (!fs::is_regular_file(s.liggghts)) {

@@ -24,6 +24,8 @@
 #                   on the WST prism of the tension specimen's sphere size (examples/wst/
 #                   make_wst_specimen.sh, 2/3 of FJ_COUNT spheres, packing seed 7)         [none]
 #   FJ_WST_COUNT    spheres of that WST prism (examples/wst/ladder.sh pairs 3330 with 5000) [2/3 FJ_COUNT]
+#   FJ_WST_SEEDS    packing seeds of the WST prisms: with several, G_f is met on the mean of their
+#                   WSTs (one packing's G_f scatters ~15 %), run side by side            ["7"]
 #   FJ_TENSION_STOP the tension test stops at this fraction of its peak (fjcalibrate --tension-stop)  [0.3]
 #   FJ_WST_RATE, FJ_MAXOPEN  the WST's opening rate [m/s] and opening limit [m] with FJ_GF  [0.005, 1e-4]
 #   FJ_NP           MPI ranks per simulation (fjcalibrate --np)          [1]
@@ -50,6 +52,11 @@ need_int FJ_NP "${FJ_NP:-1}" 1 999999 "MPI ranks"
 need_int FJ_COUNT "$count" 100 5000000 spheres
 nw=${FJ_WST_COUNT:-$(( (count * 2 + 1) / 3 ))}
 [ -z "$gf" ] || need_int FJ_WST_COUNT "$nw" 1330 5000000 "spheres in the WST prism (its notch needs 1,330)"
+wseeds=${FJ_WST_SEEDS:-7}
+for w in $wseeds; do [[ $w =~ ^(0|[1-9][0-9]{0,8})$ ]] || refuse "FJ_WST_SEEDS: '$w': allowed integers in 0..999999999 without leading zeros"; done
+[ -n "$wseeds" ] || refuse "FJ_WST_SEEDS: empty: give one seed at least"
+w=$(printf '%s\n' $wseeds | sort | uniq -d | head -n 1)
+[ -z "$w" ] || refuse "FJ_WST_SEEDS: '$w' given twice (the same prism counted twice in the mean)"
 jobs=(--np "${FJ_NP:-1}")
 [ -z "${FJ_JOBS:-}" ] || jobs+=(--jobs "$FJ_JOBS")
 out=$(realpath -m "${FJ_OUT:-$here/out}")
@@ -68,12 +75,18 @@ soft=()   # softening elements and the G_f target of the mgo and mh15 cases
 [ "$gI" = 0 ] || soft+=(--start-gI "$gI")
 [ "$tstop" = 0.3 ] || soft+=(--tension-stop "$tstop")
 if [ -n "$gf" ]; then
-  # the WST prism of this sphere size: 24 x 24 x 12 mm holds 2/3 of the 16 x 16 x 40 mm bar's spheres
-  if [ "$(cat wst.count 2> /dev/null)" != "$nw" ]; then
-    bash "$here/../wst/make_wst_specimen.sh" "$build" "$nw" 7 wst.data > /dev/null 2> wst_pack.txt
-    echo "$nw" > wst.count
-  fi
-  soft+=(--gf "$gf" --wst-specimen wst.data --wst-rate "$wrate" --wst-maxopen "$maxopen")
+  # the WST prisms of this sphere size: 24 x 24 x 12 mm holds 2/3 of the 16 x 16 x 40 mm bar's
+  # spheres; seed 7's is wst.data (as before several seeds were allowed), another seed S's wst_S.data
+  prisms=()
+  for w in $wseeds; do
+    f=wst.data && [ "$w" = 7 ] || f=wst_$w.data
+    if [ "$(cat "${f%.data}.count" 2> /dev/null)" != "$nw" ]; then
+      bash "$here/../wst/make_wst_specimen.sh" "$build" "$nw" "$w" "$f" > /dev/null 2> "${f%.data}_pack.txt"
+      echo "$nw" > "${f%.data}.count"
+    fi
+    prisms+=("$f")
+  done
+  soft+=(--gf "$gf" --wst-specimen "${prisms[@]}" --wst-rate "$wrate" --wst-maxopen "$maxopen")
 fi
 for c in $cases; do
   case $c in

@@ -5,6 +5,8 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "text.h"
 
@@ -25,20 +27,56 @@ struct Point {
 // Measurement of a stage: the quantity from a simulation result.
 using Quantity = std::function<double(const Measured&)>;
 
+// The mean and sample standard deviation of a quantity over WSTs [first, last) (sd NaN for one).
+std::pair<double, double> mean_sd(const std::vector<Measured>& r, size_t first, size_t last, double Measured::*q) {
+  const double n = static_cast<double>(last - first);
+  double sum = 0, sq = 0;
+  for (size_t i = first; i < last; ++i) sum += r[i].*q;
+  const double mean = sum / n;
+  for (size_t i = first; i < last; ++i) sq += (r[i].*q - mean) * (r[i].*q - mean);
+  return {mean, n > 1 ? std::sqrt(sq / (n - 1)) : kNaN};
+}
+
+// One WST measurement over its packings: the means of G_f and sigma_NT, their spreads, the run
+// times summed.
+Measured over_packings(const std::vector<Measured>& r, size_t first, size_t last) {
+  if (last - first == 1) return r[first];
+  Measured m = r[first];
+  std::tie(m.gf, m.gf_sd) = mean_sd(r, first, last, &Measured::gf);
+  std::tie(m.sigma_nt, m.sigma_nt_sd) = mean_sd(r, first, last, &Measured::sigma_nt);
+  m.seconds = 0;
+  for (size_t i = first; i < last; ++i) m.seconds += r[i].seconds;
+  m.packings = static_cast<int>(last - first);
+  return m;
+}
+
+// Runs the searches' jobs: a WST job becomes one simulation per packing (all in the same batch,
+// side by side), answered as their mean; a failed simulation stops the calibration.
 class Runner {
  public:
-  Runner(const Evaluator& run, int& count) : run_(run), count_(count) {}
+  Runner(const Evaluator& run, int& count, int wst_packings) : run_(run), count_(count), packings_(wst_packings) {}
+  int simulations(const Job& j) const { return j.test == Test::wst ? packings_ : 1; }
   std::vector<Measured> operator()(const std::vector<Job>& jobs) {
-    count_ += static_cast<int>(jobs.size());
-    auto r = run_(jobs);
+    std::vector<Job> all;
+    std::vector<size_t> first;
+    for (const Job& j : jobs) {
+      first.push_back(all.size());
+      for (int k = 0; k < simulations(j); ++k) all.push_back({j.test, j.p, k});
+    }
+    first.push_back(all.size());
+    count_ += static_cast<int>(all.size());
+    const std::vector<Measured> r = run_(all);
     for (size_t i = 0; i < r.size(); ++i)
       if (!r[i].ok) throw std::runtime_error("simulation failed: " + r[i].error);
-    return r;
+    std::vector<Measured> out;
+    for (size_t i = 0; i < jobs.size(); ++i) out.push_back(over_packings(r, first[i], first[i + 1]));
+    return out;
   }
 
  private:
   const Evaluator& run_;
   int& count_;
+  int packings_;
 };
 
 // One stage's search: quantity(params(u)) = target for the search variable u in [ulo, uhi].
@@ -118,7 +156,7 @@ void Solver::first_points() {
   std::vector<Job> jobs;
   for (double u : us) jobs.push_back(job(sp.test, params(u)));
   const std::vector<Measured> res = run_(jobs);
-  s_.simulations += static_cast<int>(jobs.size());
+  for (const Job& j : jobs) s_.simulations += run_.simulations(j);
   for (size_t i = 0; i < us.size(); ++i) pts_.push_back({us[i], sp.q(res[i])}), measured_.push_back(res[i]);
   if (sp.start_alone && !sp.proportional && sp.u1 != sp.u0 && off_target(0)) measure(sp.u1);
   if (sp.proportional && off_target(0) && pts_[0].f > 0)
@@ -127,8 +165,9 @@ void Solver::first_points() {
 
 // One simulation at u, its point appended.
 void Solver::measure(double u) {
-  const std::vector<Measured> r = run_({job(sp_.test, params(u))});
-  ++s_.simulations;
+  const Job j = job(sp_.test, params(u));
+  const std::vector<Measured> r = run_({j});
+  s_.simulations += run_.simulations(j);
   pts_.push_back({u, sp_.q(r[0])}), measured_.push_back(r[0]);
 }
 
@@ -330,7 +369,8 @@ Calibration calibrate(const Targets& tg, const LocalParams& start, const Evaluat
   Calibration cal;
   cal.params = start;
   LocalParams& p = cal.params;
-  Runner run(evaluator, cal.simulations);
+  if (tg.wst_packings < 1) throw std::invalid_argument("WST packings " + std::to_string(tg.wst_packings) + ": allowed >= 1");
+  Runner run(evaluator, cal.simulations, tg.wst_packings);
   const bool brittle_strength = tg.strength.set && !tg.es_ratio.set;
   if (tg.gf.set && !(start.gI > 0 && std::isfinite(start.gI)))
     throw std::invalid_argument("a G_f target needs softening elements: a start G_I > 0 (got " + number_text(start.gI) + ")");

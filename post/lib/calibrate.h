@@ -44,6 +44,10 @@ enum class Test {
 struct Measured {
   double E = kNaN, nu = kNaN, strength = kNaN, es_ratio = kNaN;
   double gf = kNaN, sigma_nt = kNaN;  // wedge splitting test: G_f [J/m^2], sigma_NT [Pa]
+  // a WST over several packings: gf and sigma_nt are their means, these the sample standard
+  // deviations and the count (one packing: sd NaN, count 1)
+  double gf_sd = kNaN, sigma_nt_sd = kNaN;
+  int packings = 1;
   double seconds = 0;  // run time of the simulation
   bool ok = false;
   std::string error;   // why a simulation failed
@@ -52,6 +56,7 @@ struct Measured {
 struct Job {
   Test test;
   LocalParams p;
+  int packing = 0;  // a WST's prism: index into the WST specimens (the searches ask for 0; calibrate expands)
 };
 
 // Runs a batch of independent simulations (side by side where it can) and returns one result each.
@@ -66,6 +71,7 @@ struct Target {
 
 struct Targets {
   Target E, nu, strength, es_ratio, gf;  // gf: the WST's G_f (relative tolerance)
+  int wst_packings = 1;          // G_f (and sigma_NT) is the mean of the WSTs on this many prisms, run side by side
   bool match_gap = false;        // run the gap stage
   double gap_tol = 0.01;         // |E_compression / E_tension - 1| accepted
   Test elastic = Test::probe;    // where E (and nu) are measured: probe (periodic cell) or tension

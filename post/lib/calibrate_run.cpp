@@ -74,6 +74,18 @@ std::string file_hash(const std::string& path) {
   return out;
 }
 
+namespace {
+// The WST part of the setup line: the prisms by content in their order (a job's packing is its
+// index), the deck, rate and opening limit; one prism gives the line of before several were allowed.
+std::string wst_setup(const RunSetup& s) {
+  if (s.wst_specimens.empty()) return "";
+  std::string t = " wst_specimen";
+  for (const std::string& f : s.wst_specimens) t += " " + file_hash(f);
+  return t + " wst_deck " + file_hash(s.decks + "/examples/wst/in.wst") + " wst_rate " + num(s.wst_rate) + " wst_maxopen " +
+         num(s.wst_maxopen);
+}
+}  // namespace
+
 std::string setup_text(const RunSetup& s) {
   return "cell " + file_hash(s.cell) + " specimen " + file_hash(s.specimen) + " erate " + num(s.erate) + " cohesion " +
          num(s.cohesion) + " seed " + std::to_string(s.seed) + " probe_strain " + num(s.probe_strain) + " probe_deck " +
@@ -83,10 +95,7 @@ std::string setup_text(const RunSetup& s) {
          file_hash(s.decks + "/examples/common/materials_mgo.in") + (s.static_probes ? " probes static" : "") +
          (s.softening ? " gII_ratio " + num(s.gII_ratio) : "") +
          (s.tension_stop != kTensionStopDeck ? " tension_stop " + num(s.tension_stop) : "") +
-         (s.wst_specimen.empty() ? ""
-                                 : " wst_specimen " + file_hash(s.wst_specimen) + " wst_deck " +
-                                       file_hash(s.decks + "/examples/wst/in.wst") + " wst_rate " + num(s.wst_rate) +
-                                       " wst_maxopen " + num(s.wst_maxopen));
+         wst_setup(s);
 }
 
 SimulationLog::SimulationLog(const std::string& path, const std::string& setup) : path_(path) {
@@ -102,6 +111,7 @@ std::string SimulationLog::key(const Job& j) {
   std::string k = std::string(test_name(j.test)) + " gap " + num(j.p.gap) + " E " + num(j.p.E) + " K " + num(j.p.K);
   if (j.test == Test::tension || j.test == Test::wst) k += " sigma0 " + num(j.p.sigma0) + " m " + num(j.p.m);
   if (j.p.gI > 0) k += " gI " + num(j.p.gI);  // brittle keys as before: older logs still answer
+  if (j.test == Test::wst && j.packing > 0) k += " packing " + std::to_string(j.packing);  // the first prism's as before
   return k;
 }
 
@@ -161,7 +171,10 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
       << " -var seed " << s.seed << softening_vars(s, j) << (s.tension_stop != kTensionStopDeck ? " -var stop " + num(s.tension_stop) : "")
       << " -in " << quote(s.decks + "/examples/tension/in.tension");
   } else if (j.test == Test::wst) {
-    c << " -var common " << quote(s.decks + "/examples/common") << " -var data " << quote(s.wst_specimen) << " -var rate "
+    if (j.packing < 0 || j.packing >= static_cast<int>(s.wst_specimens.size()))
+      throw std::invalid_argument("WST packing " + std::to_string(j.packing) + ": the setup has " +
+                                  std::to_string(s.wst_specimens.size()) + " WST prism(s)");
+    c << " -var common " << quote(s.decks + "/examples/common") << " -var data " << quote(s.wst_specimens[j.packing]) << " -var rate "
       << num(s.wst_rate) << " -var maxopen " << num(s.wst_maxopen) << " -var gap " << num(j.p.gap) << " -var fjE "
       << num(j.p.E) << " -var fjK " << num(j.p.K) << " -var fjc " << num(s.cohesion) << " -var sigma0 " << num(j.p.sigma0)
       << " -var m " << num(j.p.m) << " -var seed " << s.seed << softening_vars(s, j) << " -in "
@@ -437,7 +450,8 @@ std::string calibration_table(const Targets& tg, const Calibration& cal, const S
   row("nu (periodic cell)", tg.nu, el.nu);
   row("apparent tensile strength [Pa]", tg.strength, cal.tension.strength);
   row("E_s / E_ap", tg.es_ratio, cal.tension.es_ratio);
-  row("G_f (wedge splitting test) [J/m^2]", tg.gf, cal.wst.gf);
+  row(tg.wst_packings > 1 ? "G_f (wedge splitting test, mean over the packings) [J/m^2]" : "G_f (wedge splitting test) [J/m^2]",
+      tg.gf, cal.wst.gf);
   o << "\n| stage | quantity | target | achieved | parameter found | simulations | note |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& st : cal.stages) {
     char b[512];
@@ -452,6 +466,14 @@ std::string calibration_table(const Targets& tg, const Calibration& cal, const S
                 cal.simulations, sims.ran, sims.seconds_run, sims.cached, sims.seconds_logged, wall);
   o << b;
   o << (cal.all_reached ? "all targets reached\n" : "NOT all targets reached (see the stages)\n");
+  if (tg.gf.set && cal.wst.packings > 1) {
+    const double n = cal.wst.packings;
+    std::snprintf(b, sizeof b,
+                  "\nWST at the parameters found, over %d packings: G_f %.5g +- %.3g J/m^2 (sd; s.e. of the mean %.3g), "
+                  "sigma_NT %.5g +- %.3g Pa (sd)\n",
+                  cal.wst.packings, cal.wst.gf, cal.wst.gf_sd, cal.wst.gf_sd / std::sqrt(n), cal.wst.sigma_nt, cal.wst.sigma_nt_sd);
+    o << b;
+  }
   const LocalParams& p = cal.params;
   o << "\ndeck lines (property values for one atom type):\n```\n";
   o << "fix fj1 all property/global flatjointYoungsModulus peratomtypepair 1 " << num(p.E) << "\n";

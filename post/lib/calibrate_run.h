@@ -23,7 +23,9 @@ constexpr double kTensionStopDeck = 0.3;
 // What every simulation of one calibration shares (the files, rates and decks it runs with).
 struct RunSetup {
   std::string cell, specimen, work, decks, liggghts;  // decks: a source tree with examples/
-  std::string wst_specimen;  // WST prism (examples/wst/make_wst_specimen.sh) for G_f ("" none)
+  // WST prisms (examples/wst/make_wst_specimen.sh) for G_f, one per packing (none: no WST); a
+  // WST job runs on wst_specimens[job.packing]
+  std::vector<std::string> wst_specimens;
   int np = 1, jobs = 1, max_new = -1;                 // MPI ranks, side-by-side runs, new runs allowed (-1: any)
   double erate = 0.1, cohesion = 30e6, probe_strain = 1e-5;
   double progress_every = 30;  // seconds between progress lines of running simulations (0: none)

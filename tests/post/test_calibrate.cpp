@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "calibrate.h"
 
@@ -188,6 +189,54 @@ TEST_CASE("round trip: strength and G_f of softening elements, coupled, reached 
   for (const Stage& s : cal.stages) g_stage = g_stage || (s.name == "G_I" && s.quantity == "G_f");
   CHECK(g_stage);
   CHECK(c.jobs <= 12);
+}
+
+TEST_CASE("a G_f target on several packings is met by their mean, each evaluation one batch of them", "[calibrate]") {
+  // the packings' G_f scatter by -15 %, 0 and +24 % about the model (one packing alone would
+  // calibrate G_I to its own, 15 % off the mean)
+  const double scatter[3] = {0.85, 1.0, 1.24};
+  std::vector<size_t> batches;
+  int wst_jobs = 0;
+  const Evaluator run = [&](const std::vector<Job>& js) {
+    batches.push_back(js.size());
+    std::vector<Measured> r;
+    for (const Job& j : js) {
+      r.push_back(model(j));
+      if (j.test != Test::wst) {
+        REQUIRE(j.packing == 0);
+        continue;
+      }
+      REQUIRE(j.packing == wst_jobs++ % 3);
+      r.back().gf *= scatter[j.packing];
+    }
+    return r;
+  };
+  LocalParams truth;
+  truth.gI = 25;
+  Targets t;
+  t.gf = rel(model({Test::wst, truth}).gf * (0.85 + 1.0 + 1.24) / 3, 0.02);
+  t.wst_packings = 3;
+  LocalParams start;
+  start.gI = 10;
+  const Calibration cal = calibrate(t, start, run);
+  REQUIRE(cal.all_reached);
+  CHECK(cal.wst.packings == 3);
+  CHECK(std::abs(cal.wst.gf / t.gf.value - 1) <= 0.02);
+  CHECK(cal.params.gI == Approx(25).epsilon(0.03));
+  const double g = model({Test::wst, cal.params}).gf;  // the spread of the three
+  const double mean = g * (0.85 + 1.0 + 1.24) / 3;
+  const double sd = g * std::sqrt((std::pow(0.85 - 1.03, 2) + std::pow(1.0 - 1.03, 2) + std::pow(1.24 - 1.03, 2)) / 2);
+  CHECK(cal.wst.gf == Approx(mean).epsilon(1e-12));
+  CHECK(cal.wst.gf_sd == Approx(sd).epsilon(1e-12));
+  CHECK(wst_jobs % 3 == 0);
+  for (size_t b : batches) CHECK(b % 3 == 0);  // each evaluation's packings side by side
+  CHECK(cal.simulations == wst_jobs);
+  int staged = 0;
+  for (const Stage& s : cal.stages) staged += s.simulations;
+  CHECK(staged <= cal.simulations);  // the final check of the targets is not a stage's
+  CHECK(staged % 3 == 0);
+  t.wst_packings = 0;
+  CHECK_THROWS_WITH(calibrate(t, start, run), Catch::Contains("WST packings 0: allowed >= 1"));
 }
 
 TEST_CASE("a G_f target without softening elements is refused before any simulation", "[calibrate]") {

@@ -79,7 +79,7 @@ TEST_CASE("calibrate run: log keys name the test and the parameters to 10 digits
 TEST_CASE("calibrate run: the WST command passes the softening elements, the setup names the WST only when used",
           "[calibrate_run]") {
   RunSetup s;
-  s.decks = "/src", s.liggghts = "/bin/liggghts-fj", s.specimen = "/d/spec.data", s.wst_specimen = "/d/wst.data";
+  s.decks = "/src", s.liggghts = "/bin/liggghts-fj", s.specimen = "/d/spec.data", s.wst_specimens = {"/d/wst.data"};
   s.gII_ratio = 4, s.wst_rate = 0.01, s.wst_maxopen = 2e-4;
   Job w{Test::wst, {}};
   w.p.gI = 25, w.p.sigma0 = 7e6;
@@ -101,6 +101,26 @@ TEST_CASE("calibrate run: the WST command passes the softening elements, the set
   s.softening = true;
   CHECK(setup_text(s).find(" gII_ratio 4 wst_specimen ") != std::string::npos);
   CHECK(setup_text(s).find(" wst_rate 0.01 wst_maxopen 0.0002") != std::string::npos);
+}
+
+TEST_CASE("calibrate run: WSTs on several packings, each job on its prism, the first's key and setup as with one",
+          "[calibrate_run]") {
+  RunSetup s;
+  s.decks = "/src", s.liggghts = "/bin/liggghts-fj", s.wst_specimens = {"/d/w7.data"};
+  Job w{Test::wst, {}};
+  w.p.gI = 20;
+  const std::string one = setup_text(s), key0 = SimulationLog::key(w);
+  CHECK(key0.find("packing") == std::string::npos);  // logs of one prism still answer
+  s.wst_specimens = {"/d/w7.data", "/d/w11.data", "/d/w13.data"};
+  CHECK(setup_text(s).rfind(one.substr(0, one.find(" wst_deck ")), 0) == 0);  // the first prism's hash first
+  CHECK(setup_text(s) != one);                                                 // another set of prisms, another log
+  for (int k = 0; k < 3; ++k) {
+    w.packing = k;
+    CHECK(simulation_command(s, w, "/w").find("-var data '" + s.wst_specimens[k] + "' -var rate") != std::string::npos);
+    CHECK(SimulationLog::key(w) == (k == 0 ? key0 : key0 + " packing " + std::to_string(k)));
+  }
+  w.packing = 3;
+  CHECK_THROWS_WITH(simulation_command(s, w, "/w"), Catch::Contains("WST packing 3: the setup has 3 WST prism(s)"));
 }
 
 TEST_CASE("calibrate run: the log is replayed, torn lines run again, another setup is refused", "[calibrate_run]") {
