@@ -23,3 +23,11 @@ add_test(NAME "mh15: one hercynite inclusion in MgO against Selsing's pressure"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mh15_selsing.sh" "${CMAKE_BINARY_DIR}" "${FJ_DECKS}" "${CMAKE_CURRENT_BINARY_DIR}/mh15_selsing")
 set_tests_properties("mh15: one hercynite inclusion in MgO against Selsing's pressure" PROPERTIES
                      PASS_REGULAR_EXPRESSION "PASS: Selsing" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
+
+# ---- the thermal-shock C1525 study (examples/thermal_shock/c1525.sh) on a stand-in bar of closed-form
+# strength: the bracket of the mean's 30 % drop, each packing's crossing, the change per doubling,
+# resuming, bad input before any work (seconds)
+add_test(NAME "thermal shock C1525: the bracket holds the mean's 30 % drop, packings, resume, bad input"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/c1525.sh" "${CMAKE_CURRENT_BINARY_DIR}/c1525")
+set_tests_properties("thermal shock C1525: the bracket holds the mean's 30 % drop, packings, resume, bad input" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 120)

@@ -16,6 +16,8 @@
 #   FJ_SEED    packing seed                                          [7]
 #   FJ_SIGMA0  local tensile strength t (m = inf) or Weibull scale [Pa]  [6e6]
 #   FJ_GI      > 0: softening elements of this G_I [J/m^2] (G_II = 5 G_I; docs/cohesion_flatjoint.md)  [0: brittle]
+#   FJ_TENSION_STOP  the tension after the quench stops when the stress falls below this x its peak
+#              (softening bars have long tails; the retained strength is the peak)      [0.3]
 #   FJ_JOBS    bars run at the same time                 [cores / ranks per bar, at least 1]
 #   FJ_OUT     output directory (replaced whole at the end)          [examples/thermal_shock/out]
 #   FJ_PROGRESS  seconds between progress lines on stderr (0: none)   [20]
@@ -36,6 +38,8 @@ need_int FJ_SEED "$seed" 0
 need_number FJ_H "$h" 0 1e8 "W/(m^2 K)" "(]"
 need_number FJ_SIGMA0 "$sigma0" 0 1e13 Pa
 need_number FJ_GI "$gI" 0 1e7 J/m^2 "[)"
+tstop=${FJ_TENSION_STOP:-0.3}
+need_number FJ_TENSION_STOP "$tstop" 0 1
 need_number FJ_TQ "$tq" 0 1e4 s "(]"
 need_int FJ_RELAX "$relax" 1 100000000 "mechanical steps per thermal increment"
 need_number FJ_DTQ "$dtq" 0 1 "(of the stable increment)" "(]"
@@ -56,7 +60,7 @@ one_bar() {  # "m dT": runs in m_<m>_dT_<dT>
   start=$(date +%s.%N)
   mpirun -np "$np" "$build/liggghts-fj" -log log.shock -echo none -var common "$here/../common" -var here "$here" \
     -var data ../specimen.data -var gap "$gap" -var m "$m" -var dT "$dT" -var h "$h" -var tq "$tq" \
-    -var relax "$relax" -var dtq "$dtq" -var sigma0 "$sigma0" -var gI "$gI" -var gII "$(awk -v g="$gI" 'BEGIN { print 5 * g }')" \
+    -var relax "$relax" -var dtq "$dtq" -var sigma0 "$sigma0" -var gI "$gI" -var gII "$(awk -v g="$gI" 'BEGIN { print 5 * g }')" -var stop "$tstop" \
     -in "$here/in.shock" > screen.shock 2>&1 & run=$!
   # one watcher per phase, each on its series: the quench (physical time), the soak, the tension;
   # their lines every FJ_PROGRESS seconds from the bar's start
@@ -65,7 +69,7 @@ one_bar() {  # "m dT": runs in m_<m>_dT_<dT>
   progress_wait_for soak_series.txt "$run"; progress_stop
   progress_start "$label, soak" soak_series.txt fraction 1 failures_tension 1 elements "then the tension"
   progress_wait_for tension_series.txt "$run"; progress_stop
-  progress_start "$label, tension" tension_series.txt grip_strain 1e-3 stress_Pa 1e-6 MPa "it stops after the peak, at 0.3 of it" 0.3
+  progress_start "$label, tension" tension_series.txt grip_strain 1e-3 stress_Pa 1e-6 MPa "it stops after the peak, at $tstop of it" "$tstop"
   wait "$run" || { progress_stop
     tail -n 15 screen.shock >&2; echo "thermal_shock: LIGGGHTS stopped (m = $m, dT = $dT); see $work/$dir/log.shock" >&2; return 1; }
   progress_stop

@@ -1,0 +1,215 @@
+#!/usr/bin/env bash
+# Critical temperature difference of the water quench by the ASTM C1525 definition (issue 29): the
+# bars of run.sh (16 x 16 x 40 mm, quenched on every face, then pulled in tension) at several
+# sphere counts, several packings per count; at each dT the MEAN strength of the packings against
+# their mean at dT = 0 (C1525: the critical interval is where the mean strength has fallen by at
+# least 30 %). Per size the dTs are searched: dT = 0, then the coarse grid until the mean retained
+# fraction falls below 1 - FJ_DROP, then bisection of that bracket until it is FJ_BRACKET wide.
+# Reports per size the bracket (dT_lo, dT_hi], its midpoint, each packing's own crossing (linear
+# between the dTs run) with their spread and standard error, the change per doubling of the sphere
+# count, Hasselman's R and its plate (Biot) estimate from the undamaged bars, the cost, and
+# retained.png (mean retained fraction against dT with standard errors, the 70 % line and
+# Hasselman's estimate dashed). Runs resume: a finished bar is not run again, and rerunning the same
+# command continues the search where it stopped (examples/thermal_shock/README.md "C1525 ladder").
+# usage: examples/thermal_shock/c1525.sh        (after scripts/setup.sh)
+#   FJ_SIZES     sphere counts of the bar                                   ["1000 2000 4000"]
+#   FJ_SEEDS     packing seeds, the same at every size                            ["7 8 9"]
+#   FJ_GI        softening elements' G_I [J/m^2] (G_II = 5 G_I); 0: brittle elements    [20]
+#   FJ_SIGMA0    SIZE=T words: the local strength t of each size [Pa], e.g. "1000=5.5e6 2000=5.3e6";
+#                a size without one is calibrated first for the 6.5 MPa apparent strength
+#                (examples/calibration/run.sh mgo on the bar of that size, FJ_GI, in OUT/cal_N)   [""]
+#   FJ_GRID      coarse dTs after 0 [K], rising                                      ["20 40 80 160"]
+#   FJ_BRACKET   the bisection stops when dT_hi - dT_lo is at most this [K]                 [2]
+#   FJ_DROP      the strength fraction lost at dT_c (C1525: 0.3)                           [0.3]
+#   FJ_TENSION_STOP  the tension after the quench stops at this fraction of its peak        [0.8]
+#   FJ_CORES     bars at a time (each on one core)                                      [nproc]
+#   FJ_OUT       output directory, kept between runs               [examples/thermal_shock/out_c1525]
+#   FJ_BAR       (tests) a command run as `FJ_BAR COUNT SEED DT T DIR` that writes DIR/result.txt
+#                ("strength_Pa E_ap_Pa wall_s R_K dTc_hasselman_K") instead of run.sh's quench
+#   the other FJ_ variables of run.sh (FJ_H, FJ_TQ, FJ_RELAX, FJ_DTQ) pass through to every bar
+main() {
+set -eEuo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../common/checks.sh" c1525   # every input checked before any work: exit 2
+[ $# -eq 0 ] || refuse "$# arguments: allowed none (settings are FJ_ variables)"
+sizes=${FJ_SIZES:-1000 2000 4000} seeds=${FJ_SEEDS:-7 8 9} gI=${FJ_GI:-20} grid=${FJ_GRID:-20 40 80 160}
+bracket=${FJ_BRACKET:-2} drop=${FJ_DROP:-0.3} tstop=${FJ_TENSION_STOP:-0.8} cores=${FJ_CORES:-$(nproc)}
+fake=${FJ_BAR:-}
+for n in $sizes; do need_int FJ_SIZES "$n" 100 5000000 spheres; done
+for s in $seeds; do need_int FJ_SEEDS "$s" 0 999999999 "packing seed"; done
+[ -n "$sizes" ] && [ -n "$seeds" ] || refuse "FJ_SIZES and FJ_SEEDS need one word at least"
+for v in "FJ_SIZES $sizes" "FJ_SEEDS $seeds"; do
+  set -- $v
+  w=$(printf '%s\n' "${@:2}" | sort | uniq -d | head -n 1)
+  [ -z "$w" ] || refuse "$1: '$w' given twice (each would run into the same directory)"
+done
+need_number FJ_GI "$gI" 0 1e7 J/m^2 "[)"
+need_numbers FJ_GRID "$grid" 0 2000 K "()"
+printf '%s\n' $grid | sort -g -c 2> /dev/null && [ -z "$(printf '%s\n' $grid | uniq -d)" ] ||
+  refuse "FJ_GRID '$grid': allowed rising dTs (each once)"
+need_number FJ_BRACKET "$bracket" 0 1000 K "(]"
+need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
+need_number FJ_TENSION_STOP "$tstop" 0 1
+need_int FJ_CORES "$cores" 1 999999 "bars at a time"
+declare -gA tloc
+for w in ${FJ_SIGMA0:-}; do
+  [[ $w =~ ^([0-9]+)=(.+)$ ]] || refuse "FJ_SIGMA0: '$w': allowed SIZE=T words, T a number in (0, 1e13) Pa"
+  wn=${BASH_REMATCH[1]} wt=${BASH_REMATCH[2]}
+  is_number "$wt" && in_range "$wt" 0 1e13 "()" || refuse "FJ_SIGMA0: '$w': allowed SIZE=T words, T a number in (0, 1e13) Pa"
+  [[ " $sizes " == *" $wn "* ]] || refuse "FJ_SIGMA0: '$w': size $wn is not in FJ_SIZES ($sizes)"
+  tloc[$wn]=$wt
+done
+if [ -n "$fake" ]; then
+  [ -x "$fake" ] || refuse "FJ_BAR '$fake': not an executable file"
+  for n in $sizes; do [ -n "${tloc[$n]:-}" ] || refuse "FJ_BAR: size $n needs its t in FJ_SIGMA0 (no calibration with a stand-in bar)"; done
+else
+  build=$(need_build "${FJ_BUILD:-$here/../../build}" liggghts-fj fj_pack fjpost fj_plot fjcalibrate) || exit 2
+  for n in $sizes; do   # every bar's settings as run.sh checks them (FJ_CHECK_ONLY: nothing written)
+    FJ_CHECK_ONLY=1 FJ_COUNT=$n FJ_DTS=0 FJ_CASES=inf FJ_GI=$gI FJ_TENSION_STOP=$tstop FJ_SIGMA0=${tloc[$n]:-6e6} \
+      FJ_OUT=/nonexistent/c1525_check bash "$here/run.sh" 1 2>&1 | sed "s/^thermal_shock: /c1525: /" >&2 || exit 2
+  done
+fi
+out=$(realpath -m "${FJ_OUT:-$here/out_c1525}")
+need_out FJ_OUT "$out"
+# the settings every result depends on: a directory of another study is refused, not mixed in
+conf="gI $gI drop $drop tension_stop $tstop h ${FJ_H:-1e4} tq ${FJ_TQ:-0.3} relax ${FJ_RELAX:-800} dtq ${FJ_DTQ:-0.5}"
+[ -z "$fake" ] || conf+=" bar $fake"
+if [ -e "$out/c1525.conf" ] && [ "$(cat "$out/c1525.conf")" != "$conf" ]; then
+  refuse "$out holds a study of other settings ($(cat "$out/c1525.conf")) than these ($conf): give another FJ_OUT"
+fi
+mkdir -p "$out"
+[ -e "$out/c1525.conf" ] || echo "$conf" > "$out/c1525.conf"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+trap 'echo "c1525: stopped; finished bars are kept in $out (rerun the same command to resume)" >&2' ERR
+local n pids=() failed=0
+for n in $sizes; do search_size "$n" > "$out/n$n.log" 2>&1 & pids+=($!); done
+for p in "${pids[@]}"; do wait "$p" || failed=$((failed + 1)); done
+summarise
+[ "$failed" -eq 0 ] || { echo "c1525: $failed size(s) stopped (see $out/nN.log): the summary covers what finished; rerun to resume" >&2; exit 1; }
+}
+
+# A core for one bar: the first free slot lock of FJ_CORES, held while the calling subshell lives.
+take_core() {
+  local i fd
+  while :; do
+    for ((i = 1; i <= cores; ++i)); do
+      exec {fd}> "$out/.core$i"
+      if flock -n "$fd"; then return 0; fi
+      exec {fd}>&-
+    done
+    sleep 0.3
+  done
+}
+
+# t of size N: FJ_SIGMA0's, else the calibration in OUT/cal_N (run once; a rerun reads it)
+local_strength() {
+  local n=$1
+  if [ -n "${tloc[$n]:-}" ]; then echo "${tloc[$n]}"; return; fi
+  local dir=$out/cal_$n
+  if [ ! -s "$dir/t.txt" ]; then
+    ( take_core
+      FJ_COUNT=$n FJ_GI=$gI FJ_TENSION_STOP=$tstop FJ_JOBS=1 FJ_OUT=$dir FJ_BUILD=$build bash "$here/../calibration/run.sh" mgo ) >&2
+    sed -n 's/^fix fj3 all property\/global flatjointTensileStrength peratomtypepair 1 \([^ ]*\)$/\1/p' "$dir/mgo/calibration.md" > "$dir/t.txt.part"
+    grep -q "all targets reached" "$dir/mgo/calibration.md" && [ -s "$dir/t.txt.part" ] ||
+      { echo "c1525: the calibration of size $n did not reach its target ($dir/mgo/calibration.md)" >&2; return 1; }
+    mv "$dir/t.txt.part" "$dir/t.txt"
+  fi
+  cat "$dir/t.txt"
+}
+
+# One bar, N SEED DT T -> OUT/nN/sS/dT_DT/result.txt "strength E_ap wall R dTc_H" (whole or absent)
+bar() {
+  local n=$1 s=$2 dT=$3 t=$4 dir=$out/n$1/s$2/dT_$3
+  [ -s "$dir/result.txt" ] && return 0
+  take_core
+  mkdir -p "$dir"
+  if [ -n "$fake" ]; then "$fake" "$n" "$s" "$dT" "$t" "$dir"; return; fi
+  rm -rf "$dir/run"
+  FJ_COUNT=$n FJ_SEED=$s FJ_DTS=$dT FJ_CASES=inf FJ_SIGMA0=$t FJ_GI=$gI FJ_TENSION_STOP=$tstop FJ_JOBS=1 FJ_PROGRESS=0 \
+    FJ_OUT=$dir/run FJ_BUILD=$build bash "$here/run.sh" 1 > "$dir/run.txt" 2>&1 ||
+    { tail -5 "$dir/run.txt" >&2; echo "c1525: bar n $n seed $s dT $dT stopped ($dir/run.txt)" >&2; return 1; }
+  local hs="- -"
+  [ "$dT" != 0 ] || hs=$(sed -n 's/.*Hasselman R = .* = \([0-9.e+-]*\) K (sigma_t.* dT_c = R (.*) = \([0-9.e+-]*\) K$/\1 \2/p' "$dir/run/hasselman.txt")
+  awk -v w="$(cat "$dir/run/m_inf_dT_$dT/wall.txt")" -v hs="$hs" '{ v[$1] = $2 } END {
+    if (!(v["strength_Pa"] > 0)) exit 1; printf "%s %s %s %s\n", v["strength_Pa"], v["E_ap_Pa"], w, hs }' \
+    "$dir/run/m_inf_dT_$dT/fjpost.txt" > "$dir/result.txt.part"
+  mv "$dir/result.txt.part" "$dir/result.txt"
+}
+
+# The packings' bars at one dT side by side; prints the mean retained fraction (1 at dT = 0).
+mean_ratio() {
+  local n=$1 dT=$2 t=$3 s pids=() bad=0
+  for s in $seeds; do bar "$n" "$s" "$dT" "$t" & pids+=($!); done
+  for p in "${pids[@]}"; do wait "$p" || bad=1; done
+  [ "$bad" = 0 ] || return 1
+  for s in $seeds; do awk -v s="$s" -v d="$dT" '{ print s, d, $1 }' "$out/n$n/s$s/dT_$dT/result.txt"; done |
+    awk -v n="$n" -v out="$out" -v seeds="$seeds" 'BEGIN { split(seeds, S, " "); for (i in S) {
+        f = out "/n" n "/s" S[i] "/dT_0/result.txt"; getline l < f; split(l, a, " "); ref += a[1]; k++ } }
+      { sum += $3 } END { printf "%.9g\n", sum / ref }'
+}
+
+# The C1525 search of one size: dT = 0, the grid up to the first mean fraction below 1 - drop,
+# then bisection to FJ_BRACKET; writes OUT/nN/bracket.txt "lo hi" (hi "-": none in the grid).
+search_size() {
+  local n=$1 t lo=0 hi=- r g mid
+  t=$(local_strength "$n")
+  echo "c1525: size $n: t $t Pa"
+  mean_ratio "$n" 0 "$t" > /dev/null
+  for g in $grid; do
+    r=$(mean_ratio "$n" "$g" "$t")
+    echo "c1525: size $n: dT $g K: mean retained $r"
+    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g; break; fi
+    lo=$g
+  done
+  while [ "$hi" != - ] && awk -v a="$lo" -v b="$hi" -v w="$bracket" 'BEGIN { exit !(b - a > w * (1 + 1e-9)) }'; do
+    mid=$(awk -v a="$lo" -v b="$hi" 'BEGIN { printf "%.6g", (a + b) / 2 }')
+    r=$(mean_ratio "$n" "$mid" "$t")
+    echo "c1525: size $n: dT $mid K: mean retained $r"
+    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$mid; else lo=$mid; fi
+  done
+  echo "$lo $hi" > "$out/n$n/bracket.txt.part" && mv "$out/n$n/bracket.txt.part" "$out/n$n/bracket.txt"
+  echo "c1525: size $n: dT_c in ($lo, $hi] K"
+}
+
+# The study's tables and plot from the finished bars (sizes still searching are left out).
+summarise() {
+  local n rows=$out/c1525_rows.txt
+  : > "$rows.part"
+  for n in $sizes; do
+    [ -s "$out/n$n/bracket.txt" ] || continue
+    for s in $seeds; do
+      for f in "$out/n$n/s$s"/dT_*/result.txt; do
+        [ -s "$f" ] || continue
+        d=${f%/result.txt} d=${d##*/dT_}
+        echo "$n $s $d $(cat "$f")"
+      done
+    done | sort -k1,1n -k3,3g -k2,2n >> "$rows.part"
+  done
+  mv "$rows.part" "$rows"
+  awk -v drop="$drop" -v sizes="$sizes" -v out="$out" -v seeds="$seeds" -f "$here/c1525_summary.awk" "$rows" > "$out/c1525.md.part"
+  mv "$out/c1525.md.part" "$out/c1525.md"
+  cat "$out/c1525.md"
+  [ -n "$fake" ] || plot
+}
+
+plot() {  # retained.png: the mean fraction of each size with its standard error; 1 - drop and Hasselman dashed
+  local tables=() labels=() dashed=() n
+  for n in $sizes; do
+    [ -s "$out/n$n/curve.txt" ] || continue
+    tables+=("$out/n$n/curve.txt") labels+=(--label "$n spheres")
+  done
+  [ ${#tables[@]} -gt 0 ] || return 0
+  local xmax
+  xmax=$(cat "$out"/n*/curve.txt | awk '!/^#/ && $1 > m { m = $1 } END { print m }')
+  printf '0 %s\n%s %s\n' "$(awk -v d="$drop" 'BEGIN { print 1 - d }')" "$xmax" "$(awk -v d="$drop" 'BEGIN { print 1 - d }')" > "$out/line70.txt"
+  dashed+=(--dashed "$out/line70.txt") labels+=(--label "C1525: mean strength down $(awk -v d="$drop" 'BEGIN { print 100 * d }') %")
+  if [ -s "$out/hasselman_line.txt" ]; then dashed+=(--dashed "$out/hasselman_line.txt") labels+=(--label "Hasselman, plate (Biot)"); fi
+  local also=()
+  for t in "${tables[@]:1}"; do also+=(--also "$t"); done
+  "$build/fj_plot" "${tables[0]}" "$out/retained.png.part.png" --x 1 --y 2 --yerr 3 "${also[@]}" "${dashed[@]}" "${labels[@]}" \
+    --xlabel "quench temperature difference dT [K]" --ylabel "mean retained strength / undamaged" --legend top-right --headroom 0.5 \
+    --title "water quench, softening G_I $gI J/m^2, $(echo $seeds | wc -w) packings" > /dev/null
+  mv "$out/retained.png.part.png" "$out/retained.png"
+}
+
+main "$@"

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# examples/thermal_shock/c1525.sh on a stand-in bar (FJ_BAR) whose strength after a quench of dT is
+# a closed form: sigma_s (1 - 0.6 / (1 + exp(-(dT - Tc_s) / 3))), Tc_s = 30, 34, 38 K for the three
+# packings at 1,000 spheres (and 2 K lower at 2,000), sigma_s = 6.0, 6.3, 5.7 MPa:
+#  (1) the C1525 bracket of each size is at most FJ_BRACKET (2 K) wide and holds the exact dT where
+#      the MEAN strength has fallen by 30 % (solved here by bisection to 1e-9 K);
+#  (2) each packing's crossing is its own to 1 K (linear between the dTs run, which the bisection
+#      places about the mean's crossing: 27.3 K for the exact 28 K of a packing 4 K from it);
+#  (3) the change per doubling is the midpoints';
+#  (4) a rerun runs no bar and writes the same summary; a lost bar is run again, alone;
+#  (5) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT.
+# usage: c1525.sh WORK_DIR
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+work=$1
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+cat > bar.sh <<'BAR'
+#!/usr/bin/env bash
+# COUNT SEED DT T DIR
+n=$1 s=$2 dT=$3 dir=$5
+echo "$n $s $dT" >> "$(dirname "$0")/calls.txt"
+awk -v n="$n" -v s="$s" -v d="$dT" 'BEGIN {
+  tc = (s == 7 ? 30 : s == 8 ? 34 : 38) - (n == 2000 ? 2 : 0); s0 = (s == 7 ? 6.0e6 : s == 8 ? 6.3e6 : 5.7e6)
+  printf "%.12g 5.5e10 10 %s\n", s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 3))), d == 0 ? "3.9 12.3" : "- -" }' > "$dir/result.txt"
+BAR
+chmod +x bar.sh
+env=(FJ_BAR="$work/bar.sh" FJ_SIZES="1000 2000" FJ_SEEDS="7 8 9" FJ_SIGMA0="1000=5.5e6 2000=5.3e6" FJ_CORES=2 FJ_OUT="$work/out")
+env "${env[@]}" bash "$here/../examples/thermal_shock/c1525.sh" > first.txt 2> first.err || { cat first.err; echo "FAIL: the study stopped"; exit 1; }
+cat out/c1525.md
+for n in 1000 2000; do
+  # the exact crossing of the mean: bisection on the closed form
+  exact=$(awk -v n="$n" 'function f(d,   s, m, r) { m = 0; r = 0
+      for (s = 7; s <= 9; ++s) { tc = (s == 7 ? 30 : s == 8 ? 34 : 38) - (n == 2000 ? 2 : 0); s0 = (s == 7 ? 6.0e6 : s == 8 ? 6.3e6 : 5.7e6)
+        m += s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 3))); r += s0 }
+      return m / r - 0.7 }
+    BEGIN { a = 0; b = 100; while (b - a > 1e-9) { c = (a + b) / 2; if (f(c) < 0) b = c; else a = c }; printf "%.9f", a }')
+  read -r lo hi < "out/n$n/bracket.txt"
+  awk -v lo="$lo" -v hi="$hi" -v x="$exact" -v n="$n" 'BEGIN { printf "size %s: bracket (%s, %s], exact crossing of the mean %.4f K\n", n, lo, hi, x
+    if (!(hi - lo <= 2 + 1e-9 && lo < x && x <= hi)) { print "FAIL: the bracket does not hold the exact crossing or is wider than 2 K"; exit 1 } }'
+  row=$(grep "^| $n |" out/c1525.md)
+  crossings=$(echo "$row" | awk -F'|' '{ print $7 }')
+  echo "$crossings" | tr ',' '\n' | awk -v n="$n" '{ x[NR] = $1 + 0 } END { for (i = 1; i <= 3; ++i) {
+      tc = (i == 1 ? 30 : i == 2 ? 34 : 38) - (n == 2000 ? 2 : 0)
+      # the packing alone falls by 30 % where 0.6 / (1 + exp(-(d - tc) / 3)) = 0.3: at d = tc
+      printf "  packing %d: crossing %.2f K, exact %d K\n", i, x[i], tc
+      if ((x[i] - tc) ^ 2 > 1) { print "FAIL: a packing crossing is off by more than 1 K"; exit 1 } } }'
+done
+m1=$(awk -F'|' 'NF > 10 && $2 == " 1000 " { print $6 + 0 }' out/c1525.md) m2=$(awk -F'|' 'NF > 10 && $2 == " 2000 " { print $6 + 0 }' out/c1525.md)
+grep "^| 1000 | 2000 |" out/c1525.md | awk -F'|' -v a="$m1" -v b="$m2" '{ c = $4 + 0; e = 100 * (b / a - 1)
+  printf "change per doubling %s (from the midpoints %s, %s: %.1f %%)\n", $4, a, b, e
+  if ((c - e) ^ 2 > 0.01) { print "FAIL: the change per doubling is not that of the midpoints"; exit 1 } }'
+[ -n "$(grep '^| 1000 | 2000 |' out/c1525.md)" ] || { echo "FAIL: no change per doubling"; exit 1; }
+calls=$(wc -l < calls.txt)
+echo "first run: $calls bars"
+env "${env[@]}" bash "$here/../examples/thermal_shock/c1525.sh" > second.txt 2>&1
+[ "$(wc -l < calls.txt)" -eq "$calls" ] || { echo "FAIL: the rerun ran bars again"; exit 1; }
+cmp -s first.txt second.txt || { diff first.txt second.txt; echo "FAIL: the rerun's summary differs"; exit 1; }
+victim=$(ls -d out/n2000/s8/dT_* | sed -n 3p)
+rm "$victim/result.txt"
+env "${env[@]}" bash "$here/../examples/thermal_shock/c1525.sh" > third.txt 2>&1
+[ "$(wc -l < calls.txt)" -eq $((calls + 1)) ] && [ "$(tail -n 1 calls.txt)" = "2000 8 ${victim##*dT_}" ] ||
+  { tail -3 calls.txt; echo "FAIL: the lost bar ($victim) was not run again alone"; exit 1; }
+cmp -s first.txt third.txt || { echo "FAIL: the resumed summary differs"; exit 1; }
+echo "a rerun ran no bar; the lost bar ${victim#out/} ran again alone; the same summary"
+refused() {  # EXPECTED, then env words
+  local want=$1; shift
+  set +e; env "$@" bash "$here/../examples/thermal_shock/c1525.sh" > r.txt 2>&1; local st=$?; set -e
+  [ "$st" -eq 2 ] && grep -qF "$want" r.txt || { cat r.txt; echo "FAIL: not refused with '$want' (status $st)"; exit 1; }
+  echo "refused: $(head -n 1 r.txt)"
+}
+refused "c1525: FJ_GRID '40 20': allowed rising dTs (each once)" "${env[@]}" FJ_GRID="40 20" FJ_OUT="$work/r1"
+refused "FJ_BAR: size 2000 needs its t in FJ_SIGMA0" "${env[@]}" FJ_SIGMA0="1000=5e6" FJ_OUT="$work/r2"
+refused "holds a study of other settings" "${env[@]}" FJ_DROP=0.5
+[ ! -e r1 ] && [ ! -e r2 ] || { echo "FAIL: a refused run made its output directory"; exit 1; }
+echo PASS
