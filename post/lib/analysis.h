@@ -55,6 +55,20 @@ struct WstGeometry {
   double youngs_modulus = 0;    // E for l_ch and B [Pa]
   double cutoff = 0.15;         // G_f integrates up to F_H falling to cutoff x F_max after the peak
 };
+// The geometry lines a WST deck writes into its series ("# @ligament_width 0.012", examples/wst/
+// in.wst), the field each sets and the fjpost option that overrides it; youngs_modulus is optional
+// (only l_ch and B use it).
+struct WstMetaKey {
+  const char* key;
+  double WstGeometry::*field;
+  const char* option;
+};
+inline constexpr std::array<WstMetaKey, 6> kWstMetaKeys = {{{"ligament_width", &WstGeometry::ligament_width, "--ligament-width"},
+                                                            {"ligament_height", &WstGeometry::ligament_height, "--ligament-height"},
+                                                            {"lever", &WstGeometry::lever, "--lever"},
+                                                            {"youngs_modulus", &WstGeometry::youngs_modulus, "--E"},
+                                                            {"wedge_angle_deg", &WstGeometry::wedge_angle_deg, "--wedge-angle"},
+                                                            {"wedge_friction", &WstGeometry::wedge_friction, "--wedge-friction"}}};
 // F_H from F_V at a wedge of angle alpha with friction mu on its faces:
 // F_H = F_V (1 - mu tan(alpha/2)) / (2 (tan(alpha/2) + mu)); mu = 0: F_V / (2 tan(alpha/2)).
 double splitting_force(double fv, double alpha_deg, double mu);

@@ -236,13 +236,10 @@ Measured wst_result(const std::string& dir) {
   Measured m;
   const Series s = read_series(dir + "/wst_series.txt");
   WstGeometry g;
-  for (const auto& [key, field] : {std::pair<const char*, double WstGeometry::*>{"ligament_width", &WstGeometry::ligament_width},
-                                   {"ligament_height", &WstGeometry::ligament_height},
-                                   {"lever", &WstGeometry::lever},
-                                   {"wedge_angle_deg", &WstGeometry::wedge_angle_deg},
-                                   {"wedge_friction", &WstGeometry::wedge_friction}}) {
-    if (!s.meta.count(key)) { m.error = dir + "/wst_series.txt: no '# @" + std::string(key) + "' line"; return m; }
-    g.*field = s.meta.at(key);
+  for (const WstMetaKey& k : kWstMetaKeys) {  // fjpost's geometry lines (G_f and sigma_NT do not need E)
+    if (k.field == &WstGeometry::youngs_modulus) continue;
+    if (!s.meta.count(k.key)) { m.error = dir + "/wst_series.txt: no '# @" + std::string(k.key) + "' line"; return m; }
+    g.*k.field = s.meta.at(k.key);
   }
   const WstResult w = analyse_wst(s.column("opening"), s.column("fh"), g);
   if (!w.reached_cutoff) {

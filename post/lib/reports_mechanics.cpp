@@ -134,19 +134,12 @@ Report cyclic(const Series& s, const PostOptions& o, Outputs& out) {
 Report wst(const Series& s, const PostOptions& o, Outputs& out) {
   Report r{s.path, "wst", {}, {}};
   WstGeometry g = o.wst;
-  auto meta = [&](const char* key, const char* option, double& v) {  // an option given on the command line wins
-    if (!o.given.count(option) && s.meta.count(key)) v = s.meta.at(key);
-  };
-  meta("ligament_width", "--ligament-width", g.ligament_width);
-  meta("ligament_height", "--ligament-height", g.ligament_height);
-  meta("lever", "--lever", g.lever);
-  meta("youngs_modulus", "--E", g.youngs_modulus);
+  for (const WstMetaKey& k : kWstMetaKeys)  // the deck's geometry; an option given on the command line wins
+    if (!o.given.count(k.option) && s.meta.count(k.key)) g.*k.field = s.meta.at(k.key);
   if (g.youngs_modulus == 0 && o.tension_e > 0) {  // E_ap of a tension series given in the same run
     g.youngs_modulus = o.tension_e;
     r.notes.push_back("E for l_ch and B: E_ap " + num(o.tension_e) + " Pa of the tension series of this run");
   }
-  meta("wedge_angle_deg", "--wedge-angle", g.wedge_angle_deg);
-  meta("wedge_friction", "--wedge-friction", g.wedge_friction);
   const auto& d = s.column("opening");
   std::vector<double> fh;
   if (s.has("fh")) fh = s.column("fh");
