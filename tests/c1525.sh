@@ -8,7 +8,9 @@
 #      places about the mean's crossing: 27.3 K for the exact 28 K of a packing 4 K from it);
 #  (3) the change per doubling is the midpoints';
 #  (4) a rerun runs no bar and writes the same summary; a lost bar is run again, alone;
-#  (5) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT.
+#  (5) sizes given falling are summarised rising; another t for a size whose bars ran is refused; a
+#      bar without a whole result stops the search (no mean of the others, no bracket);
+#  (6) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT.
 # usage: c1525.sh WORK_DIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -62,6 +64,27 @@ env "${env[@]}" bash "$here/../examples/thermal_shock/c1525.sh" > third.txt 2>&1
   { tail -3 calls.txt; echo "FAIL: the lost bar ($victim) was not run again alone"; exit 1; }
 cmp -s first.txt third.txt || { echo "FAIL: the resumed summary differs"; exit 1; }
 echo "a rerun ran no bar; the lost bar ${victim#out/} ran again alone; the same summary"
+# sizes given falling: the summary still in rising order (the doubling from 1,000 to 2,000)
+env "${env[@]}" FJ_SIZES="2000 1000" bash "$here/../examples/thermal_shock/c1525.sh" > falling.txt 2>&1
+grep -q "^| 1000 | 2000 |" out/c1525.md || { cat out/c1525.md; echo "FAIL: sizes given falling: no doubling 1000 -> 2000"; exit 1; }
+echo "sizes given falling: the summary in rising order"
+# another t for a size whose bars ran: refused, nothing mixed in
+set +e; env "${env[@]}" FJ_SIGMA0="1000=5.6e6 2000=5.3e6" bash "$here/../examples/thermal_shock/c1525.sh" > t.txt 2>&1; st=$?; set -e
+[ "$st" -eq 1 ] && grep -q "size 1000: its bars were run with t 5.5e6 Pa, now 5.6e6 Pa: give another FJ_OUT" out/n1000.log ||
+  { cat t.txt out/n1000.log; echo "FAIL: another t was not refused (status $st)"; exit 1; }
+echo "another t for size 1000: refused ($(tail -n 1 out/n1000.log))"
+# a bar that gives no whole result: the search stops and names it (no wrong mean, no bracket)
+cat > badbar.sh <<'BAR'
+#!/usr/bin/env bash
+n=$1 s=$2 dT=$3 dir=$5
+if [ "$s" = 8 ] && [ "$dT" = 40 ]; then echo "5.5e10 10 - -" > "$dir/result.txt"; exit 0; fi   # no strength
+awk -v d="$dT" 'BEGIN { printf "%.12g 5.5e10 10 %s\n", 6e6 * (1 - 0.6 / (1 + exp(-(d - 30) / 3))), d == 0 ? "3.9 12.3" : "- -" }' > "$dir/result.txt"
+BAR
+chmod +x badbar.sh
+set +e; env "${env[@]}" FJ_BAR="$work/badbar.sh" FJ_SIZES=1000 FJ_SIGMA0=1000=5.5e6 FJ_OUT="$work/bad" bash "$here/../examples/thermal_shock/c1525.sh" > bad.txt 2>&1; st=$?; set -e
+[ "$st" -eq 1 ] && grep -q "the stand-in bar gave no whole result for n 1000 seed 8 dT 40" bad/n1000.log && [ ! -e bad/n1000/bracket.txt ] &&
+  [ ! -e bad/n1000/s8/dT_40/result.txt ] || { cat bad.txt bad/n1000.log; echo "FAIL: a bar without a strength did not stop the search (status $st)"; exit 1; }
+echo "a bar without a strength stopped the search: $(grep "no whole result" bad/n1000.log)"
 refused() {  # EXPECTED, then env words
   local want=$1; shift
   set +e; env "$@" bash "$here/../examples/thermal_shock/c1525.sh" > r.txt 2>&1; local st=$?; set -e

@@ -25,7 +25,8 @@
 #                   make_wst_specimen.sh, 2/3 of FJ_COUNT spheres, packing seed 7)         [none]
 #   FJ_WST_COUNT    spheres of that WST prism (examples/wst/ladder.sh pairs 3330 with 5000) [2/3 FJ_COUNT]
 #   FJ_WST_SEEDS    packing seeds of the WST prisms: with several, G_f is met on the mean of their
-#                   WSTs (one packing's G_f scatters ~15 %), run side by side            ["7"]
+#                   WSTs (one packing's G_f scatters ~15 %), run side by side; another set of
+#                   seeds is another calibration (its log is refused): give a new FJ_OUT   ["7"]
 #   FJ_TENSION_STOP the tension test stops at this fraction of its peak (fjcalibrate --tension-stop)  [0.3]
 #   FJ_WST_RATE, FJ_MAXOPEN  the WST's opening rate [m/s] and opening limit [m] with FJ_GF  [0.005, 1e-4]
 #   FJ_NP           MPI ranks per simulation (fjcalibrate --np)          [1]
@@ -54,7 +55,7 @@ nw=${FJ_WST_COUNT:-$(( (count * 2 + 1) / 3 ))}
 [ -z "$gf" ] || need_int FJ_WST_COUNT "$nw" 1330 5000000 "spheres in the WST prism (its notch needs 1,330)"
 wseeds=${FJ_WST_SEEDS:-7}
 for w in $wseeds; do [[ $w =~ ^(0|[1-9][0-9]{0,8})$ ]] || refuse "FJ_WST_SEEDS: '$w': allowed integers in 0..999999999 without leading zeros"; done
-[ -n "$wseeds" ] || refuse "FJ_WST_SEEDS: empty: give one seed at least"
+[ -n "${wseeds// /}" ] || refuse "FJ_WST_SEEDS: empty: give one seed at least"
 w=$(printf '%s\n' $wseeds | sort | uniq -d | head -n 1)
 [ -z "$w" ] || refuse "FJ_WST_SEEDS: '$w' given twice (the same prism counted twice in the mean)"
 jobs=(--np "${FJ_NP:-1}")

@@ -29,6 +29,7 @@
 #   the other FJ_ variables of run.sh (FJ_H, FJ_TQ, FJ_RELAX, FJ_DTQ) pass through to every bar
 main() {
 set -eEuo pipefail
+shopt -s inherit_errexit   # the bars run inside $(...): a failure there stops the search, not a wrong mean
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../common/checks.sh" c1525   # every input checked before any work: exit 2
 [ $# -eq 0 ] || refuse "$# arguments: allowed none (settings are FJ_ variables)"
@@ -37,7 +38,7 @@ bracket=${FJ_BRACKET:-2} drop=${FJ_DROP:-0.3} tstop=${FJ_TENSION_STOP:-0.8} core
 fake=${FJ_BAR:-}
 for n in $sizes; do need_int FJ_SIZES "$n" 100 5000000 spheres; done
 for s in $seeds; do need_int FJ_SEEDS "$s" 0 999999999 "packing seed"; done
-[ -n "$sizes" ] && [ -n "$seeds" ] || refuse "FJ_SIZES and FJ_SEEDS need one word at least"
+[ -n "${sizes// /}" ] && [ -n "${seeds// /}" ] || refuse "FJ_SIZES and FJ_SEEDS need one word at least"
 for v in "FJ_SIZES $sizes" "FJ_SEEDS $seeds"; do
   set -- $v
   w=$(printf '%s\n' "${@:2}" | sort | uniq -d | head -n 1)
@@ -45,7 +46,7 @@ for v in "FJ_SIZES $sizes" "FJ_SEEDS $seeds"; do
 done
 need_number FJ_GI "$gI" 0 1e7 J/m^2 "[)"
 need_numbers FJ_GRID "$grid" 0 2000 K "()"
-printf '%s\n' $grid | sort -g -c 2> /dev/null && [ -z "$(printf '%s\n' $grid | uniq -d)" ] ||
+printf '%s\n' $grid | sort -g -c -u 2> /dev/null ||
   refuse "FJ_GRID '$grid': allowed rising dTs (each once)"
 need_number FJ_BRACKET "$bracket" 0 1000 K "(]"
 need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
@@ -72,15 +73,17 @@ fi
 out=$(realpath -m "${FJ_OUT:-$here/out_c1525}")
 need_out FJ_OUT "$out"
 # the settings every result depends on: a directory of another study is refused, not mixed in
-conf="gI $gI drop $drop tension_stop $tstop h ${FJ_H:-1e4} tq ${FJ_TQ:-0.3} relax ${FJ_RELAX:-800} dtq ${FJ_DTQ:-0.5}"
+conf="gI $gI drop $drop tension_stop $tstop h ${FJ_H:-1e4} tq ${FJ_TQ:-0.3} relax ${FJ_RELAX:-800} dtq ${FJ_DTQ:-0.5} nu ${FJ_NU:-0.12}"
 [ -z "$fake" ] || conf+=" bar $fake"
 if [ -e "$out/c1525.conf" ] && [ "$(cat "$out/c1525.conf")" != "$conf" ]; then
   refuse "$out holds a study of other settings ($(cat "$out/c1525.conf")) than these ($conf): give another FJ_OUT"
 fi
 mkdir -p "$out"
+exec {study_lock}> "$out/.study"   # one study per directory: two would run the same bars
+flock -n "$study_lock" || refuse "another c1525.sh is running on $out: wait for it or give another FJ_OUT"
 [ -e "$out/c1525.conf" ] || echo "$conf" > "$out/c1525.conf"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-trap 'echo "c1525: stopped; finished bars are kept in $out (rerun the same command to resume)" >&2' ERR
+trap '[ "$BASHPID" != "$$" ] || echo "c1525: stopped; finished bars are kept in $out (rerun the same command to resume)" >&2' ERR
 local n pids=() failed=0
 for n in $sizes; do search_size "$n" > "$out/n$n.log" 2>&1 & pids+=($!); done
 for p in "${pids[@]}"; do wait "$p" || failed=$((failed + 1)); done
@@ -110,29 +113,44 @@ local_strength() {
     ( take_core
       FJ_COUNT=$n FJ_GI=$gI FJ_TENSION_STOP=$tstop FJ_JOBS=1 FJ_OUT=$dir FJ_BUILD=$build bash "$here/../calibration/run.sh" mgo ) >&2
     sed -n 's/^fix fj3 all property\/global flatjointTensileStrength peratomtypepair 1 \([^ ]*\)$/\1/p' "$dir/mgo/calibration.md" > "$dir/t.txt.part"
-    grep -q "all targets reached" "$dir/mgo/calibration.md" && [ -s "$dir/t.txt.part" ] ||
+    grep -qx "all targets reached" "$dir/mgo/calibration.md" && [ -s "$dir/t.txt.part" ] ||
       { echo "c1525: the calibration of size $n did not reach its target ($dir/mgo/calibration.md)" >&2; return 1; }
     mv "$dir/t.txt.part" "$dir/t.txt"
   fi
   cat "$dir/t.txt"
 }
 
-# One bar, N SEED DT T -> OUT/nN/sS/dT_DT/result.txt "strength E_ap wall R dTc_H" (whole or absent)
+# A bar's result line "strength E_ap wall R dTc_H" is whole: five fields, a positive strength, R
+# and dTc_H numbers at dT = 0 and "-" elsewhere.
+result_ok() {  # FILE DT
+  awk -v d="$2" 'NF != 5 || !($1 > 0) || !($3 >= 0) { bad = 1 } d == 0 && !($4 > 0 && $5 > 0) { bad = 1 }
+    d != 0 && ($4 != "-" || $5 != "-") { bad = 1 } END { exit bad || NR != 1 }' "$1"
+}
+
+# One bar, N SEED DT T -> OUT/nN/sS/dT_DT/result.txt (whole or absent)
 bar() {
   local n=$1 s=$2 dT=$3 t=$4 dir=$out/n$1/s$2/dT_$3
   [ -s "$dir/result.txt" ] && return 0
   take_core
   mkdir -p "$dir"
-  if [ -n "$fake" ]; then "$fake" "$n" "$s" "$dT" "$t" "$dir"; return; fi
+  if [ -n "$fake" ]; then
+    rm -rf "$dir/stage" && mkdir "$dir/stage"
+    "$fake" "$n" "$s" "$dT" "$t" "$dir/stage" >&2 && result_ok "$dir/stage/result.txt" "$dT" ||
+      { echo "c1525: the stand-in bar gave no whole result for n $n seed $s dT $dT" >&2; return 1; }
+    mv "$dir/stage/result.txt" "$dir/result.txt" && rm -rf "$dir/stage"
+    return
+  fi
   rm -rf "$dir/run"
   FJ_COUNT=$n FJ_SEED=$s FJ_DTS=$dT FJ_CASES=inf FJ_SIGMA0=$t FJ_GI=$gI FJ_TENSION_STOP=$tstop FJ_JOBS=1 FJ_PROGRESS=0 \
     FJ_OUT=$dir/run FJ_BUILD=$build bash "$here/run.sh" 1 > "$dir/run.txt" 2>&1 ||
     { tail -5 "$dir/run.txt" >&2; echo "c1525: bar n $n seed $s dT $dT stopped ($dir/run.txt)" >&2; return 1; }
-  local hs="- -"
+  local hs="- -" w
   [ "$dT" != 0 ] || hs=$(sed -n 's/.*Hasselman R = .* = \([0-9.e+-]*\) K (sigma_t.* dT_c = R (.*) = \([0-9.e+-]*\) K$/\1 \2/p' "$dir/run/hasselman.txt")
-  awk -v w="$(cat "$dir/run/m_inf_dT_$dT/wall.txt")" -v hs="$hs" '{ v[$1] = $2 } END {
-    if (!(v["strength_Pa"] > 0)) exit 1; printf "%s %s %s %s\n", v["strength_Pa"], v["E_ap_Pa"], w, hs }' \
+  w=$(cat "$dir/run/m_inf_dT_$dT/wall.txt")
+  awk -v w="$w" -v hs="${hs:-none}" '{ v[$1] = $2 } END { printf "%s %s %s %s\n", v["strength_Pa"], v["E_ap_Pa"], w, hs }' \
     "$dir/run/m_inf_dT_$dT/fjpost.txt" > "$dir/result.txt.part"
+  result_ok "$dir/result.txt.part" "$dT" ||
+    { echo "c1525: bar n $n seed $s dT $dT: no whole result in $dir/run ($(cat "$dir/result.txt.part"))" >&2; return 1; }
   mv "$dir/result.txt.part" "$dir/result.txt"
 }
 
@@ -142,18 +160,25 @@ mean_ratio() {
   for s in $seeds; do bar "$n" "$s" "$dT" "$t" & pids+=($!); done
   for p in "${pids[@]}"; do wait "$p" || bad=1; done
   [ "$bad" = 0 ] || return 1
-  for s in $seeds; do awk -v s="$s" -v d="$dT" '{ print s, d, $1 }' "$out/n$n/s$s/dT_$dT/result.txt"; done |
-    awk -v n="$n" -v out="$out" -v seeds="$seeds" 'BEGIN { split(seeds, S, " "); for (i in S) {
-        f = out "/n" n "/s" S[i] "/dT_0/result.txt"; getline l < f; split(l, a, " "); ref += a[1]; k++ } }
-      { sum += $3 } END { printf "%.9g\n", sum / ref }'
+  for s in $seeds; do result_ok "$out/n$n/s$s/dT_$dT/result.txt" "$dT" && result_ok "$out/n$n/s$s/dT_0/result.txt" 0 ||
+    { echo "c1525: size $n seed $s: no whole result at dT $dT or 0" >&2; return 1; }; done
+  for s in $seeds; do echo "$(cut -d' ' -f1 "$out/n$n/s$s/dT_0/result.txt") $(cut -d' ' -f1 "$out/n$n/s$s/dT_$dT/result.txt")"; done |
+    awk -v k="$(echo $seeds | wc -w)" '{ ref += $1; sum += $2 } END { if (NR != k) exit 1; printf "%.9g\n", sum / ref }'
 }
 
 # The C1525 search of one size: dT = 0, the grid up to the first mean fraction below 1 - drop,
 # then bisection to FJ_BRACKET; writes OUT/nN/bracket.txt "lo hi" (hi "-": none in the grid).
 search_size() {
   local n=$1 t lo=0 hi=- r g mid
+  rm -f "$out/n$n/bracket.txt"   # a search that stops leaves no bracket of an earlier one
   t=$(local_strength "$n")
   echo "c1525: size $n: t $t Pa"
+  # the bars of a size were run with one t: another (FJ_SIGMA0 changed) is refused, not mixed in
+  mkdir -p "$out/n$n"
+  if [ -s "$out/n$n/t.txt" ] && [ "$(cat "$out/n$n/t.txt")" != "$t" ]; then
+    echo "c1525: size $n: its bars were run with t $(cat "$out/n$n/t.txt") Pa, now $t Pa: give another FJ_OUT" >&2; return 1
+  fi
+  [ -s "$out/n$n/t.txt" ] || echo "$t" > "$out/n$n/t.txt"
   mean_ratio "$n" 0 "$t" > /dev/null
   for g in $grid; do
     r=$(mean_ratio "$n" "$g" "$t")
@@ -175,7 +200,7 @@ search_size() {
 summarise() {
   local n rows=$out/c1525_rows.txt
   : > "$rows.part"
-  for n in $sizes; do
+  for n in $(printf '%s\n' $sizes | sort -n); do   # rising sizes: the doublings in order
     [ -s "$out/n$n/bracket.txt" ] || continue
     for s in $seeds; do
       for f in "$out/n$n/s$s"/dT_*/result.txt; do
@@ -194,7 +219,7 @@ summarise() {
 
 plot() {  # retained.png: the mean fraction of each size with its standard error; 1 - drop and Hasselman dashed
   local tables=() labels=() dashed=() n
-  for n in $sizes; do
+  for n in $(printf '%s\n' $sizes | sort -n); do
     [ -s "$out/n$n/curve.txt" ] || continue
     tables+=("$out/n$n/curve.txt") labels+=(--label "$n spheres")
   done

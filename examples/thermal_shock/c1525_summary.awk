@@ -52,20 +52,24 @@ END {
       if (x != "none") { X[cn++] = x; cm += x }
     }
     if (cn > 0) { cm /= cn; for (a = 0; a < cn; ++a) cq += (X[a] - cm) ^ 2 }
-    sd[n] = cn > 1 ? sqrt(cq / (cn - 1)) : 0; sem[n] = cn > 1 ? sd[n] / sqrt(cn) : 0
+    sd[n] = cn > 1 ? sqrt(cq / (cn - 1)) : ""; sem[n] = cn > 1 ? sd[n] / sqrt(cn) : ""
     printf "| %s | %d | %.3f | (%s, %s] | %s | %s | %s | %s | %s | %d | %.3g |\n", n, k, ref / 1e6, lo[n], hi[n],
       (mid[n] == "-" ? "> " lo[n] : sprintf("%.1f", mid[n])), list,
-      (cn > 0 ? sprintf("%.1f +- %.1f (%.1f)", cm, sd[n], sem[n]) : "-"),
+      (cn > 1 ? sprintf("%.1f +- %.1f (%.1f)", cm, sd[n], sem[n]) : cn == 1 ? sprintf("%.1f (one)", cm) : "-") \
+        (cn < k ? sprintf("; %d of %d crossed", cn, k) : ""),
       (nh[n] ? sprintf("%.3g", R[n] / nh[n]) : "-"), (nh[n] ? sprintf("%.3g", H[n] / nh[n]) : "-"), bars[n], wall[n] / 3600
     if (nh[n]) last_h = H[n] / nh[n]
   }
-  printf "\nChange of the dT_c midpoint per doubling of the sphere count (its standard error from the packings' crossings; the bracket adds +- half its width):\n\n"
+  printf "\nChange of the dT_c midpoint per doubling of the sphere count, (mid_b / mid_a)^(1 / doublings) - 1 (its standard error from the packings' crossings' standard errors; the bracket adds +- half its width):\n\n"
   printf "| from | to | change per doubling | +- s.e. |\n| --- | --- | --- | --- |\n"
   for (j = 2; j <= ns; ++j) {
     a = order[j - 1]; b = order[j]
     if (mid[a] == "-" || mid[b] == "-") continue
-    dbl = log(b / a) / log(2)
-    printf "| %s | %s | %+.1f %% | %.1f %% |\n", a, b, 100 * (mid[b] / mid[a] - 1) / dbl, 100 * sqrt(sem[a] ^ 2 + sem[b] ^ 2) / mid[a] / dbl
+    dbl = log(b / a) / log(2); q = mid[b] / mid[a]
+    # se of q = mid_b / mid_a from the two standard errors, then through q^(1 / dbl)
+    seq = (sem[a] == "" || sem[b] == "") ? "" : sqrt(q ^ 2 * sem[a] ^ 2 + sem[b] ^ 2) / mid[a]
+    printf "| %s | %s | %+.1f %% | %s |\n", a, b, 100 * (q ^ (1 / dbl) - 1),
+      (seq == "" ? "-" : sprintf("%.1f %%", 100 * seq * q ^ (1 / dbl - 1) / dbl))
   }
   if (last_h != "") {
     f = out "/hasselman_line.txt"
