@@ -42,7 +42,7 @@ END {
       se = c > 1 ? sqrt(q / (c - 1) / c) / ref : 0
       printf "%s %.6g %.6g\n", d, m / ref, se > (curve ".part")
     }
-    close(curve ".part"); system("mv '" curve ".part' '" curve "'")
+    if (close(curve ".part") != 0 || system("mv '" curve ".part' '" curve "'") != 0) { print "c1525: cannot write " curve > "/dev/stderr"; exit 1 }
     getline br < (out "/n" n "/bracket.txt"); split(br, B, " "); close(out "/n" n "/bracket.txt")
     lo[n] = B[1]; hi[n] = B[2]
     mid[n] = hi[n] == "-" ? "-" : (lo[n] + hi[n]) / 2
@@ -73,6 +73,7 @@ END {
   }
   if (last_h != "") {
     f = out "/hasselman_line.txt"
-    printf "%.6g 0\n%.6g 1\n", last_h, last_h > (f ".part"); close(f ".part"); system("mv '" f ".part' '" f "'")
+    printf "%.6g 0\n%.6g 1\n", last_h, last_h > (f ".part")
+    if (close(f ".part") != 0 || system("mv '" f ".part' '" f "'") != 0) { print "c1525: cannot write " f > "/dev/stderr"; exit 1 }
   }
 }
