@@ -111,6 +111,8 @@ cases=(
   "wst/run.sh|FJ_GI=-1|wst: FJ_GI -1: allowed [0, 1e6] J/m^2|"
   "wst/run.sh|FJ_GI=20&FJ_GII=0|wst: FJ_GII 0: allowed (0, 1e7] J/m^2 with FJ_GI > 0, else 0|"
   "wst/run.sh|FJ_SHAPE=3|wst: FJ_SHAPE '3': allowed 1, 2|"
+  "wst/run.sh|FJ_CHECKPOINT=-5|wst: FJ_CHECKPOINT '-5': allowed an integer in 0..1000000000 (steps between checkpoints (0: none))|"
+  "wst/join_series.sh||join_series: usage: join_series.sh DIR (a WST run's directory)|@W@/out_@N@"
   "wst/run.sh|FJ_JOBS=x|wst: FJ_JOBS 'x': allowed an integer in 1..999999 (cases at the same time)|"
   "wst/ladder.sh|FJ_START=1665=.e6/19e6|ladder: FJ_START: '1665=.e6/19e6': allowed SIZE=T/SIGMA0 words, T and SIGMA0 numbers in (0, 1e12) Pa|"
   "wst/ladder.sh|FJ_START=3330=13.5e6/0|ladder: FJ_START: '3330=13.5e6/0': allowed SIZE=T/SIGMA0 words|"

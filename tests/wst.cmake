@@ -22,3 +22,9 @@ add_test(NAME "example drivers: bad input refused before any work"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/example_drivers.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/example_drivers")
 set_tests_properties("example drivers: bad input refused before any work" PROPERTIES
                      PASS_REGULAR_EXPRESSION "ALL PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 60)
+# ---- WST checkpoints (in.wst -var checkpoint, run.sh FJ_CHECKPOINT): stopped and continued = never
+# stopped, bit for bit; against no checkpoints; join_series.sh; other settings refused (about 1 min)
+add_test(NAME "wst checkpoints: a stopped run continued equals an uninterrupted one"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/wst_checkpoint.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/wst_checkpoint")
+set_tests_properties("wst checkpoints: a stopped run continued equals an uninterrupted one" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ALL PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)

@@ -37,7 +37,8 @@ trap 'kill $(jobs -p) 2> /dev/null || true' EXIT   # no run left behind when a s
 
 # (1) bad input
 for c in "rate 0|rate 0: allowed (0, 1] m/s" "stop 1.5|stop 1.5: allowed (0, 1)" "groove_w 0.7|groove_w 0.7: allowed (0, 0.6]" \
-         "notch_w 0.02|notch_w 0.02 gives a notch .* m wide: allowed >= (2 rmax + gap) / W" "alpha 95|alpha 95: allowed (0, 90) degrees"; do
+         "notch_w 0.02|notch_w 0.02 gives a notch .* m wide: allowed >= (2 rmax + gap) / W" "alpha 95|alpha 95: allowed (0, 90) degrees" \
+         "checkpoint -5|checkpoint -5: allowed >= 0 steps (0: none)" "resume 2|resume 2: allowed 0 or 1"; do
   var=${c%%|*} msg=${c#*|}
   deck "bad_${var%% *}" 1 -var $var; rc=$?
   grep -q "ERROR: in.wst: $msg" "bad_${var%% *}/screen" && [ "$rc" -ne 0 ] && [ ! -e "bad_${var%% *}/wst_series.txt" ]

@@ -29,6 +29,10 @@
 #              a lower bound, fjpost says so) [m]                                      [1e-4]
 #   FJ_SEED    packing seed                                                           [7]
 #   FJ_WSEED   Weibull seed                                                           [15485863]
+#   FJ_CHECKPOINT  steps between checkpoints of each case (in.wst -var checkpoint; 0: none). With
+#              checkpoints the run is resumable: it works in OUT.resume, and the same command run
+#              again after a stop continues every unfinished case from its last checkpoint, the
+#              same bits as a run that never stopped (docs/wst.md "Checkpoints")            [0]
 #   FJ_JOBS    cases run at the same time                 [cores / ranks per case, at least 1]
 #   FJ_BUILD   build directory                                                        [build]
 #   FJ_OUT     output directory (replaced whole at the end of the run)                [examples/wst/out]
@@ -78,24 +82,63 @@ need_word FJ_SHAPE "$shape" 1 2
 need_number FJ_MAXOPEN "$maxopen" 0 0.01 m "(]"
 need_progress
 need_out FJ_OUT "$out"
+ckpt=${FJ_CHECKPOINT:-0}
+need_int FJ_CHECKPOINT "$ckpt" 0 1000000000 "steps between checkpoints (0: none)"
 [ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0   # FJ_CHECK_ONLY=1: the checks alone (ladders check every entry first)
+# with checkpoints: one work directory per output, OUT.resume, holding the settings it was started
+# with; another run of the same settings continues it, one of other settings is refused
+resume_work=
+if [ "$ckpt" -gt 0 ]; then
+  resume_work=$(realpath -m "${out%/}").resume
+  settings="box $box count $count seed $seed wseed $wseed rate $rate gI $gI gII $gII shape $shape maxopen $maxopen checkpoint $ckpt"
+  for m in $cases; do settings+=" | m $m sigma0 ${s0[$m]} E ${emod[$m]} ft ${ft[$m]}"; done
+  settings+=" | deck $(cat "$here/in.wst" "$here/../common/materials_mgo.in" | sha256sum | cut -c1-16)"
+  if [ -e "$resume_work/settings.txt" ] && [ "$(cat "$resume_work/settings.txt")" != "$settings" ]; then
+    refuse "FJ_CHECKPOINT: $resume_work holds a run of other settings ($(cat "$resume_work/settings.txt")) than these ($settings): remove it or give another FJ_OUT"
+  fi
+fi
 source "$here/../common/workdir.sh"   # work directory (results replace $out at the end), Open MPI settings
-read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data $box 2> pack.txt)
+if [ -n "$resume_work" ]; then
+  exec {lock}> .lock
+  flock -n "$lock" || refuse "FJ_CHECKPOINT: another run.sh is running in $work: wait for it"
+  [ -e settings.txt ] || echo "$settings" > settings.txt
+fi
+if [ -s gap.txt ] && [ -s specimen.data ]; then   # a resumed run: the specimen it was started on
+  gap=$(cat gap.txt)
+else
+  read -r _ _ gap < <(bash "$here/make_wst_specimen.sh" "$build" "$count" "$seed" specimen.data $box 2> pack.txt)
+  [ -z "$resume_work" ] || echo "$gap" > gap.txt
+fi
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   mkdir -p "m_$1" && cd "m_$1"
-  local start end
+  [ ! -s wall.txt ] || return 0   # finished in an earlier run of this resumable work directory
+  local start end k=1 resume=0 screen=screen.wst log=log.wst
+  while [ -e "$screen" ]; do k=$((k + 1)) screen=screen.wst.$k log=log.wst.$k; done   # segment k of a resumed run
+  [ ! -s checkpoint.in ] || resume=1
   start=$(date +%s.%N)
+  echo "$k $screen $start" >> segments.txt
   # the opening grows linearly to at most maxopen; the run stops after the peak
-  progress_start "wst m = $1" wst_series.txt opening "$maxopen" fh 1 N "it stops after the peak, at 0.15 of it" 0.15
-  mpirun -np "$np" "$build/liggghts-fj" -log log.wst -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
+  progress_start "wst m = $1" "wst_series*.txt" opening "$maxopen" fh 1 N "it stops after the peak, at 0.15 of it" 0.15
+  mpirun -np "$np" "$build/liggghts-fj" -log "$log" -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
     -var gap "$gap" -var rate "$rate" -var sigma0 "${s0[$1]}" -var E "${emod[$1]}" -var gI "$gI" -var gII "$gII" \
-    -var maxopen "$maxopen" -var shape "$shape" -var common "$here/../common" -in "$here/in.wst" > screen.wst 2>&1 || {
-    tail -n 15 screen.wst >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/log.wst" >&2; return 1; }
+    -var maxopen "$maxopen" -var shape "$shape" -var checkpoint "$ckpt" -var resume "$resume" -var common "$here/../common" \
+    -in "$here/in.wst" > "$screen" 2>&1 || {
+    tail -n 15 "$screen" >&2; echo "wst: LIGGGHTS stopped (m = $1); see $work/m_$1/$log" >&2; return 1; }
   end=$(date +%s.%N)
   progress_stop
-  grep -a "^WST:\|^SPECIMEN:" screen.wst > summary.txt
-  awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' > wall.txt
+  # a signal ends LIGGGHTS with status 0 (after writing restart_forced_*): the test must have ended
+  grep -aq "^WST: stopped at step" "$screen" ||
+    { tail -n 5 "$screen" >&2; echo "wst: LIGGGHTS ended before the test did (m = $1); see $work/m_$1/$screen" >&2; return 1; }
+  rm -f restart_forced_liggghts_*.data
+  if [ "$ckpt" -gt 0 ]; then
+    bash "$here/join_series.sh" . && rm -f wst_*.restart wst_*.state checkpoint.in
+  fi
+  for ((i = 1; i <= k; i++)); do [ "$i" = 1 ] && cat screen.wst || cat "screen.wst.$i"; done | grep -a "^WST:\|^SPECIMEN:" > summary.txt
+  # the wall time of every segment; one that was stopped counts until its screen was last written
+  awk -v e="$end" -v k="$k" '{ s[$1] = $3; f[$1] = $2 } END { for (i = 1; i <= k; i++) { if (i == k) t += e - s[i];
+      else { cmd = "stat -c %Y " f[i]; cmd | getline m; close(cmd); t += m - s[i] } } printf "%.1f\n", t }' segments.txt > wall.txt.part
+  mv wall.txt.part wall.txt
 }
 run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time\|WST: wave"

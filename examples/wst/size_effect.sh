@@ -17,6 +17,8 @@
 #   FJ_RATE     load-line opening rate [m/s]                                           [0.02]
 #   FJ_MAXOPEN24  opening limit of the 24 mm prism [m]; W scales it                   [1.5e-4]
 #   FJ_OUT      output directory, kept between runs          [examples/wst/size_effect_out]
+#   FJ_CHECKPOINT  passed to run.sh: steps between checkpoints of each WST, so a stopped study
+#               continues the WST it stopped in from its last checkpoint (docs/wst.md)   [0: none]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../common/checks.sh" size_effect   # every input checked before any work: exit 2
