@@ -112,6 +112,8 @@ cases=(
   "wst/run.sh|FJ_GI=20&FJ_GII=0|wst: FJ_GII 0: allowed (0, 1e7] J/m^2 with FJ_GI > 0, else 0|"
   "wst/run.sh|FJ_SHAPE=3|wst: FJ_SHAPE '3': allowed 1, 2|"
   "wst/run.sh|FJ_CHECKPOINT=-5|wst: FJ_CHECKPOINT '-5': allowed an integer in 0..1000000000 (steps between checkpoints (0: none))|"
+  "wst/ladder.sh|FJ_CHECKPOINT=1e5|ladder: FJ_CHECKPOINT '1e5': allowed an integer in 0..1000000000 (steps between checkpoints (0: none))|"
+  "wst/size_effect.sh|FJ_CHECKPOINT=x&FJ_SIGMA0=5e6&FJ_E=5e10&FJ_FT=6e6|size_effect: FJ_CHECKPOINT 'x': allowed an integer in 0..1000000000 (steps between checkpoints (0: none))|"
   "wst/join_series.sh||join_series: usage: join_series.sh DIR (a WST run's directory)|@W@/out_@N@"
   "wst/run.sh|FJ_JOBS=x|wst: FJ_JOBS 'x': allowed an integer in 1..999999 (cases at the same time)|"
   "wst/ladder.sh|FJ_START=1665=.e6/19e6|ladder: FJ_START: '1665=.e6/19e6': allowed SIZE=T/SIGMA0 words, T and SIGMA0 numbers in (0, 1e12) Pa|"

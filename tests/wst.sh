@@ -45,6 +45,10 @@ for c in "rate 0|rate 0: allowed (0, 1] m/s" "stop 1.5|stop 1.5: allowed (0, 1)"
   check $? "bad input -var $var: '$(grep -o "ERROR: in.wst: .*" "bad_${var%% *}/screen" | head -1)', exit status $rc, no series written"
 done
 
+deck bad_prepare 1 -var checkpoint 5000 -var prepare "$ex/../common/cool_free.in"; rc=$?
+grep -q "ERROR: cool_free.in: checkpoint 5000: allowed 0" bad_prepare/screen && [ "$rc" -ne 0 ] && [ ! -e bad_prepare/wst_series.txt ]
+check $? "checkpoints with a preparation that leaves fixes for the load path (cool_free.in): refused before the firing, exit status $rc"
+
 # the runs: the fracture test on 1 rank beside the elastic part on 1 rank, then the elastic part on 2 ranks
 deck main 1 & pid=$!
 deck np1 1 -var maxopen 1e-6 || { tail np1/screen; exit 1; }

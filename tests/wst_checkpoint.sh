@@ -5,7 +5,8 @@
 # fjpost's figures; a checkpointed run against one without checkpoints: the same up to the first
 # checkpoint, the F_H-opening curve within 2e-3 of its peak and G_f within 1e-4 after it (LIGGGHTS
 # rebuilds the rigid load pieces from their atoms at each segment's set-up: a last-bit change);
-# join_series.sh on stored segments that overlap; a work directory of other settings refused.
+# join_series.sh on stored segments that overlap; a missing restart file and a state file cut short
+# refused; a work directory of other settings refused.
 # 1,400 spheres, opening rate 0.04 m/s, a checkpoint every 8,000 steps (about 1 min on 2 cores).
 # usage: wst_checkpoint.sh BUILD_DIR WORK_DIR
 set -uo pipefail   # no -e: each check reports PASS or FAIL; the set-up steps exit on failure
@@ -35,10 +36,10 @@ cd "$work" || exit 1
 wst plain & p1=$!
 wst whole FJ_CHECKPOINT=8000 & p2=$!
 wst stopped FJ_CHECKPOINT=8000 & p3=$!
-# stop the third after its second checkpoint (LIGGGHTS ends on a signal with status 0: run.sh must see it)
-while ! grep -qs "checkpoint at step 16000" stopped.resume/m_inf/screen.wst; do
-  kill -0 "$p3" 2> /dev/null || break; sleep 0.5; done
-sleep 2
+# stop the third once its second checkpoint was read back (checkpoint.in names it; LIGGGHTS ends on
+# a signal with status 0: run.sh must see it)
+while ! grep -qsx "variable ck equal 16000" stopped.resume/m_inf/checkpoint.in; do
+  kill -0 "$p3" 2> /dev/null || break; sleep 0.2; done
 for d in /proc/[0-9]*; do
   [ "$(readlink "$d/cwd" 2> /dev/null)" = "$work/stopped.resume/m_inf" ] && [[ $(readlink "$d/exe" 2> /dev/null) == */liggghts-fj ]] && kill "${d#/proc/}"
 done
@@ -47,16 +48,28 @@ cp stopped.txt stopped_first.txt
 grep -q "LIGGGHTS ended before the test did" stopped.txt && [ "$st" -ne 0 ] && [ ! -e stopped ] && [ -s stopped.resume/m_inf/checkpoint.in ]
 check $? "a run stopped by a signal after a checkpoint fails (exit $st), its work kept in OUT.resume with the checkpoint"
 wait "$p1" && wait "$p2" || { tail -5 plain.txt whole.txt; exit 1; }
+# two broken copies of the stopped run: a checkpoint's restart file missing, a state file cut short
+cp -r stopped.resume lost.resume && cp -r stopped.resume cut.resume
+rm lost.resume/m_inf/wst_16000.restart
+sed -i '$d' cut.resume/m_inf/wst_16000.state
+wst lost FJ_CHECKPOINT=8000; st=$?
+[ "$st" -ne 0 ] && grep -q "checkpoint.in names a checkpoint (step '16000') whose wst_STEP.restart or .state is missing" lost.txt
+check $? "a checkpoint whose restart file is missing: refused with what to remove (exit $st)"
+wst cut FJ_CHECKPOINT=8000; st=$?
+[ "$st" -ne 0 ] && grep -q "ERROR: in.wst: resume: wst_16000.state is not whole" cut.resume/m_inf/screen.wst.2
+check $? "a state file cut short: the deck refuses to continue from it (exit $st)"
 wst stopped FJ_CHECKPOINT=8000; st=$?
-[ "$st" -eq 0 ] && grep -q "WST: continued at step 16000\|WST: continued at step 24000" stopped/m_inf/summary.txt
-check $? "the same command continues it from its last checkpoint (exit $st)"
+# the second segment read the checkpoint (no set-up of its own) and continued from step 16000
+[ "$st" -eq 0 ] && ! grep -q "^SPECIMEN:" stopped/m_inf/screen.wst.2 && [ "$(grep -m1 -o "^WST: continued at step [0-9]*" stopped/m_inf/screen.wst.2)" = "WST: continued at step 16000" ]
+check $? "the same command continues it from its last checkpoint, step 16000 (exit $st)"
 cmp -s whole/m_inf/wst_series.txt stopped/m_inf/wst_series.txt && cmp -s whole/m_inf/wst.dump stopped/m_inf/wst.dump &&
   diff <(grep -v wrote whole/m_inf/fjpost.txt) <(grep -v wrote stopped/m_inf/fjpost.txt) > /dev/null
 check $? "continued = never stopped, bit for bit: the joined series, the bond dump, fjpost's figures ($(grep -c '^[0-9]' whole/m_inf/wst_series.txt) rows)"
 ls stopped/m_inf | grep -q "restart\|wst_series_from\|checkpoint.in" && r=1 || r=0
 check $r "a finished case keeps no restart, state or segment files"
-awk '{ print $1 }' stopped/m_inf/segments.txt | tr '\n' ' ' | grep -qx "1 2 " && awk '$1 > 0' stopped/m_inf/wall.txt | grep -q .
-check $? "the wall time counts both segments ($(cat stopped/m_inf/wall.txt) s; uninterrupted $(cat whole/m_inf/wall.txt) s)"
+[ "$(awk '{ print $1, $2 }' stopped/m_inf/segments.txt | tr '\n' ' ')" = "start 1 end 1 start 2 end 2 " ] &&
+  awk 'FNR == NR { w = $1; next } { d = $1 - w; if (d < 0) d = -d; exit !(w > 0 && d <= 0.3 * $1) }' stopped/m_inf/wall.txt whole/m_inf/wall.txt
+check $? "the wall time counts both segments ($(cat stopped/m_inf/wall.txt) s, the uninterrupted run $(cat whole/m_inf/wall.txt) s: within 30 %)"
 
 # (3) checkpoints against none: identical to the first checkpoint, close after it
 paste <(grep '^[0-9]' plain/m_inf/wst_series.txt) <(grep '^[0-9]' whole/m_inf/wst_series.txt) | awk '

@@ -18,7 +18,7 @@ files=(wst_series.txt)
 for s in $segs; do files+=("wst_series_from_$s.txt"); done
 # file k (0: the first run) keeps its rows with start_k < step <= start_k+1; the first keeps its header
 awk -v starts="0 $starts" 'BEGIN { n = split(starts, st, " ") }
-  FNR == 1 { k++ }
+  FILENAME != last { k++; last = FILENAME }
   /^#/ { if (k == 1) print; next }
   { lo = st[k]; hi = k < n ? st[k + 1] : -1
     if ($1 + 0 > lo && (hi < 0 || $1 + 0 <= hi)) print }' "${files[@]}" > wst_series.txt.part

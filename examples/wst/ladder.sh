@@ -48,6 +48,7 @@ np=${1:-1} sizes=${FJ_SIZES:-1665 3330 6660 13320} seeds=${FJ_SEEDS:-7 11 13} ca
 cores=${FJ_CORES:-$(nproc)} rate=${FJ_RATE:-0.005} every=${FJ_PROGRESS:-60}
 out=$(realpath -m "${FJ_OUT:-$here/ladder_out}")
 need_out FJ_OUT "$out"
+need_int FJ_CHECKPOINT "${FJ_CHECKPOINT:-0}" 0 1000000000 "steps between checkpoints (0: none)"
 [[ $np =~ ^[1-9][0-9]*$ ]] || bad "ranks per simulation '$np': allowed an integer >= 1"
 [[ $cores =~ ^[1-9][0-9]*$ ]] || bad "FJ_CORES '$cores': allowed an integer >= 1"
 [[ $every =~ ^[0-9]+$ ]] || bad "FJ_PROGRESS '$every': allowed an integer >= 0 (seconds)"

@@ -90,9 +90,12 @@ need_int FJ_CHECKPOINT "$ckpt" 0 1000000000 "steps between checkpoints (0: none)
 resume_work=
 if [ "$ckpt" -gt 0 ]; then
   resume_work=$(realpath -m "${out%/}").resume
-  settings="box $box count $count seed $seed wseed $wseed rate $rate gI $gI gII $gII shape $shape maxopen $maxopen checkpoint $ckpt"
-  for m in $cases; do settings+=" | m $m sigma0 ${s0[$m]} E ${emod[$m]} ft ${ft[$m]}"; done
+  # (the ranks and the build too: the springs and the rigid pieces sum over atoms, so another rank
+  # count or another binary would continue with other bits; f_t only enters the printed l_ch,t)
+  settings="box $box count $count seed $seed wseed $wseed rate $rate gI $gI gII $gII shape $shape maxopen $maxopen checkpoint $ckpt ranks $np"
+  for m in $cases; do settings+=" | m $m sigma0 ${s0[$m]} E ${emod[$m]}"; done
   settings+=" | deck $(cat "$here/in.wst" "$here/../common/materials_mgo.in" | sha256sum | cut -c1-16)"
+  settings+=" build $(sha256sum < "$build/liggghts-fj" | cut -c1-16)"
   if [ -e "$resume_work/settings.txt" ] && [ "$(cat "$resume_work/settings.txt")" != "$settings" ]; then
     refuse "FJ_CHECKPOINT: $resume_work holds a run of other settings ($(cat "$resume_work/settings.txt")) than these ($settings): remove it or give another FJ_OUT"
   fi
@@ -112,12 +115,24 @@ fi
 source "$here/../common/progress.sh" # progress lines on stderr while a case runs (FJ_PROGRESS seconds)
 one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   mkdir -p "m_$1" && cd "m_$1"
-  [ ! -s wall.txt ] || return 0   # finished in an earlier run of this resumable work directory
-  local start end k=1 resume=0 screen=screen.wst log=log.wst
+  if [ -s wall.txt ]; then   # finished in an earlier run of this resumable work directory
+    rm -f wst_*.restart wst_*.state checkpoint.in checkpoint_new.in; return 0
+  fi
+  local start end k=1 resume=0 screen=screen.wst log=log.wst ck
   while [ -e "$screen" ]; do k=$((k + 1)) screen=screen.wst.$k log=log.wst.$k; done   # segment k of a resumed run
-  [ ! -s checkpoint.in ] || resume=1
+  if [ -s checkpoint.in ]; then
+    ck=$(awk '$1 == "variable" && $2 == "ck" && $3 == "equal" { print $4 }' checkpoint.in)
+    [ -n "$ck" ] && [ -s "wst_$ck.restart" ] && [ -s "wst_$ck.state" ] || {
+      echo "wst: $work/m_$1/checkpoint.in names a checkpoint (step '${ck:-?}') whose wst_STEP.restart or .state is missing: remove checkpoint.in to start this case again, or $work to start the run again" >&2
+      return 1; }
+    resume=1
+  fi
+  # segments.txt: "start K T" and "end K T"; a segment that was stopped ended at the last write
+  # into this directory (the series gets a row every `every` steps)
+  [ "$k" -eq 1 ] || grep -q "^end $((k - 1)) " segments.txt ||
+    echo "end $((k - 1)) $(find . -maxdepth 1 -type f ! -name segments.txt -printf '%T@\n' | sort -g | tail -n 1)" >> segments.txt
   start=$(date +%s.%N)
-  echo "$k $screen $start" >> segments.txt
+  echo "start $k $start" >> segments.txt
   # the opening grows linearly to at most maxopen; the run stops after the peak
   progress_start "wst m = $1" "wst_series*.txt" opening "$maxopen" fh 1 N "it stops after the peak, at 0.15 of it" 0.15
   mpirun -np "$np" "$build/liggghts-fj" -log "$log" -echo none -var data ../specimen.data -var m "$1" -var seed "$wseed" \
@@ -128,17 +143,23 @@ one_case() {  # m: runs in m_$m, leaves summary.txt, wall.txt
   end=$(date +%s.%N)
   progress_stop
   # a signal ends LIGGGHTS with status 0 (after writing restart_forced_*): the test must have ended
-  grep -aq "^WST: stopped at step" "$screen" ||
+  grep -aqx "WST: done" "$screen" ||
     { tail -n 5 "$screen" >&2; echo "wst: LIGGGHTS ended before the test did (m = $1); see $work/m_$1/$screen" >&2; return 1; }
   rm -f restart_forced_liggghts_*.data
   if [ "$ckpt" -gt 0 ]; then
-    bash "$here/join_series.sh" . && rm -f wst_*.restart wst_*.state checkpoint.in
+    bash "$here/join_series.sh" . || { echo "wst: joining the series of m = $1 failed ($work/m_$1): rerun to try again" >&2; return 1; }
   fi
-  for ((i = 1; i <= k; i++)); do [ "$i" = 1 ] && cat screen.wst || cat "screen.wst.$i"; done | grep -a "^WST:\|^SPECIMEN:" > summary.txt
-  # the wall time of every segment; one that was stopped counts until its screen was last written
-  awk -v e="$end" -v k="$k" '{ s[$1] = $3; f[$1] = $2 } END { for (i = 1; i <= k; i++) { if (i == k) t += e - s[i];
-      else { cmd = "stat -c %Y " f[i]; cmd | getline m; close(cmd); t += m - s[i] } } printf "%.1f\n", t }' segments.txt > wall.txt.part
+  # the summary from the last segment that started the test (SPECIMEN:) on: a segment that stopped
+  # before its first checkpoint was run again from the start
+  local first=1 f
+  for ((i = 1; i <= k; i++)); do f=screen.wst; [ "$i" = 1 ] || f=screen.wst.$i; ! grep -aq "^SPECIMEN:" "$f" || first=$i; done
+  for ((i = first; i <= k; i++)); do f=screen.wst; [ "$i" = 1 ] || f=screen.wst.$i; grep -a "^WST:\|^SPECIMEN:" "$f" || true; done > summary.txt
+  echo "end $k $end" >> segments.txt
+  # the wall time: the sum over the segments
+  awk '$1 == "start" { s[$2] = $3 } $1 == "end" { e[$2] = $3 } END { for (i in s) if (i in e) t += e[i] - s[i]; printf "%.1f\n", t }' \
+    segments.txt > wall.txt.part
   mv wall.txt.part wall.txt
+  rm -f wst_*.restart wst_*.state checkpoint.in checkpoint_new.in   # last: a stop before leaves the case resumable
 }
 run_cases one_case $cases   # side by side, $jobs at a time (examples/common/workdir.sh)
 sed 's/^/  /' "m_${cases%% *}/summary.txt" | grep "SPECIMEN\|WST: W\|WST: lig\|WST: load\|WST: time\|WST: wave"

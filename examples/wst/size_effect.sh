@@ -36,6 +36,7 @@ for v in FJ_SIGMA0 FJ_E FJ_FT; do [ -n "${!v:-}" ] || refuse "$v: required (the 
 need_number FJ_RATE "$rate" 0 1 m/s "(]"
 need_number FJ_MAXOPEN24 "$maxopen" 0 0.01 m "(]"
 need_out FJ_OUT "$out"
+need_int FJ_CHECKPOINT "${FJ_CHECKPOINT:-0}" 0 1000000000 "steps between checkpoints (0: none)"
 for w in $widths; do
   n=$(awk -v n="$n24" -v w="$w" 'BEGIN { printf "%d", n * (w / 24) ^ 3 + 0.5 }')
   [ "$n" -ge 1330 ] || refuse "FJ_WIDTHS: W $w mm holds $n spheres at this sphere size: the notch needs 1,330 (raise FJ_COUNT24 or W)"
