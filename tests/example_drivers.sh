@@ -158,5 +158,15 @@ for script in tension/run.sh weibull/run.sh calibration/run.sh cyclic/run.sh hom
     echo "PASS: $script FJ_OUT a file: refused, the file kept"
   else echo "FAIL: $script FJ_OUT a file: exit $st, '$(head -c 300 got.txt)'"; fail=1; fi
 done
+# FJ_CHECK_ONLY=1 on good settings: the checks alone, exit 0, nothing written (a study passing it on
+# to its tasks would take their empty results for finished ones)
+for c in "wst/ladder.sh|FJ_SIZES=1665 3330" "thermal_shock/c1525.sh|FJ_SIZES=1000" "wst/size_effect.sh|FJ_SIGMA0=5e6&FJ_E=5e10&FJ_FT=6e6"; do
+  IFS='|' read -r script sets <<< "$c"
+  IFS='&' read -ra assign <<< "$sets"
+  env FJ_CHECK_ONLY=1 FJ_OUT="$work/check_only" FJ_BUILD="$build" "${assign[@]}" bash "$ex/$script" > got.txt 2>&1; st=$?
+  if [ "$st" -eq 0 ] && [ ! -e "$work/check_only" ]; then echo "PASS: $script FJ_CHECK_ONLY=1: the checks alone, nothing written"
+  else echo "FAIL: $script FJ_CHECK_ONLY=1: exit $st, $(ls "$work/check_only" 2> /dev/null | head -3 | tr '\n' ' ')'$(head -c 300 got.txt)'"; fail=1; fi
+  rm -rf "$work/check_only"
+done
 echo "$n + 11 refusals checked"
 [ "$fail" -eq 0 ] && echo "ALL PASS"

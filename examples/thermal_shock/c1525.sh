@@ -78,6 +78,8 @@ conf="gI $gI drop $drop tension_stop $tstop h ${FJ_H:-1e4} tq ${FJ_TQ:-0.3} rela
 if [ -e "$out/c1525.conf" ] && [ "$(cat "$out/c1525.conf")" != "$conf" ]; then
   refuse "$out holds a study of other settings ($(cat "$out/c1525.conf")) than these ($conf): give another FJ_OUT"
 fi
+# FJ_CHECK_ONLY=1: the checks alone (passed on, it would make every bar's driver check and stop)
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0
 mkdir -p "$out"
 exec {study_lock}> "$out/.study"   # one study per directory: two would run the same bars
 flock -n "$study_lock" || refuse "another c1525.sh is running on $out: wait for it or give another FJ_OUT"

@@ -93,6 +93,9 @@ conf="rate $rate mh15_strength $mh15 mgo_strength 6.5e6 box 24x24x12mm"
 if [ -e "$out/ladder.conf" ] && [ "$(cat "$out/ladder.conf")" != "$conf" ]; then
   bad "$out holds a ladder of other settings ($(cat "$out/ladder.conf")) than these ($conf): give another FJ_OUT"
 fi
+# FJ_CHECK_ONLY=1: the checks alone (passed on, it would make every task's driver check and stop,
+# and the ladder take their empty results for finished ones)
+[ "${FJ_CHECK_ONLY:-0}" = 0 ] || exit 0
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 FJ_MH15_STRENGTH=$mh15
 mkdir -p "$out/logs"
 [ -e "$out/ladder.conf" ] || echo "$conf" > "$out/ladder.conf"
@@ -140,7 +143,7 @@ calibrate() {  # N MATERIAL...: calibrations on the tension specimen of N's sphe
   FJ_COUNT=$(tension_count "$n") FJ_OUT="$out/cal_$n" FJ_NP=${ranks[$n]} FJ_JOBS=1 FJ_BUILD=$build FJ_GI=$gI FJ_TENSION_STOP=$tstop \
     FJ_MGO_START=${cal_start[$n]%/*} FJ_MH15_START=${cal_start[$n]#*/} bash "$here/../calibration/run.sh" "$@"
   echo "${ranks[$n]}" > "$out/cal_$n/ranks.txt"   # for the cost in core-hours
-  for c in "$@"; do bash "$here/ladder_material.sh" "$out/cal_$n/$c"; done > "$out/cal_$n/materials.txt.part"
+  for c in "$@"; do bash "$here/ladder_material.sh" "$out/cal_$n/$c" || return 1; done > "$out/cal_$n/materials.txt.part"
   mv "$out/cal_$n/materials.txt.part" "$out/cal_$n/materials.txt"
 }
 
