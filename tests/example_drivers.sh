@@ -35,6 +35,7 @@ cases=(
   "calibration/run.sh|FJ_GF=-60|calibration: FJ_GF -60: allowed (0, 1e7) J/m^2|mgo"
   "calibration/run.sh|FJ_GI=x|calibration: FJ_GI x: allowed [0, 1e7) J/m^2|mgo"
   "calibration/run.sh|FJ_TENSION_STOP=1|calibration: FJ_TENSION_STOP 1: allowed (0, 1)|mgo"
+  "calibration/run.sh|FJ_CHECKPOINT=-5|calibration: FJ_CHECKPOINT '-5': allowed an integer in 0..1000000000 (steps between checkpoints (0: none))|mgo"
   "calibration/run.sh|FJ_WST_SEEDS=7 11 7|calibration: FJ_WST_SEEDS: '7' given twice (the same prism counted twice in the mean)|mgo"
   "calibration/run.sh|FJ_WST_SEEDS=07|calibration: FJ_WST_SEEDS: '07': allowed integers in 0..999999999 without leading zeros|mgo"
   "calibration/run.sh||calibration: case: 'glass': allowed mgo, mh15, spinel|mgo glass"

@@ -117,6 +117,12 @@ add_test(NAME "fjcalibrate: a G_f target runs the WSTs of two packings with soft
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/calibrate_gf.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/calibrate_gf")
 set_tests_properties("fjcalibrate: a G_f target runs the WSTs of two packings with softening elements, G_f as fjpost's, resumed from the log" PROPERTIES
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ---- fjcalibrate --checkpoint: a tension bar stopped with fjcalibrate and continued from its checkpoint
+# logs the uninterrupted one's result bit for bit; against no checkpoints; a state cut short refused
+add_test(NAME "fjcalibrate --checkpoint: a stopped tension simulation continued equals an uninterrupted one"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tension_checkpoint.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/tension_checkpoint")
+set_tests_properties("fjcalibrate --checkpoint: a stopped tension simulation continued equals an uninterrupted one" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ALL PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
 fj_pack_case("inclusions need a periodic cube" "--inclusions 0.2 need a cubic box periodic on x, y and z" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --inclusions 0.2)
 fj_pack_case("inclusion fraction out of range" "--inclusions 0.8: allowed \\[0, 0.74048\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --periodic xyz --inclusions 0.8)
 fj_pack_case("pores out of range" "--pores: 0.6: allowed \\[0, 0.5\\)" "${CMAKE_CURRENT_BINARY_DIR}/p.data" --pores 0.6)

@@ -107,6 +107,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--K-max", o.limits.K_hi, "largest K* searched")->capture_default_str()->check(finite(o.limits.K_lo, inf, true, true));
   app.add_option("--m-min", o.limits.m_lo, "smallest Weibull modulus searched")->capture_default_str()->check(finite(1, inf, false, true));
   app.add_option("--np", s.np, "MPI ranks per simulation")->capture_default_str()->check(cli::whole(1, most));
+  app.add_option("--checkpoint", s.checkpoint,
+                 "steps between checkpoints of the tension and WST simulations: one stopped with fjcalibrate continues "
+                 "from its last checkpoint when fjcalibrate is run again (0: none)")
+      ->capture_default_str()->check(cli::whole(0, 1000000000));
   app.add_option("--jobs", s.jobs, "simulations side by side [cores / np]")->check(cli::whole(1, most));
   app.add_option("--max-simulations", s.max_new, "stop after this many new simulations (resume by rerunning)")
       ->check(cli::whole(0, most));

@@ -31,6 +31,9 @@
 #   FJ_WST_RATE, FJ_MAXOPEN  the WST's opening rate [m/s] and opening limit [m] with FJ_GF  [0.005, 1e-4]
 #   FJ_NP           MPI ranks per simulation (fjcalibrate --np)          [1]
 #   FJ_JOBS         simulations side by side (fjcalibrate --jobs)   [cores / FJ_NP]
+#   FJ_CHECKPOINT   steps between checkpoints of the tension and WST simulations (fjcalibrate
+#                   --checkpoint): a stopped calibration, run again, continues its simulation
+#                   from the last checkpoint; another value is another setup (its log is refused)  [0: none]
 #   FJ_OUT          output directory (kept between runs: a rerun resumes from the simulation logs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -58,8 +61,10 @@ for w in $wseeds; do [[ $w =~ ^(0|[1-9][0-9]{0,8})$ ]] || refuse "FJ_WST_SEEDS: 
 [ -n "${wseeds// /}" ] || refuse "FJ_WST_SEEDS: empty: give one seed at least"
 w=$(printf '%s\n' $wseeds | sort | uniq -d | head -n 1)
 [ -z "$w" ] || refuse "FJ_WST_SEEDS: '$w' given twice (the same prism counted twice in the mean)"
+need_int FJ_CHECKPOINT "${FJ_CHECKPOINT:-0}" 0 1000000000 "steps between checkpoints (0: none)"
 jobs=(--np "${FJ_NP:-1}")
 [ -z "${FJ_JOBS:-}" ] || jobs+=(--jobs "$FJ_JOBS")
+[ "${FJ_CHECKPOINT:-0}" = 0 ] || jobs+=(--checkpoint "$FJ_CHECKPOINT")
 out=$(realpath -m "${FJ_OUT:-$here/out}")
 need_out FJ_OUT "$out"
 cases=${*:-mgo spinel}

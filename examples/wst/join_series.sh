@@ -16,6 +16,7 @@ segs=$(ls wst_series_from_*.txt 2> /dev/null | sed 's/^wst_series_from_\([0-9]*\
 starts=$(echo $segs)
 files=(wst_series.txt)
 for s in $segs; do files+=("wst_series_from_$s.txt"); done
+trap 'rm -f wst_series.txt.part' ERR   # a join cut short (a full disk, a file size limit) leaves no part behind
 # file k (0: the first run) keeps its rows with start_k < step <= start_k+1; the first keeps its header
 awk -v starts="0 $starts" 'BEGIN { n = split(starts, st, " ") }
   FILENAME != last { k++; last = FILENAME }

@@ -17,8 +17,9 @@
 #   FJ_CORES     cores the ladder keeps busy at once (the sum of the running ranks)   [nproc]
 #   FJ_RATE      load-line opening rate [m/s]                                            [0.005]
 #   FJ_PROGRESS  seconds between the ladder's progress lines (0: none)                       [60]
-#   FJ_CHECKPOINT  passed to run.sh: steps between checkpoints of each WST, so a stopped ladder
-#                continues the WST it stopped in from its last checkpoint (docs/wst.md)  [0: none]
+#   FJ_CHECKPOINT  passed to run.sh and to the calibrations: steps between checkpoints of each WST
+#                and calibration bar, so a stopped ladder continues the simulation it stopped in from
+#                its last checkpoint (docs/wst.md, docs/fjcalibrate.md)                     [0: none]
 #   FJ_MH15_STRENGTH  MH15-like target apparent strength [Pa]                          [6.5e6]
 #   FJ_START     SIZE=T/SIGMA0 words: where the calibrations of a size start [Pa] (a start within
 #                the 2 % tolerance is accepted as it is, saving a simulation); other sizes start

@@ -1,5 +1,6 @@
 #include "calibrate_run.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -95,7 +96,7 @@ std::string setup_text(const RunSetup& s) {
          file_hash(s.decks + "/examples/common/materials_mgo.in") + (s.static_probes ? " probes static" : "") +
          (s.softening ? " gII_ratio " + num(s.gII_ratio) : "") +
          (s.tension_stop != kTensionStopDeck ? " tension_stop " + num(s.tension_stop) : "") +
-         wst_setup(s);
+         wst_setup(s) + (s.checkpoint > 0 ? " checkpoint " + std::to_string(s.checkpoint) : "");
 }
 
 SimulationLog::SimulationLog(const std::string& path, const std::string& setup) : path_(path) {
@@ -161,7 +162,21 @@ std::string softening_vars(const RunSetup& s, const Job& j) {
 }
 }  // namespace
 
-std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir) {
+const char* done_line(Test t) {
+  return t == Test::tension ? "TENSION: done" : t == Test::wst ? "WST: done" : "";
+}
+
+namespace {
+// -var checkpoint of the decks that have checkpoints (the tension test and the WST), -var resume 1 to continue
+std::string checkpoint_vars(const RunSetup& s, bool resume) {
+  if (s.checkpoint <= 0) return "";
+  return " -var checkpoint " + std::to_string(s.checkpoint) + (resume ? " -var resume 1" : "");
+}
+}  // namespace
+
+std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir, bool resume) {
+  if (resume && (s.checkpoint <= 0 || j.test == Test::probe || j.test == Test::compression))
+    throw std::invalid_argument(std::string("a ") + test_name(j.test) + " simulation without checkpoints cannot be continued");
   std::ostringstream c;
   c << "cd " << quote(dir) << " && mpirun -np " << s.np << " " << quote(s.liggghts) << " -log log -echo none";
   if (j.test == Test::tension) {
@@ -169,7 +184,7 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
       << num(s.erate) << " -var gap " << num(j.p.gap) << " -var fjE " << num(j.p.E) << " -var fjK " << num(j.p.K)
       << " -var fjc " << num(s.cohesion) << " -var sigma0 " << num(j.p.sigma0) << " -var m " << num(j.p.m)
       << " -var seed " << s.seed << softening_vars(s, j) << (s.tension_stop != kTensionStopDeck ? " -var stop " + num(s.tension_stop) : "")
-      << " -in " << quote(s.decks + "/examples/tension/in.tension");
+      << checkpoint_vars(s, resume) << " -in " << quote(s.decks + "/examples/tension/in.tension");
   } else if (j.test == Test::wst) {
     if (j.packing < 0 || j.packing >= static_cast<int>(s.wst_specimens.size()))
       throw std::invalid_argument("WST packing " + std::to_string(j.packing) + ": the setup has " +
@@ -177,7 +192,7 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
     c << " -var common " << quote(s.decks + "/examples/common") << " -var data " << quote(s.wst_specimens[j.packing]) << " -var rate "
       << num(s.wst_rate) << " -var maxopen " << num(s.wst_maxopen) << " -var gap " << num(j.p.gap) << " -var fjE "
       << num(j.p.E) << " -var fjK " << num(j.p.K) << " -var fjc " << num(s.cohesion) << " -var sigma0 " << num(j.p.sigma0)
-      << " -var m " << num(j.p.m) << " -var seed " << s.seed << softening_vars(s, j) << " -in "
+      << " -var m " << num(j.p.m) << " -var seed " << s.seed << softening_vars(s, j) << checkpoint_vars(s, resume) << " -in "
       << quote(s.decks + "/examples/wst/in.wst");
   } else {
     const double eps = j.test == Test::compression ? -s.probe_strain : s.probe_strain;
@@ -185,7 +200,7 @@ std::string simulation_command(const RunSetup& s, const Job& j, const std::strin
       << num(j.p.K) << " -var eps " << num(eps) << (s.static_probes ? " -var static 1" : "") << " -in "
       << quote(s.decks + "/examples/homogenisation/in.probe");
   }
-  c << " > screen 2>&1";
+  c << (resume ? " >> screen 2>&1" : " > screen 2>&1");  // a continued run's screen after the stopped one's
   return c.str();
 }
 
@@ -234,7 +249,7 @@ double s_maxopen(const Series& s) { return s.meta.count("maxopen") ? s.meta.at("
 // analysis of fjpost, post/lib/analysis.h); an error when F_H never fell to the cut-off.
 Measured wst_result(const std::string& dir) {
   Measured m;
-  const Series s = read_series(dir + "/wst_series.txt");
+  const Series s = read_series_segments(dir + "/wst_series.txt");
   WstGeometry g;
   for (const WstMetaKey& k : kWstMetaKeys) {  // fjpost's geometry lines (G_f and sigma_NT do not need E)
     if (k.field == &WstGeometry::youngs_modulus) continue;
@@ -259,7 +274,7 @@ std::string progress_text(const Job& j, const std::string& dir, double seconds) 
   try {
     if (j.test == Test::tension) {
       if (!fs::exists(dir + "/tension_series.txt")) return "";
-      const Series s = read_series(dir + "/tension_series.txt");
+      const Series s = read_series_segments(dir + "/tension_series.txt");
       const auto& e = s.column("grip_strain");
       const auto& sg = s.column("stress_Pa");
       if (e.empty()) return "";
@@ -272,7 +287,7 @@ std::string progress_text(const Job& j, const std::string& dir, double seconds) 
     }
     if (j.test == Test::wst) {
       if (!fs::exists(dir + "/wst_series.txt")) return "";
-      const Series s = read_series(dir + "/wst_series.txt");
+      const Series s = read_series_segments(dir + "/wst_series.txt");
       const auto& d = s.column("opening");
       const auto& f = s.column("fh");
       if (d.empty()) return "";
@@ -293,7 +308,7 @@ Measured read_result(const Job& j, const std::string& dir) {
   if (j.test == Test::wst) return wst_result(dir);
   Measured m;
   if (j.test == Test::tension) {
-    const Series s = read_series(dir + "/tension_series.txt");
+    const Series s = read_series_segments(dir + "/tension_series.txt");
     const TensionResult t = analyse_tension(s.column("gauge_strain"), s.column("stress_Pa"));
     m.E = t.fit.slope, m.strength = t.peak_stress, m.es_ratio = t.ratio;
   } else if (fs::exists(dir + "/static.json")) {  // in.probe -var static 1: flatjoint/stiffness
@@ -321,9 +336,23 @@ Measured read_result(const Job& j, const std::string& dir) {
 
 Simulations::Simulations(const RunSetup& s, const std::string& setup, Command command)
     : s_(s), log_(s.work + "/calibration.log", setup), command_(std::move(command)) {
-  if (!command_) command_ = [this](const Job& j, const std::string& d) { return simulation_command(s_, j, d); };
+  if (!command_) command_ = [this](const Job& j, const std::string& d, bool r) { return simulation_command(s_, j, d, r); };
   fs::create_directories(s.work + "/sims");
   while (fs::exists(dir(next_))) ++next_;
+  first_new_ = next_;
+}
+
+std::string Simulations::resumable(const Job& j) {
+  if (s_.checkpoint <= 0 || !*done_line(j.test)) return "";
+  const std::string key = SimulationLog::key(j);
+  for (int n = first_new_ - 1; n >= 0; --n) {  // the latest first
+    const std::string d = dir(n);
+    if (std::find(taken_.begin(), taken_.end(), d) != taken_.end() || !fs::exists(d + "/checkpoint.in")) continue;
+    std::ifstream f(d + "/job.txt");
+    std::string k, cmd;
+    if (std::getline(f, k) && std::getline(f, cmd) && k == key && cmd == command_(j, d, false)) return d;
+  }
+  return "";
 }
 
 std::vector<Measured> Simulations::operator()(const std::vector<Job>& jobs) {
@@ -356,24 +385,101 @@ std::string Simulations::dir(int n) const {
   return s_.work + "/sims/" + b;
 }
 
+namespace {
+double epoch_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// The last write into `dir` (its files' modification times), seconds since the epoch; 0 for none.
+double last_write(const std::string& dir) {
+  double t = 0;
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(dir, ec)) {
+    struct stat st {};
+    if (stat(f.path().c_str(), &st) == 0) t = std::max(t, st.st_mtim.tv_sec + 1e-9 * st.st_mtim.tv_nsec);
+  }
+  return t;
+}
+
+void append_line(const std::string& path, const std::string& line) {
+  std::ofstream out(path, std::ios::app);
+  out << line << "\n";
+  if (!out.flush()) throw std::runtime_error(path + ": cannot append");
+}
+
+// DIR/segments.txt: "start T" when a segment of a simulation with checkpoints starts, "end T"
+// once it is known to have stopped (T seconds since the epoch); the seconds of the ended ones.
+double ended_segments_seconds(const std::string& dir) {
+  std::ifstream f(dir + "/segments.txt");
+  std::string what;
+  double t = 0, start = -1, sum = 0;
+  while (f >> what >> t) {
+    if (what == "start") start = t;
+    else if (what == "end" && start >= 0) sum += std::max(0.0, t - start), start = -1;
+  }
+  return sum;
+}
+
+// Before a stopped simulation continues: its segment ended at the last write into its directory,
+// and its LIGGGHTS log moves aside to log.K (K the first free).
+void close_stopped_segment(const std::string& dir) {
+  char end[64];
+  std::snprintf(end, sizeof end, "end %.3f", last_write(dir));
+  append_line(dir + "/segments.txt", end);
+  if (!fs::exists(dir + "/log")) return;
+  int k = 1;
+  while (fs::exists(dir + "/log." + std::to_string(k))) ++k;
+  fs::rename(dir + "/log", dir + "/log." + std::to_string(k));
+}
+
+// The step of the checkpoint that DIR/checkpoint.in names ("variable ck equal S"), "?" if unreadable.
+std::string checkpoint_step(const std::string& dir) {
+  std::ifstream f(dir + "/checkpoint.in");
+  std::string a, b, c, s;
+  return f >> a >> b >> c >> s && a == "variable" && b == "ck" ? s : "?";
+}
+
+bool screen_holds(const std::string& dir, const std::string& line) {
+  std::ifstream f(dir + "/screen");
+  std::string l;
+  while (std::getline(f, l))
+    if (l == line) return true;
+  return false;
+}
+}  // namespace
+
 void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
                std::vector<Measured>& out) {
-  struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; };
+  struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; double before; };
   std::vector<Running> running;
   for (size_t k = first; k < last; ++k) {
     const size_t i = todo[k];
-    const std::string d = dir(next_++);
-    fs::create_directories(d);
-    const std::string cmd = command_(jobs[i], d);
-    write_file(d + "/job.txt", SimulationLog::key(jobs[i]) + "\n" + cmd + "\n");
-    std::printf("fjcalibrate: run %s  (%s)\n", SimulationLog::key(jobs[i]).c_str(), d.c_str());
+    const std::string earlier = resumable(jobs[i]);
+    const bool resume = !earlier.empty();
+    const std::string d = resume ? earlier : dir(next_++);
+    const std::string cmd = command_(jobs[i], d, resume);
+    if (resume) {
+      taken_.push_back(d);
+      close_stopped_segment(d);
+      std::printf("fjcalibrate: continue %s  (%s, from its checkpoint at step %s)\n", SimulationLog::key(jobs[i]).c_str(),
+                  d.c_str(), checkpoint_step(d).c_str());
+    } else {
+      fs::create_directories(d);
+      write_file(d + "/job.txt", SimulationLog::key(jobs[i]) + "\n" + cmd + "\n");
+      std::printf("fjcalibrate: run %s  (%s)\n", SimulationLog::key(jobs[i]).c_str(), d.c_str());
+    }
+    if (s_.checkpoint > 0) {
+      char start[64];
+      std::snprintf(start, sizeof start, "start %.3f", epoch_seconds());
+      append_line(d + "/segments.txt", start);
+    }
     std::fflush(stdout);
     const pid_t pid = start_group(cmd);
     if (pid < 0) {
       for (auto& r : running) kill(-r.pid, SIGKILL), wait_group(r.pid);  // no child left behind
       throw std::runtime_error("cannot start /bin/sh for " + d);
     }
-    running.push_back({i, pid, d, std::chrono::steady_clock::now()});
+    running.push_back({i, pid, d, std::chrono::steady_clock::now(), resume ? ended_segments_seconds(d) : 0.0});
   }
   std::string failed;
   std::vector<char> finished(running.size(), 0);
@@ -384,7 +490,7 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
         std::lock_guard<std::mutex> lock(finished_mutex);
         if (finished[k]) continue;
       }
-      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].t0).count();
+      const double sec = running[k].before + std::chrono::duration<double>(std::chrono::steady_clock::now() - running[k].t0).count();
       const std::string line = progress_text(jobs[running[k].i], running[k].dir, sec);
       if (!line.empty()) std::printf("fjcalibrate: progress: %s\n", line.c_str()), std::fflush(stdout);
     }
@@ -401,6 +507,12 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
       failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";
       continue;
     }
+    const std::string done = done_line(jobs[r.i].test);
+    if (s_.checkpoint > 0 && !done.empty() && !screen_holds(r.dir, done)) {  // LIGGGHTS ends with status 0 on SIGTERM
+      failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS ended in ") + r.dir + " before the test did (no '" + done +
+                "' in its screen): run fjcalibrate again to continue from its last checkpoint";
+      continue;
+    }
     Measured m;
     try {
       m = read_result(jobs[r.i], r.dir);
@@ -412,15 +524,15 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
       failed += (failed.empty() ? "" : "; ") + m.error;
       continue;
     }
-    m.seconds = sec;
+    m.seconds = sec + r.before;  // with the segments before a stop
     log_.add(SimulationLog::key(jobs[r.i]), m);
     out[r.i] = m, ++ran, seconds_run += sec;
     if (jobs[r.i].test == Test::wst)
-      std::printf("fjcalibrate: done %s in %.1f s: G_f %.5g J/m^2 sigma_NT %.5g Pa\n", SimulationLog::key(jobs[r.i]).c_str(), sec,
+      std::printf("fjcalibrate: done %s in %.1f s: G_f %.5g J/m^2 sigma_NT %.5g Pa\n", SimulationLog::key(jobs[r.i]).c_str(), m.seconds,
                   m.gf, m.sigma_nt);
     else
       std::printf("fjcalibrate: done %s in %.1f s: E %.5g nu %.4g strength %.5g E_s/E_ap %.4g\n",
-                  SimulationLog::key(jobs[r.i]).c_str(), sec, m.E, m.nu, m.strength, m.es_ratio);
+                  SimulationLog::key(jobs[r.i]).c_str(), m.seconds, m.E, m.nu, m.strength, m.es_ratio);
     std::fflush(stdout);
   }
   if (!failed.empty()) throw std::runtime_error(failed);

@@ -36,6 +36,9 @@ struct RunSetup {
   bool softening = false;  // some job may have G_I > 0 (the setup line then names these)
   double gII_ratio = 5, wst_rate = 0.005, wst_maxopen = 1e-4;
   double tension_stop = kTensionStopDeck;  // the tension test stops when the stress falls below this x its peak (in.tension stop)
+  // steps between checkpoints of the tension and WST decks (-var checkpoint; 0: none): a simulation
+  // stopped with fjcalibrate continues from its last checkpoint when fjcalibrate is run again
+  long checkpoint = 0;
 };
 
 // Thrown when --max-simulations stops the run (a rerun resumes from the log).
@@ -70,8 +73,14 @@ class SimulationLog {
   std::map<std::string, Measured> done_;
 };
 
-// The shell command that runs one job in `dir` (mpirun, liggghts-fj, the deck and its -var).
-std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir);
+// The shell command that runs one job in `dir` (mpirun, liggghts-fj, the deck and its -var);
+// `resume`: the same with -var resume 1 (continue from the checkpoint that dir/checkpoint.in
+// names), its screen appended to the one before.
+std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir, bool resume = false);
+
+// The line a finished deck prints last (in.tension "TENSION: done", in.wst "WST: done"; "" for
+// the probes): with checkpoints a simulation counts as finished only when its screen holds it.
+const char* done_line(Test t);
 
 // The result of a finished job from the series its deck wrote in `dir` (ok = false with the reason).
 Measured read_result(const Job& j, const std::string& dir);
@@ -87,7 +96,7 @@ std::string progress_text(const Job& j, const std::string& dir, double seconds);
 // batches of `jobs` side by side, each in WORK/sims/NNNN (job.txt, screen, the deck's files).
 class Simulations {
  public:
-  using Command = std::function<std::string(const Job&, const std::string& dir)>;
+  using Command = std::function<std::string(const Job&, const std::string& dir, bool resume)>;
   // `command` defaults to simulation_command(s, ...); the log is WORK/calibration.log.
   Simulations(const RunSetup& s, const std::string& setup, Command command = {});
   std::vector<Measured> operator()(const std::vector<Job>& jobs);
@@ -97,12 +106,16 @@ class Simulations {
 
  private:
   std::string dir(int n) const;
+  // With checkpoints: the directory of an earlier run of `key` by `command` that stopped after a
+  // checkpoint (its checkpoint.in, no result logged), not yet taken by this run; "" for none.
+  std::string resumable(const Job& j);
   void run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
                  std::vector<Measured>& out);
   const RunSetup& s_;
   SimulationLog log_;
   Command command_;
-  int next_ = 0;
+  int next_ = 0, first_new_ = 0;  // the next new directory; those before first_new_ are of earlier runs
+  std::vector<std::string> taken_;  // directories continued by this run
 };
 
 // calibration.md: targets asked and achieved, the stages, the simulation counts and times, and

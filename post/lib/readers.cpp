@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 namespace fj::post {
@@ -231,6 +232,59 @@ Series read_series(const std::string& path) {
   if (s.names.empty()) throw ParseError(path + ": empty file, or no title line '# <kind> <columns>'");
   if (s.rows() == 0) throw ParseError(path + ": a title but no data rows");
   return s;
+}
+
+namespace {
+// The checkpoint steps S of the segments STEM_from_S.txt beside PATH = DIR/STEM.txt, in order.
+std::vector<long> segment_starts(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string prefix = p.stem().string() + "_from_";
+  std::vector<long> starts;
+  std::error_code ec;
+  for (const auto& f : std::filesystem::directory_iterator(p.parent_path().empty() ? "." : p.parent_path(), ec)) {
+    const std::string n = f.path().filename().string();
+    if (n.size() <= prefix.size() + 4 || n.compare(0, prefix.size(), prefix) != 0 || n.compare(n.size() - 4, 4, ".txt") != 0)
+      continue;
+    const std::string digits = n.substr(prefix.size(), n.size() - prefix.size() - 4);
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    starts.push_back(std::stol(digits));
+  }
+  std::sort(starts.begin(), starts.end());
+  return starts;
+}
+
+// Appends the rows of `from` with lo < step <= hi (hi < 0: no upper bound) to `to`.
+void append_rows(Series& to, const Series& from, double lo, double hi) {
+  const auto& step = from.columns[0];
+  for (size_t r = 0; r < from.rows(); ++r)
+    if (step[r] > lo && (hi < 0 || step[r] <= hi))
+      for (size_t c = 0; c < from.columns.size(); ++c) to.columns[c].push_back(from.columns[c][r]);
+}
+}  // namespace
+
+Series read_series_segments(const std::string& path) {
+  const std::vector<long> starts = segment_starts(path);
+  Series s = read_series(path);
+  if (starts.empty()) return s;
+  if (s.names.empty() || s.names[0] != "step") throw ParseError(path + ": segments beside a series without a step column");
+  Series joined = s;
+  for (auto& c : joined.columns) c.clear();
+  append_rows(joined, s, -1e300, static_cast<double>(starts[0]));
+  const std::string stem = path.substr(0, path.size() - 4);  // ".txt" off
+  for (size_t k = 0; k < starts.size(); ++k) {
+    const std::string seg = stem + "_from_" + std::to_string(starts[k]) + ".txt";
+    Series g;
+    try {
+      g = read_series(seg);
+    } catch (const ParseError& e) {  // a segment just started: its title, no row yet
+      if (k + 1 == starts.size() && std::string(e.what()).find("no data rows") != std::string::npos) continue;
+      throw;
+    }
+    if (g.names != s.names) throw ParseError(seg + ": its columns differ from those of " + path);
+    append_rows(joined, g, static_cast<double>(starts[k]), k + 1 < starts.size() ? static_cast<double>(starts[k + 1]) : -1);
+    joined.warnings.insert(joined.warnings.end(), g.warnings.begin(), g.warnings.end());
+  }
+  return joined;
 }
 
 // ------------------------------------------------------------------ dumps

@@ -36,6 +36,15 @@ struct Series {
 
 Series read_series(const std::string& path);
 
+// A series that went through checkpoints (in.tension, in.wst -var checkpoint): PATH (its metadata,
+// title and the rows up to the first checkpoint) and the segments beside it, PATH's stem
+// "_from_S.txt" (the rows of the run continued from the checkpoint at step S), joined in memory:
+// a segment's rows count up to the step the next one starts from (a segment stopped after a later
+// checkpoint left rows that the continued one wrote again), as examples/wst/join_series.sh joins
+// them on disk. Without segments: read_series(PATH). Throws ParseError when a segment's columns
+// differ from PATH's or it holds no row after its start.
+Series read_series_segments(const std::string& path);
+
 // Rows of a probe series (periodic homogenisation): strains e_xx e_yy e_zz e_yz e_xz e_xy
 // (engineering shear) and stresses s_xx .. s_xy [Pa], Voigt order; throws naming a missing column.
 struct ProbeRows {

@@ -45,7 +45,7 @@ Measured measured(double E) {
 }
 
 // A stand-in for LIGGGHTS: the bilinear tension series (E_ap 50 GPa, peak 8 MPa) as the deck's output.
-std::string copy_bilinear(const Job&, const std::string& dir) {
+std::string copy_bilinear(const Job&, const std::string& dir, bool) {
   return "cp '" + std::string(FJ_POST_DATA) + "/bilinear_series.txt' '" + dir + "/tension_series.txt'";
 }
 }  // namespace
@@ -165,12 +165,85 @@ TEST_CASE("calibrate run: jobs run in their directories, once, a rerun answers f
     CHECK(fs::exists(s.work + "/sims/0001/tension_series.txt"));
     CHECK_FALSE(fs::exists(s.work + "/sims/0002"));
   }
-  Simulations again(s, "setup 1", [](const Job&, const std::string&) { return std::string("exit 1"); });
+  Simulations again(s, "setup 1", [](const Job&, const std::string&, bool) { return std::string("exit 1"); });
   CHECK(again.logged() == 2);
   const auto r = again({tension_job(2e9)});
   CHECK(again.ran == 0);
   CHECK(again.cached == 1);
   CHECK(r[0].E == Approx(5e10));
+}
+
+namespace {
+// A stand-in for in.tension with checkpoints (100 steps): the first run writes the bilinear
+// series up to step 100, names the checkpoint, writes rows of the next segment that are wrong
+// and ends with status 0 but no "TENSION: done" (as LIGGGHTS on SIGTERM); continued (-var resume
+// 1), it writes the segment from step 100 again, right and whole, and the final line.
+std::string checkpointing_bar(const Job&, const std::string& dir, bool resume) {
+  const std::string data = "'" + std::string(FJ_POST_DATA) + "/bilinear_series.txt'";
+  const std::string head = "awk 'NR == 1' " + data;
+  if (!resume)
+    return "cd '" + dir + "' && echo first > log && awk 'NR == 1 || $1 <= 100' " + data +
+           " > tension_series.txt && echo 'variable ck equal 100' > checkpoint.in && (" + head +
+           "; echo '101 0 1 1 999') > tension_series_from_100.txt && echo 'segment 1' > screen";
+  return "cd '" + dir + "' && echo second > log && (" + head + "; awk '!/^#/ && $1 > 100' " + data +
+         ") > tension_series_from_100.txt && (echo 'segment 2'; echo 'TENSION: done') >> screen";
+}
+}  // namespace
+
+TEST_CASE("calibrate run: with checkpoints a stopped simulation continues in its directory, its segments joined",
+          "[calibrate_run]") {
+  RunSetup s;
+  s.work = fresh_dir("checkpoint");
+  s.checkpoint = 100;
+  {
+    Simulations first(s, "setup", checkpointing_bar);
+    CHECK_THROWS_WITH(first({tension_job(1e9)}), Catch::Contains("LIGGGHTS ended in " + s.work +
+                                                                 "/sims/0000 before the test did (no 'TENSION: done' in its screen)"));
+    CHECK(first.logged() == 0);
+  }
+  Simulations again(s, "setup", checkpointing_bar);
+  const auto r = again({tension_job(1e9)});
+  CHECK(again.ran == 1);
+  CHECK_FALSE(fs::exists(s.work + "/sims/0001"));  // continued where it stopped
+  CHECK(r[0].E == Approx(5e10));                   // the segments joined: the bilinear series whole
+  CHECK(r[0].strength == Approx(8e6));
+  CHECK(slurp(s.work + "/sims/0000/screen") == "segment 1\nsegment 2\nTENSION: done\n");  // kept, then appended
+  CHECK(slurp(s.work + "/sims/0000/log.1") == "first\n");                                // the stopped run's log kept
+  CHECK(slurp(s.work + "/sims/0000/log") == "second\n");
+  std::istringstream seg(slurp(s.work + "/sims/0000/segments.txt"));
+  std::string w1, w2, w3;
+  double t1, t2, t3;
+  REQUIRE(seg >> w1 >> t1 >> w2 >> t2 >> w3 >> t3);
+  CHECK((w1 == "start" && w2 == "end" && w3 == "start"));
+  CHECK(t2 >= t1);
+  CHECK(t3 >= t2);
+  // without checkpoints (another setup) nothing is continued: a new directory, the test whole again
+  RunSetup plain = s;
+  plain.checkpoint = 0;
+  plain.work = fresh_dir("no_checkpoint");
+  fs::create_directories(plain.work + "/sims/0000");
+  fs::copy(s.work + "/sims/0000", plain.work + "/sims/0000", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  Simulations none(plain, "setup", copy_bilinear);
+  CHECK(none({tension_job(1e9)})[0].ok);
+  CHECK(fs::exists(plain.work + "/sims/0001/tension_series.txt"));
+  CHECK_THROWS_AS(simulation_command(plain, tension_job(1e9), "/w", true), std::invalid_argument);
+}
+
+TEST_CASE("calibrate run: checkpoints reach the tension and WST commands and the setup", "[calibrate_run]") {
+  RunSetup s;
+  s.decks = "/src", s.liggghts = "/bin/liggghts-fj", s.specimen = "/d/spec.data", s.wst_specimens = {"/d/w.data"};
+  const std::string plain = simulation_command(s, tension_job(1e9), "/w");
+  const std::string setup = setup_text(s);
+  s.checkpoint = 5000;
+  CHECK(setup_text(s) == setup + " checkpoint 5000");
+  CHECK(simulation_command(s, tension_job(1e9), "/w").find("-var checkpoint 5000 -in '/src/examples/tension/in.tension' > screen 2>&1") !=
+        std::string::npos);
+  const std::string resumed = simulation_command(s, tension_job(1e9), "/w", true);
+  CHECK(resumed.find("-var checkpoint 5000 -var resume 1 -in '/src/examples/tension/in.tension' >> screen 2>&1") != std::string::npos);
+  Job w{Test::wst, {}};
+  CHECK(simulation_command(s, w, "/w").find("-var checkpoint 5000 -in '/src/examples/wst/in.wst'") != std::string::npos);
+  CHECK(plain.find("checkpoint") == std::string::npos);  // none: the command as before
+  CHECK(simulation_command(s, {Test::compression, {}}, "/w").find("checkpoint") == std::string::npos);
 }
 
 TEST_CASE("calibrate run: --max-simulations stops, a failed simulation is named and not logged", "[calibrate_run]") {
@@ -182,10 +255,10 @@ TEST_CASE("calibrate run: --max-simulations stops, a failed simulation is named 
   CHECK(sims.ran == 1);
   RunSetup f;
   f.work = fresh_dir("fail");
-  Simulations failing(f, "setup", [](const Job&, const std::string&) { return std::string("exit 3"); });
+  Simulations failing(f, "setup", [](const Job&, const std::string&, bool) { return std::string("exit 3"); });
   CHECK_THROWS_WITH(failing({tension_job(1e9)}), Catch::Contains("LIGGGHTS stopped in " + f.work + "/sims/0000"));
   CHECK(failing.logged() == 0);
-  Simulations no_series(f, "setup", [](const Job&, const std::string&) { return std::string("true"); });
+  Simulations no_series(f, "setup", [](const Job&, const std::string&, bool) { return std::string("true"); });
   CHECK_THROWS_WITH(no_series({tension_job(1e9)}), Catch::Contains("tension_series.txt: cannot open"));
 }
 

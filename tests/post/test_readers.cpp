@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "readers.h"
 
@@ -67,6 +69,27 @@ TEST_CASE("series: a half-written last line (live fix print file) is dropped wit
   CHECK(s.rows() == 1);
   REQUIRE(s.warnings.size() == 1);
   CHECK_THAT(s.warnings[0], Catch::Contains("live.txt:3: last line incomplete; dropped"));
+}
+
+TEST_CASE("series: checkpoint segments join in memory, each up to the next one's start, as join_series.sh") {
+  const std::string d = std::string(FJ_TEST_TMP) + "/segments";
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  const std::string base = d + "/wst_series.txt";
+  std::ofstream(base) << "# @maxopen 1\n# wst step fh\n100 1\n200 2\n300 3\n";
+  CHECK(read_series_segments(base).column("fh") == std::vector<double>{1, 2, 3});  // no segments: the file itself
+  std::ofstream(d + "/wst_series_from_200.txt") << "# wst step fh\n300 30\n400 40\n500 50\n";  // stopped after the next checkpoint
+  std::ofstream(d + "/wst_series_from_400.txt") << "# wst step fh\n500 5\n600 6\n";
+  std::ofstream(d + "/wst_series_from_x.txt") << "not a segment\n";  // not STEM_from_DIGITS.txt: left alone
+  const Series s = read_series_segments(base);
+  CHECK(s.column("step") == std::vector<double>{100, 200, 300, 400, 500, 600});
+  CHECK(s.column("fh") == std::vector<double>{1, 2, 30, 40, 5, 6});
+  CHECK(s.meta.at("maxopen") == 1);
+  CHECK(std::filesystem::exists(d + "/wst_series_from_200.txt"));  // nothing rewritten or removed
+  std::ofstream(d + "/wst_series_from_600.txt") << "# wst step fh\n";  // a segment just started: no row yet
+  CHECK(read_series_segments(base).rows() == 6);
+  std::ofstream(d + "/wst_series_from_600.txt") << "# wst step fh other\n700 7 0\n";
+  CHECK_THROWS_WITH(read_series_segments(base), Catch::Contains("wst_series_from_600.txt: its columns differ from those of"));
 }
 
 TEST_CASE("dump: snapshots stream one at a time with their columns") {
