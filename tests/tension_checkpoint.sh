@@ -10,6 +10,7 @@
 #  plain    without checkpoints: the series identical up to the first checkpoint, the apparent
 #           strength and E_ap within 1e-5 after it (a continued segment's set-up re-shrink-wraps the
 #           box whose section divides the grip force: a last-bit change of the stress).
+# fjpost on the checkpointed run's series joins its segments (E_ap as logged).
 # Then a continued deck refuses a state file cut short.
 # usage: tension_checkpoint.sh BUILD_DIR WORK_DIR
 set -uo pipefail   # no -e: each check reports PASS or FAIL; the set-up steps exit on failure
@@ -37,7 +38,7 @@ kill -TERM "$p3"; wait "$p3"; st=$?
 check $? "fjcalibrate stopped by SIGTERM after its simulation's second checkpoint: nothing logged (exit $st), the checkpoint kept"
 (cal stopped --checkpoint 2000) > stopped.txt 2>&1; st=$?
 [ "$st" -eq 3 ] && grep -q "fjcalibrate: continue tension .* ($work/$sim, from its checkpoint at step 4000)" stopped.txt &&
-  [ ! -e stopped/sims/0001 ] && grep -qx "TENSION: continued at step 4000 from specimen_4000.restart (peak so far .* Pa)" "$sim/screen"
+  [ ! -e stopped/sims/0001 ] && [ "$(grep -c "^TENSION: continued at step 4000 from specimen_4000.restart (peak so far .* Pa)$" "$sim/screen")" -eq 2 ]
 check $? "run again, it continues the simulation in its directory from step 4000 (exit $st)"
 wait "$p1" && wait "$p2"; st=$?
 [ "$st" -eq 3 ] || { tail -5 plain.txt whole.txt; exit 1; }
@@ -61,9 +62,17 @@ awk -v a="$(result whole)" -v b="$(result plain)" 'BEGIN {
     if (d * d > 1e-10) bad = 1; seen++ }
   exit bad || seen != 2 }'
 check $? "E_ap and the strength within 1e-5 of those without checkpoints"
-# the seconds of the continued simulation: both segments
-awk '$1 == "start" { s = $2 } $1 == "end" { t += $2 - s } END { exit !(t > 0) }' "$sim/segments.txt"
-check $? "the stopped segment counted in its run time (segments.txt: start, end, start)"
+# fjpost reads the segments too (joined in memory): its E_ap is the logged one
+"$build/fjpost" whole/sims/0000/tension_series.txt --out fjpost_whole --no-png > fjpost_whole.txt 2>&1
+awk -v a="$(result whole)" '$1 == "E_ap_Pa" { f = $2 } END {
+  sub(/.*[|]/, "", a); n = split(a, x, " "); for (i = 1; i < n; ++i) if (x[i] == "E") e = x[i + 1]
+  printf "fjpost E_ap %s, logged %s\n", f, e; exit !(f > 0 && (f / e - 1) ^ 2 < 1e-11) }' fjpost_whole.txt
+check $? "fjpost on the series of a checkpointed run joins its segments: E_ap as logged"
+# the seconds of the continued simulation: both segments (the logged seconds exceed the stopped one's)
+ended=$(awk '$1 == "start" { s = $2 } $1 == "end" { t += $2 - s } END { print t + 0 }' "$sim/segments.txt")
+logged=$(grep " | " stopped/calibration.log | awk '{ for (i = 1; i < NF; ++i) if ($i == "seconds") print $(i + 1) }')
+awk -v e="$ended" -v l="$logged" 'BEGIN { exit !(e > 0 && l > e) }'
+check $? "the stopped segment counted in the logged run time ($logged s, of which $ended s before the stop)"
 # a state file cut short: the continued deck refuses it (nothing run)
 mkdir cut && cp "$sim"/specimen_*.restart "$sim"/specimen_*.state cut/ 2> /dev/null
 ck=$(ls cut/specimen_*.state | sed 's/.*specimen_\([0-9]*\)\.state/\1/' | sort -n | tail -n 1)

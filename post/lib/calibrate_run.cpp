@@ -421,11 +421,16 @@ double ended_segments_seconds(const std::string& dir) {
 }
 
 // Before a stopped simulation continues: its segment ended at the last write into its directory,
-// and its LIGGGHTS log moves aside to log.K (K the first free).
+// the restart files LIGGGHTS writes when a signal ends it (restart_forced_*) go, and its LIGGGHTS
+// log moves aside to log.K (K the first free).
 void close_stopped_segment(const std::string& dir) {
+  const double end_time = last_write(dir);
+  if (!(end_time > 0)) throw std::runtime_error(dir + ": cannot read the times of its files (the stopped segment's end)");
   char end[64];
-  std::snprintf(end, sizeof end, "end %.3f", last_write(dir));
+  std::snprintf(end, sizeof end, "end %.3f", end_time);
   append_line(dir + "/segments.txt", end);
+  for (const auto& f : fs::directory_iterator(dir))
+    if (f.path().filename().string().rfind("restart_forced_", 0) == 0) fs::remove(f.path());
   if (!fs::exists(dir + "/log")) return;
   int k = 1;
   while (fs::exists(dir + "/log." + std::to_string(k))) ++k;
@@ -439,8 +444,16 @@ std::string checkpoint_step(const std::string& dir) {
   return f >> a >> b >> c >> s && a == "variable" && b == "ck" ? s : "?";
 }
 
-bool screen_holds(const std::string& dir, const std::string& line) {
+std::uintmax_t screen_size(const std::string& dir) {
+  std::error_code ec;
+  const std::uintmax_t n = fs::file_size(dir + "/screen", ec);
+  return ec ? 0 : n;
+}
+
+// Whether DIR/screen holds `line` after its first `from` bytes (those of the segments before).
+bool screen_holds(const std::string& dir, const std::string& line, std::uintmax_t from) {
   std::ifstream f(dir + "/screen");
+  f.seekg(static_cast<std::streamoff>(from));
   std::string l;
   while (std::getline(f, l))
     if (l == line) return true;
@@ -450,7 +463,7 @@ bool screen_holds(const std::string& dir, const std::string& line) {
 
 void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size_t>& todo, size_t first, size_t last,
                std::vector<Measured>& out) {
-  struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; double before; };
+  struct Running { size_t i; pid_t pid; std::string dir; std::chrono::steady_clock::time_point t0; double before; std::uintmax_t screen0; std::string ck; };
   std::vector<Running> running;
   for (size_t k = first; k < last; ++k) {
     const size_t i = todo[k];
@@ -468,6 +481,8 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
       write_file(d + "/job.txt", SimulationLog::key(jobs[i]) + "\n" + cmd + "\n");
       std::printf("fjcalibrate: run %s  (%s)\n", SimulationLog::key(jobs[i]).c_str(), d.c_str());
     }
+    const std::uintmax_t screen0 = resume ? screen_size(d) : 0;  // a continued run appends to the screen
+    const std::string ck = resume ? checkpoint_step(d) : "";
     if (s_.checkpoint > 0) {
       char start[64];
       std::snprintf(start, sizeof start, "start %.3f", epoch_seconds());
@@ -479,7 +494,7 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
       for (auto& r : running) kill(-r.pid, SIGKILL), wait_group(r.pid);  // no child left behind
       throw std::runtime_error("cannot start /bin/sh for " + d);
     }
-    running.push_back({i, pid, d, std::chrono::steady_clock::now(), resume ? ended_segments_seconds(d) : 0.0});
+    running.push_back({i, pid, d, std::chrono::steady_clock::now(), resume ? ended_segments_seconds(d) : 0.0, screen0, ck});
   }
   std::string failed;
   std::vector<char> finished(running.size(), 0);
@@ -504,13 +519,15 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
     }
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)";
+      failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS stopped in ") + r.dir + " (see " + r.dir + "/screen)" +
+                (r.ck.empty() ? "" : ", continued from its checkpoint at step " + r.ck + "; to run it again from the start instead, remove " +
+                                         r.dir + "/checkpoint.in");
       continue;
     }
     const std::string done = done_line(jobs[r.i].test);
-    if (s_.checkpoint > 0 && !done.empty() && !screen_holds(r.dir, done)) {  // LIGGGHTS ends with status 0 on SIGTERM
+    if (!done.empty() && !screen_holds(r.dir, done, r.screen0)) {  // LIGGGHTS ends with status 0 on SIGTERM
       failed += (failed.empty() ? "" : "; ") + std::string("LIGGGHTS ended in ") + r.dir + " before the test did (no '" + done +
-                "' in its screen): run fjcalibrate again to continue from its last checkpoint";
+                "' in its screen)" + (s_.checkpoint > 0 ? ": run fjcalibrate again to continue from its last checkpoint" : ": not logged, it runs again");
       continue;
     }
     Measured m;
@@ -526,7 +543,7 @@ void Simulations::run_batch(const std::vector<Job>& jobs, const std::vector<size
     }
     m.seconds = sec + r.before;  // with the segments before a stop
     log_.add(SimulationLog::key(jobs[r.i]), m);
-    out[r.i] = m, ++ran, seconds_run += sec;
+    out[r.i] = m, ++ran, seconds_run += m.seconds;
     if (jobs[r.i].test == Test::wst)
       std::printf("fjcalibrate: done %s in %.1f s: G_f %.5g J/m^2 sigma_NT %.5g Pa\n", SimulationLog::key(jobs[r.i]).c_str(), m.seconds,
                   m.gf, m.sigma_nt);

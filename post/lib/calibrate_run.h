@@ -79,7 +79,7 @@ class SimulationLog {
 std::string simulation_command(const RunSetup& s, const Job& j, const std::string& dir, bool resume = false);
 
 // The line a finished deck prints last (in.tension "TENSION: done", in.wst "WST: done"; "" for
-// the probes): with checkpoints a simulation counts as finished only when its screen holds it.
+// the probes): a simulation counts as finished only when its screen, after the segments before a stop, holds it.
 const char* done_line(Test t);
 
 // The result of a finished job from the series its deck wrote in `dir` (ok = false with the reason).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace fj::post {
@@ -253,6 +254,22 @@ std::vector<long> segment_starts(const std::string& path) {
   return starts;
 }
 
+// True when PATH holds a line other than blanks and '#' lines (a segment just started has its title only).
+bool has_rows(const std::string& path) {
+  std::ifstream f(path);
+  std::string l;
+  while (std::getline(f, l))
+    if (l.find_first_not_of(" \t\r") != std::string::npos && l[l.find_first_not_of(" \t\r")] != '#') return true;
+  return false;
+}
+
+// A series that does not reach the step the next segment starts from lost rows: refused, named.
+void check_reaches(const Series& s, long next) {
+  if (s.columns[0].back() < static_cast<double>(next))
+    throw ParseError(s.path + ": its rows end at step " + std::to_string(static_cast<long>(s.columns[0].back())) +
+                     ", before step " + std::to_string(next) + " where the next segment starts (rows lost)");
+}
+
 // Appends the rows of `from` with lo < step <= hi (hi < 0: no upper bound) to `to`.
 void append_rows(Series& to, const Series& from, double lo, double hi) {
   const auto& step = from.columns[0];
@@ -267,20 +284,17 @@ Series read_series_segments(const std::string& path) {
   Series s = read_series(path);
   if (starts.empty()) return s;
   if (s.names.empty() || s.names[0] != "step") throw ParseError(path + ": segments beside a series without a step column");
+  check_reaches(s, starts[0]);
   Series joined = s;
   for (auto& c : joined.columns) c.clear();
   append_rows(joined, s, -1e300, static_cast<double>(starts[0]));
   const std::string stem = path.substr(0, path.size() - 4);  // ".txt" off
   for (size_t k = 0; k < starts.size(); ++k) {
     const std::string seg = stem + "_from_" + std::to_string(starts[k]) + ".txt";
-    Series g;
-    try {
-      g = read_series(seg);
-    } catch (const ParseError& e) {  // a segment just started: its title, no row yet
-      if (k + 1 == starts.size() && std::string(e.what()).find("no data rows") != std::string::npos) continue;
-      throw;
-    }
+    if (k + 1 == starts.size() && !has_rows(seg)) continue;  // a segment just started: its title, no row yet
+    const Series g = read_series(seg);
     if (g.names != s.names) throw ParseError(seg + ": its columns differ from those of " + path);
+    if (k + 1 < starts.size()) check_reaches(g, starts[k + 1]);
     append_rows(joined, g, static_cast<double>(starts[k]), k + 1 < starts.size() ? static_cast<double>(starts[k + 1]) : -1);
     joined.warnings.insert(joined.warnings.end(), g.warnings.begin(), g.warnings.end());
   }

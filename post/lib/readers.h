@@ -41,8 +41,10 @@ Series read_series(const std::string& path);
 // "_from_S.txt" (the rows of the run continued from the checkpoint at step S), joined in memory:
 // a segment's rows count up to the step the next one starts from (a segment stopped after a later
 // checkpoint left rows that the continued one wrote again), as examples/wst/join_series.sh joins
-// them on disk. Without segments: read_series(PATH). Throws ParseError when a segment's columns
-// differ from PATH's or it holds no row after its start.
+// them on disk (which keeps no step-0 row; fix print writes none). Without segments:
+// read_series(PATH). The last segment may hold its title alone (just started). Throws ParseError
+// when a segment's columns differ from PATH's, or PATH or a segment ends before the step the next
+// segment starts from (rows lost).
 Series read_series_segments(const std::string& path);
 
 // Rows of a probe series (periodic homogenisation): strains e_xx e_yy e_zz e_yz e_xz e_xy

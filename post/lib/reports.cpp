@@ -81,7 +81,7 @@ Report analyse(const std::string& in, PostOptions& o, Outputs& out) {
   if (what == "dump") return dump_is_local(in) ? bonds(in, o, out) : atoms(in, o, out);
   if (what == "empty") throw ParseError(in + ": empty file");
   if (what.empty()) throw ParseError(in + ":1: neither a LIGGGHTS dump ('ITEM: TIMESTEP') nor a series table ('# <kind> <columns>')");
-  Series s = read_series(in);
+  Series s = read_series_segments(in);  // with the segments of a run that went through checkpoints
   if (!o.kind.empty()) s.kind = o.kind;
   if (!o.given.count("--crack-axis") && s.meta.count("crack_axis")) {  // the deck says which axis the crack is normal to
     const int a = static_cast<int>(s.meta.at("crack_axis"));

@@ -44,9 +44,11 @@ Measured measured(double E) {
   return m;
 }
 
-// A stand-in for LIGGGHTS: the bilinear tension series (E_ap 50 GPa, peak 8 MPa) as the deck's output.
+// A stand-in for LIGGGHTS: the bilinear tension series (E_ap 50 GPa, peak 8 MPa) as the deck's
+// output, and the deck's last line in its screen.
 std::string copy_bilinear(const Job&, const std::string& dir, bool) {
-  return "cp '" + std::string(FJ_POST_DATA) + "/bilinear_series.txt' '" + dir + "/tension_series.txt'";
+  return "cp '" + std::string(FJ_POST_DATA) + "/bilinear_series.txt' '" + dir + "/tension_series.txt' && echo 'TENSION: done' > '" +
+         dir + "/screen'";
 }
 }  // namespace
 
@@ -217,6 +219,7 @@ TEST_CASE("calibrate run: with checkpoints a stopped simulation continues in its
   CHECK((w1 == "start" && w2 == "end" && w3 == "start"));
   CHECK(t2 >= t1);
   CHECK(t3 >= t2);
+  CHECK(r[0].seconds >= t2 - t1);  // the stopped segment counted
   // without checkpoints (another setup) nothing is continued: a new directory, the test whole again
   RunSetup plain = s;
   plain.checkpoint = 0;
@@ -227,6 +230,41 @@ TEST_CASE("calibrate run: with checkpoints a stopped simulation continues in its
   CHECK(none({tension_job(1e9)})[0].ok);
   CHECK(fs::exists(plain.work + "/sims/0001/tension_series.txt"));
   CHECK_THROWS_AS(simulation_command(plain, tension_job(1e9), "/w", true), std::invalid_argument);
+}
+
+TEST_CASE("calibrate run: only a stopped run of the same key and command continues; an earlier segment's last line does not count",
+          "[calibrate_run]") {
+  RunSetup s;
+  s.work = fresh_dir("checkpoint_guards");
+  s.checkpoint = 100;
+  const auto stopped_dir = [&](int n, const std::string& key, const std::string& cmd) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%04d", n);
+    const std::string d = s.work + "/sims/" + b;
+    fs::create_directories(d);
+    std::ofstream(d + "/job.txt") << key << "\n" << cmd << "\n";
+    std::ofstream(d + "/checkpoint.in") << "variable ck equal 100\n";
+    return d;
+  };
+  const Job j = tension_job(1e9);
+  stopped_dir(0, SimulationLog::key(tension_job(2e9)), checkpointing_bar(j, s.work + "/sims/0000", false));  // another key
+  stopped_dir(1, SimulationLog::key(j), "another command");                                                  // another command
+  Simulations sims(s, "setup", checkpointing_bar);
+  CHECK_THROWS_WITH(sims({j}), Catch::Contains(s.work + "/sims/0002 before the test did"));  // a new directory, run from the start
+  // a segment that printed the last line but was not logged (its result unreadable), then continued
+  // and ended by a signal: the first segment's line does not make the second finished
+  RunSetup g;
+  g.work = fresh_dir("checkpoint_done_before");
+  g.checkpoint = 100;
+  const std::string d = g.work + "/sims/0000";
+  fs::create_directories(d);
+  std::ofstream(d + "/job.txt") << SimulationLog::key(j) << "\nfalse\n";  // the command `cut` below gives
+  std::ofstream(d + "/checkpoint.in") << "variable ck equal 100\n";
+  std::ofstream(d + "/screen") << "TENSION: done\n";
+  Simulations cut(g, "setup", [](const Job&, const std::string& dir, bool resume) {
+    return std::string(resume ? "echo 'segment 2' >> '" + dir + "/screen'" : "false");
+  });
+  CHECK_THROWS_WITH(cut({j}), Catch::Contains("LIGGGHTS ended in " + d + " before the test did"));
 }
 
 TEST_CASE("calibrate run: checkpoints reach the tension and WST commands and the setup", "[calibrate_run]") {
@@ -258,8 +296,14 @@ TEST_CASE("calibrate run: --max-simulations stops, a failed simulation is named 
   Simulations failing(f, "setup", [](const Job&, const std::string&, bool) { return std::string("exit 3"); });
   CHECK_THROWS_WITH(failing({tension_job(1e9)}), Catch::Contains("LIGGGHTS stopped in " + f.work + "/sims/0000"));
   CHECK(failing.logged() == 0);
-  Simulations no_series(f, "setup", [](const Job&, const std::string&, bool) { return std::string("true"); });
+  Simulations no_series(f, "setup", [](const Job&, const std::string& d, bool) { return "echo 'TENSION: done' > '" + d + "/screen'"; });
   CHECK_THROWS_WITH(no_series({tension_job(1e9)}), Catch::Contains("tension_series.txt: cannot open"));
+  // status 0 without the deck's last line (LIGGGHTS ended by SIGTERM): not finished, not logged
+  Simulations cut(f, "setup", [](const Job&, const std::string& d, bool) {
+    return "cp '" + std::string(FJ_POST_DATA) + "/bilinear_series.txt' '" + d + "/tension_series.txt'";
+  });
+  CHECK_THROWS_WITH(cut({tension_job(1e9)}), Catch::Contains("before the test did (no 'TENSION: done' in its screen): not logged"));
+  CHECK(cut.logged() == 0);
 }
 
 TEST_CASE("calibrate run: the command runs the deck of the test with the job's parameters", "[calibrate_run]") {

@@ -90,6 +90,9 @@ TEST_CASE("series: checkpoint segments join in memory, each up to the next one's
   CHECK(read_series_segments(base).rows() == 6);
   std::ofstream(d + "/wst_series_from_600.txt") << "# wst step fh other\n700 7 0\n";
   CHECK_THROWS_WITH(read_series_segments(base), Catch::Contains("wst_series_from_600.txt: its columns differ from those of"));
+  std::filesystem::remove(d + "/wst_series_from_600.txt");
+  std::ofstream(base) << "# @maxopen 1\n# wst step fh\n100 1\n";  // rows lost between step 100 and the checkpoint at 200
+  CHECK_THROWS_WITH(read_series_segments(base), Catch::Contains("wst_series.txt: its rows end at step 100, before step 200"));
 }
 
 TEST_CASE("dump: snapshots stream one at a time with their columns") {
