@@ -232,7 +232,7 @@ TEST_CASE("calibrate run: with checkpoints a stopped simulation continues in its
   CHECK_THROWS_AS(simulation_command(plain, tension_job(1e9), "/w", true), std::invalid_argument);
 }
 
-TEST_CASE("calibrate run: only a stopped run of the same key and command continues; an earlier segment's last line does not count",
+TEST_CASE("calibrate run: only a stopped run of the same key and command continues, an earlier segment's last line does not count",
           "[calibrate_run]") {
   RunSetup s;
   s.work = fresh_dir("checkpoint_guards");
