@@ -42,9 +42,13 @@ check $? "fjcalibrate stopped by SIGTERM after its simulation's second checkpoin
 check $? "run again, it continues the simulation in its directory from step 4000 (exit $st)"
 wait "$p1" && wait "$p2"; st=$?
 [ "$st" -eq 3 ] || { tail -5 plain.txt whole.txt; exit 1; }
-result() { grep " | " "$1/calibration.log" | sed 's/ seconds [^ ]*//'; }   # the logged result without its run time
-[ -n "$(result whole)" ] && [ "$(result whole)" = "$(result stopped)" ]
-check $? "the continued simulation logs the result of the uninterrupted one bit for bit: $(result stopped | cut -d'|' -f2)"
+result() {  # WORK: the logged results (E nu strength es_ratio, 17 digits) of its one simulation, without the run time
+  grep " | " "$1/calibration.log" | awk -F' [|] ' '{ n = split($2, w, " "); s = ""
+    for (i = 1; i < n; i += 2) if (w[i] != "seconds") s = s " " w[i] " " w[i + 1]; print s }'
+}
+[ -n "$(result whole)" ] && [ "$(result whole)" = "$(result stopped)" ] ||
+  { echo "the logs:"; cat whole/calibration.log stopped/calibration.log; false; }
+check $? "the continued simulation logs the result of the uninterrupted one bit for bit:$(result stopped)"
 same=0
 for f in whole/sims/0000/tension_series*.txt whole/sims/0000/tension_bonds.dump; do
   cmp -s "$f" "stopped/sims/0000/${f##*/}" || { echo "differs: ${f##*/}"; same=1; }
