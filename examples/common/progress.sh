@@ -21,39 +21,55 @@
 #               with phases (quench, soak, tension) switches watchers as each phase's series starts;
 #               with progress_origin set (date +%s at the run's start) the lines of its watchers come
 #               every FJ_PROGRESS seconds from it, so phases shorter than that still get lines
-# A SERIES path with * is resolved to the newest match at each tick (fjcalibrate's sims/*/).
+# A SERIES path with * is resolved to the newest match at each tick; the older matches in its
+# directory are the earlier segments of a run continued from checkpoints (wst_series.txt, then
+# wst_series_from_S.txt): the peak is over all of them, the percentage from the newest row, the time
+# left at the rate of the newest segment (the one this watcher has timed).
 #   e.g. tension m = 3: grip_strain 0.00021 = 21 % of 0.001, stress_Pa 5.12 MPa (peak 6.01 MPa), 1 min 40 s, 6 min 16 s left at this rate (stops after the peak)
 progress_every=${FJ_PROGRESS:-20}
 progress_pid=
 
-progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP]
-  awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" '
+progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP [EARLIER...]]
+  # EARLIER: the files of a run's earlier segments, oldest first (their rows count to the peak only)
+  awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" \
+      -v segs=$(( $# > 10 ? $# - 10 : 0 )) '
     function dur(s) { s = int(s + 0.5); return s < 60 ? s " s" : int(s / 60) " min " s % 60 " s" }
     function names(  i) { for (i = 3; i <= NF; i++) if ($i !~ /^[A-Za-z_][A-Za-z0-9_]*$/) return 0; return NF > 2 }
     function abs(v) { return v < 0 ? -v : v }
     function val(v) { return (v == int(v) && abs(v) < 1e15) ? sprintf("%d", v) : sprintf("%.4g", v) }  # counts whole
-    BEGIN { legs = split(xl, p, ":"); xp = p[1] + 0 }
+    function fraction(x) {  # of the load path done at x (the distance moved, there and back)
+      if (legs == 3) return moved / (abs(p[2] - p[1]) + abs(p[3] - p[2]))
+      if (legs == 2) return (x - p[1]) / (p[2] - p[1])
+      return x / (xl + 0)
+    }
+    BEGIN { legs = split(xl, p, ":"); xp = p[1] + 0; newest = ARGV[ARGC - 1] }
+    FNR == 1 { now = FILENAME == newest }   # the newest segment: this watcher timed it
     /^# [a-z]+ / && names() { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
     /^#/ { next }
     n && NF == n { x = $(col[xc]); y = $(col[yc]) * ys; if (y > peak || !seen) { peak = y; ipk = rows + 1 }
                    if (legs == 3) { moved += abs(x - xp); xp = x }  # a path there and back: the distance along it
-                   seen = 1; rows++; ty[rows] = y; tt[rows] = ("time" in col) ? $(col["time"]) : rows }
+                   seen = 1; rows++; ty[rows] = y; tt[rows] = ("time" in col) ? $(col["time"]) : rows
+                   if (now && !first) { first = rows; f0 = fraction(x) } }
     END {
       if (!seen || !(xc in col) || !(yc in col)) exit
-      if (legs == 3) { done = moved / (abs(p[2] - p[1]) + abs(p[3] - p[2])); path = "the path " p[1] " -> " p[2] " -> " p[3] }
-      else if (legs == 2) { x0 = p[1] + 0; x1 = p[2] + 0; path = "the path " p[1] " -> " p[2]; done = (x - x0) / (x1 - x0) }
-      else { path = xl; done = x / (xl + 0) }
-      left = done > 0 ? t * (1 - done) / done : -1
+      if (legs == 3) path = "the path " p[1] " -> " p[2] " -> " p[3]
+      else if (legs == 2) path = "the path " p[1] " -> " p[2]
+      else path = xl
+      done = fraction(x)
+      # a continued run: the rate and the series time of its newest segment (from its first row)
+      done0 = 0; t0 = 0; lo = ipk
+      if (segs > 0 && first) { done0 = f0; t0 = tt[first]; if (first > lo) lo = first }
+      left = done > done0 ? t * (1 - done) / (done - done0) : -1
       # after the peak, with STOP: the time until y falls to STOP x peak at its fall rate over the last rows
-      k = rows - 10 > ipk ? rows - 10 : ipk
-      if (stop != "" && k < rows && tt[rows] > tt[k] && ty[k] > y && y > stop * peak) {
-        fall = (ty[k] - y) / (tt[rows] - tt[k]); soon = (y - stop * peak) / fall * t / tt[rows]
+      k = rows - 10 > lo ? rows - 10 : lo
+      if (stop != "" && k < rows && tt[rows] > tt[k] && tt[rows] > t0 && ty[k] > y && y > stop * peak) {
+        fall = (ty[k] - y) / (tt[rows] - tt[k]); soon = (y - stop * peak) / fall * t / (tt[rows] - t0)
         if (left < 0 || soon < left) left = soon
       }
       when = done >= 1 ? ", this phase done" : (left >= 0 ? ", " dur(left) " left at this rate" : "")
       printf "%s: %s %.4g = %.0f %% of %s, %s %s %s (peak %s %s), %s%s%s\n", label, xc, x, 100 * done, path, yc, val(y), yu,
              val(peak), yu, dur(t), when, (note == "" ? "" : " (" note ")")
-    }' "$2"
+    }' "${@:11}" "$2"
 }
 
 progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
@@ -69,9 +85,11 @@ progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
       wait "$sp" || true
       first=$progress_every
       # shellcheck disable=SC2086  # a pattern is meant to expand here
-      f=$(ls -t $2 2> /dev/null | head -n 1)
-      [ -n "$f" ] && [ -s "$f" ] || continue
-      progress_line "$1" "$f" "$3" "$4" "$5" "$6" "$7" "${8:-}" $(( $(date +%s) - t0 )) "${9:-}" >&2 || true
+      mapfile -t all < <(ls -tr $2 2> /dev/null)   # oldest first: a continued run's segments in order
+      [ "${#all[@]}" -gt 0 ] && f=${all[-1]} && [ -s "$f" ] || continue
+      earlier=()
+      for g in "${all[@]:0:${#all[@]}-1}"; do [ "$(dirname "$g")" != "$(dirname "$f")" ] || earlier+=("$g"); done
+      progress_line "$1" "$f" "$3" "$4" "$5" "$6" "$7" "${8:-}" $(( $(date +%s) - t0 )) "${9:-}" "${earlier[@]}" >&2 || true
     done
   ) &
   progress_pid=$!
