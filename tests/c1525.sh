@@ -10,7 +10,9 @@
 #  (4) a rerun runs no bar and writes the same summary; a lost bar is run again, alone;
 #  (5) sizes given falling are summarised rising; another t for a size whose bars ran is refused; a
 #      bar without a whole result stops the search (no mean of the others, no bracket);
-#  (6) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT.
+#  (6) the search on a broad curve: interpolation and bisection both hold the exact crossing, interpolation
+#      in fewer dTs; a size keeps the search it started with;
+#  (7) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT, FJ_SEARCH.
 # usage: c1525.sh WORK_DIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -85,6 +87,40 @@ set +e; env "${env[@]}" FJ_BAR="$work/badbar.sh" FJ_SIZES=1000 FJ_SIGMA0=1000=5.
 [ "$st" -eq 1 ] && grep -q "the stand-in bar gave no whole result for n 1000 seed 8 dT 40" bad/n1000.log && [ ! -e bad/n1000/bracket.txt ] &&
   [ ! -e bad/n1000/s8/dT_40/result.txt ] || { cat bad.txt bad/n1000.log; echo "FAIL: a bar without a strength did not stop the search (status $st)"; exit 1; }
 echo "a bar without a strength stopped the search: $(grep "no whole result" bad/n1000.log)"
+# the search: on a broad closed-form curve (packings crossing at 210, 240, 265 K, logistic width 30 K;
+# the grid brackets it in (160, 320]) both FJ_SEARCH methods end with a bracket of at most 2 K about
+# the mean's exact crossing; interpolation in fewer dTs (measured: 2 after the grid against bisection's 7)
+cat > broad.sh <<'BAR'
+#!/usr/bin/env bash
+s=$2 dT=$3 dir=$5
+awk -v s="$s" -v d="$dT" 'BEGIN { tc = (s == 7 ? 210 : s == 8 ? 240 : 265); s0 = (s == 7 ? 6.5e6 : s == 8 ? 6.6e6 : 6.3e6)
+  printf "%.12g 5.5e10 10 %s\n", s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))), d == 0 ? "3.9 12.3" : "- -" }' > "$dir/result.txt"
+BAR
+chmod +x broad.sh
+exact=$(awk 'function f(d,   s, m, r) { m = 0; r = 0
+    for (s = 7; s <= 9; ++s) { tc = (s == 7 ? 210 : s == 8 ? 240 : 265); s0 = (s == 7 ? 6.5e6 : s == 8 ? 6.6e6 : 6.3e6)
+      m += s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))); r += s0 }
+    return m / r - 0.7 }
+  BEGIN { a = 0; b = 1000; while (b - a > 1e-9) { c = (a + b) / 2; if (f(c) < 0) b = c; else a = c }; printf "%.9f", a }')
+for how in bisect interpolate; do
+  env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_GRID="20 40 80 160 320" FJ_CORES=2 \
+    FJ_SEARCH=$how FJ_OUT="$work/broad_$how" bash "$here/../examples/thermal_shock/c1525.sh" > "broad_$how.txt" 2>&1 ||
+    { cat "broad_$how.txt"; echo "FAIL: the $how search stopped"; exit 1; }
+  read -r lo hi < "broad_$how/n1000/bracket.txt"
+  steps=$(grep -c "mean retained" "broad_$how/n1000.log")
+  eval "steps_$how=$steps"
+  awk -v lo="$lo" -v hi="$hi" -v x="$exact" -v how="$how" -v k="$steps" 'BEGIN {
+    printf "%s: bracket (%s, %s] in %d dTs after 0, exact crossing of the mean %.4f K\n", how, lo, hi, k, x
+    if (!(hi - lo <= 2 + 1e-9 && lo < x && x <= hi)) { print "FAIL: the bracket does not hold the exact crossing or is wider than 2 K"; exit 1 } }'
+done
+[ "$steps_interpolate" -lt "$steps_bisect" ] || { echo "FAIL: interpolation ran $steps_interpolate dTs, bisection $steps_bisect"; exit 1; }
+# a size keeps the search it started with: the bisected study rerun with FJ_SEARCH interpolate runs no bar
+before=$(find broad_bisect -name result.txt | wc -l)
+env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_GRID="20 40 80 160 320" FJ_CORES=2 \
+  FJ_SEARCH=interpolate FJ_OUT="$work/broad_bisect" bash "$here/../examples/thermal_shock/c1525.sh" > broad_again.txt 2>&1
+[ "$(find broad_bisect -name result.txt | wc -l)" -eq "$before" ] && grep -q "its search started as bisect: kept" broad_bisect/n1000.log ||
+  { cat broad_bisect/n1000.log; echo "FAIL: a bisected size was searched again by interpolation"; exit 1; }
+echo "a size searched by bisection keeps it under FJ_SEARCH interpolate: no bar run"
 refused() {  # EXPECTED, then env words
   local want=$1; shift
   set +e; env "$@" bash "$here/../examples/thermal_shock/c1525.sh" > r.txt 2>&1; local st=$?; set -e
@@ -94,5 +130,7 @@ refused() {  # EXPECTED, then env words
 refused "c1525: FJ_GRID '40 20': allowed rising dTs (each once)" "${env[@]}" FJ_GRID="40 20" FJ_OUT="$work/r1"
 refused "FJ_BAR: size 2000 needs its t in FJ_SIGMA0" "${env[@]}" FJ_SIGMA0="1000=5e6" FJ_OUT="$work/r2"
 refused "holds a study of other settings" "${env[@]}" FJ_DROP=0.5
-[ ! -e r1 ] && [ ! -e r2 ] || { echo "FAIL: a refused run made its output directory"; exit 1; }
+refused "c1525: FJ_SEARCH 'newton': allowed interpolate or bisect" "${env[@]}" FJ_SEARCH=newton FJ_OUT="$work/r3"
+
+[ ! -e r1 ] && [ ! -e r2 ] && [ ! -e r3 ] || { echo "FAIL: a refused run made its output directory"; exit 1; }
 echo PASS

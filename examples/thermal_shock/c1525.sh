@@ -4,7 +4,8 @@
 # sphere counts, several packings per count; at each dT the MEAN strength of the packings against
 # their mean at dT = 0 (C1525: the critical interval is where the mean strength has fallen by at
 # least 30 %). Per size the dTs are searched: dT = 0, then the coarse grid until the mean retained
-# fraction falls below 1 - FJ_DROP, then bisection of that bracket until it is FJ_BRACKET wide.
+# fraction falls below 1 - FJ_DROP, then that bracket is narrowed until it is FJ_BRACKET wide (by
+# safeguarded linear interpolation of the mean fraction, or by bisection: FJ_SEARCH).
 # Reports per size the bracket (dT_lo, dT_hi], its midpoint, each packing's own crossing (linear
 # between the dTs run) with their spread and standard error, the change per doubling of the sphere
 # count, Hasselman's R and its plate (Biot) estimate from the undamaged bars, the cost, and
@@ -19,7 +20,10 @@
 #                a size without one is calibrated first for the 6.5 MPa apparent strength
 #                (examples/calibration/run.sh mgo on the bar of that size, FJ_GI, in OUT/cal_N)   [""]
 #   FJ_GRID      coarse dTs after 0 [K], rising                                      ["20 40 80 160"]
-#   FJ_BRACKET   the bisection stops when dT_hi - dT_lo is at most this [K]                 [2]
+#   FJ_BRACKET   the search stops when dT_hi - dT_lo is at most this [K]                    [2]
+#   FJ_SEARCH    interpolate: the next dT where the straight line between the bracket's ends
+#                crosses 1 - FJ_DROP, kept FJ_BRACKET from either end, bisection after two steps
+#                that did not halve the bracket; bisect: the midpoint       [interpolate]
 #   FJ_DROP      the strength fraction lost at dT_c (C1525: 0.3)                           [0.3]
 #   FJ_TENSION_STOP  the tension after the quench stops at this fraction of its peak        [0.8]
 #   FJ_CORES     bars at a time (each on one core)                                      [nproc]
@@ -35,6 +39,7 @@ source "$here/../common/checks.sh" c1525   # every input checked before any work
 [ $# -eq 0 ] || refuse "$# arguments: allowed none (settings are FJ_ variables)"
 sizes=${FJ_SIZES:-1000 2000 4000} seeds=${FJ_SEEDS:-7 8 9} gI=${FJ_GI:-20} grid=${FJ_GRID:-20 40 80 160}
 bracket=${FJ_BRACKET:-2} drop=${FJ_DROP:-0.3} tstop=${FJ_TENSION_STOP:-0.8} cores=${FJ_CORES:-$(nproc)}
+search=${FJ_SEARCH:-interpolate}
 fake=${FJ_BAR:-}
 for n in $sizes; do need_int FJ_SIZES "$n" 100 5000000 spheres; done
 for s in $seeds; do need_int FJ_SEEDS "$s" 0 999999999 "packing seed"; done
@@ -49,6 +54,7 @@ need_numbers FJ_GRID "$grid" 0 2000 K "()"
 printf '%s\n' $grid | sort -g -c -u 2> /dev/null ||
   refuse "FJ_GRID '$grid': allowed rising dTs (each once)"
 need_number FJ_BRACKET "$bracket" 0 1000 K "(]"
+[ "$search" = interpolate ] || [ "$search" = bisect ] || refuse "FJ_SEARCH '$search': allowed interpolate or bisect"
 need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
 need_number FJ_TENSION_STOP "$tstop" 0 1
 need_int FJ_CORES "$cores" 1 999999 "bars at a time"
@@ -168,10 +174,28 @@ mean_ratio() {
     awk -v k="$(echo $seeds | wc -w)" '{ ref += $1; sum += $2 } END { if (NR != k) exit 1; printf "%.9g\n", sum / ref }'
 }
 
+# The next dT inside the bracket (LO, HI] of mean fractions RLO >= 1 - drop > RHI: bisection, or
+# (FJ_SEARCH interpolate, STALLED 0) where the straight line between the ends crosses 1 - drop, kept
+# FJ_BRACKET from either end (a crossing that close closes the bracket in one step); 0.1 K steps.
+next_dT() {  # LO RLO HI RHI STALLED METHOD
+  awk -v a="$1" -v ra="$2" -v b="$3" -v rb="$4" -v stalled="$5" -v w="$bracket" -v target="$(awk -v d="$drop" 'BEGIN { print 1 - d }')" \
+      -v how="$6" 'BEGIN {
+    x = (a + b) / 2
+    if (how == "interpolate" && !stalled && b - a > 2 * w && ra > rb) {
+      x = a + (b - a) * (ra - target) / (ra - rb)
+      if (x < a + w) x = a + w
+      if (x > b - w) x = b - w
+      r = int(x * 10 + 0.5) / 10
+      if (r > a && r < b) x = r
+    }
+    printf "%.6g\n", x }'
+}
+
 # The C1525 search of one size: dT = 0, the grid up to the first mean fraction below 1 - drop,
-# then bisection to FJ_BRACKET; writes OUT/nN/bracket.txt "lo hi" (hi "-": none in the grid).
+# then the bracket narrowed to FJ_BRACKET (next_dT); writes OUT/nN/bracket.txt "lo hi" (hi "-":
+# none in the grid).
 search_size() {
-  local n=$1 t lo=0 hi=- r g mid
+  local n=$1 t lo=0 hi=- r g mid rlo=1 rhi= slow=0 width how
   rm -f "$out/n$n/bracket.txt"   # a search that stops leaves no bracket of an earlier one
   t=$(local_strength "$n")
   echo "c1525: size $n: t $t Pa"
@@ -181,18 +205,30 @@ search_size() {
     echo "c1525: size $n: its bars were run with t $(cat "$out/n$n/t.txt") Pa, now $t Pa: give another FJ_OUT" >&2; return 1
   fi
   [ -s "$out/n$n/t.txt" ] || echo "$t" > "$out/n$n/t.txt"
+  # a size keeps the search it started with (a rerun with another FJ_SEARCH would run other dTs);
+  # a size searched before FJ_SEARCH existed, with bars beyond dT = 0, was a bisection
+  if [ ! -s "$out/n$n/search.txt" ]; then
+    how=$search
+    ls -d "$out/n$n"/s*/dT_* 2> /dev/null | grep -qv '/dT_0$' && how=bisect
+    echo "$how" > "$out/n$n/search.txt"
+  fi
+  how=$(cat "$out/n$n/search.txt")
+  [ "$how" = "$search" ] || echo "c1525: size $n: its search started as $how: kept (FJ_SEARCH $search applies to sizes not started)"
   mean_ratio "$n" 0 "$t" > /dev/null
   for g in $grid; do
     r=$(mean_ratio "$n" "$g" "$t")
     echo "c1525: size $n: dT $g K: mean retained $r"
-    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g; break; fi
-    lo=$g
+    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; break; fi
+    lo=$g rlo=$r
   done
   while [ "$hi" != - ] && awk -v a="$lo" -v b="$hi" -v w="$bracket" 'BEGIN { exit !(b - a > w * (1 + 1e-9)) }'; do
-    mid=$(awk -v a="$lo" -v b="$hi" 'BEGIN { printf "%.6g", (a + b) / 2 }')
+    width=$(awk -v a="$lo" -v b="$hi" 'BEGIN { print b - a }')
+    mid=$(next_dT "$lo" "$rlo" "$hi" "$rhi" "$((slow >= 2))" "$how")
     r=$(mean_ratio "$n" "$mid" "$t")
     echo "c1525: size $n: dT $mid K: mean retained $r"
-    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$mid; else lo=$mid; fi
+    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$mid rhi=$r; else lo=$mid rlo=$r; fi
+    # two steps in a row that did not halve the bracket: the next is a bisection (then again interpolation)
+    if awk -v a="$lo" -v b="$hi" -v w="$width" 'BEGIN { exit !(b - a > w / 2) }'; then slow=$((slow >= 2 ? 1 : slow + 1)); else slow=0; fi
   done
   echo "$lo $hi" > "$out/n$n/bracket.txt.part" && mv "$out/n$n/bracket.txt.part" "$out/n$n/bracket.txt"
   echo "c1525: size $n: dT_c in ($lo, $hi] K"
