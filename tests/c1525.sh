@@ -11,8 +11,9 @@
 #  (5) sizes given falling are summarised rising; another t for a size whose bars ran is refused; a
 #      bar without a whole result stops the search (no mean of the others, no bracket);
 #  (6) the search on a broad curve: interpolation and bisection both hold the exact crossing, interpolation
-#      in fewer dTs; a size keeps the search it started with;
-#  (7) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT, FJ_SEARCH.
+#      in fewer dTs, from a guess (above or below) in fewer still; a size keeps the search it started with;
+#  (7) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT, FJ_SEARCH,
+#      FJ_GUESS.
 # usage: c1525.sh WORK_DIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -97,9 +98,9 @@ awk -v s="$s" -v d="$dT" 'BEGIN { tc = (s == 7 ? 210 : s == 8 ? 240 : 265); s0 =
   printf "%.12g 5.5e10 10 %s\n", s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))), d == 0 ? "3.9 12.3" : "- -" }' > "$dir/result.txt"
 BAR
 chmod +x broad.sh
-exact=$(awk 'function f(d,   s, m, r) { m = 0; r = 0
+exact=$(awk 'function f(d,   s, m, r) { m = 0; r = 0   # against the mean at dT = 0, as the study
     for (s = 7; s <= 9; ++s) { tc = (s == 7 ? 210 : s == 8 ? 240 : 265); s0 = (s == 7 ? 6.5e6 : s == 8 ? 6.6e6 : 6.3e6)
-      m += s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))); r += s0 }
+      m += s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))); r += s0 * (1 - 0.6 / (1 + exp(tc / 30))) }
     return m / r - 0.7 }
   BEGIN { a = 0; b = 1000; while (b - a > 1e-9) { c = (a + b) / 2; if (f(c) < 0) b = c; else a = c }; printf "%.9f", a }')
 for how in bisect interpolate; do
@@ -113,12 +114,22 @@ for how in bisect interpolate; do
     printf "%s: bracket (%s, %s] in %d dTs after 0, exact crossing of the mean %.4f K\n", how, lo, hi, k, x
     if (!(hi - lo <= 2 + 1e-9 && lo < x && x <= hi)) { print "FAIL: the bracket does not hold the exact crossing or is wider than 2 K"; exit 1 } }'
 done
+# from a guess (FJ_GUESS) instead of the grid: one above the crossing walks down, one below walks up
+for g in 300 150; do
+  env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_CORES=2 FJ_GUESS=1000=$g \
+    FJ_OUT="$work/broad_guess$g" bash "$here/../examples/thermal_shock/c1525.sh" > "broad_guess$g.txt" 2>&1 ||
+    { cat "broad_guess$g.txt"; echo "FAIL: the search from guess $g stopped"; exit 1; }
+  read -r lo hi < "broad_guess$g/n1000/bracket.txt"
+  awk -v lo="$lo" -v hi="$hi" -v x="$exact" -v g="$g" -v k="$(grep -c "mean retained" "broad_guess$g/n1000.log")" 'BEGIN {
+    printf "guess %s K: bracket (%s, %s] in %d dTs after 0\n", g, lo, hi, k
+    if (!(hi - lo <= 2 + 1e-9 && lo < x && x <= hi)) { print "FAIL: the bracket does not hold the exact crossing or is wider than 2 K"; exit 1 } }'
+done
 [ "$steps_interpolate" -lt "$steps_bisect" ] || { echo "FAIL: interpolation ran $steps_interpolate dTs, bisection $steps_bisect"; exit 1; }
 # a size keeps the search it started with: the bisected study rerun with FJ_SEARCH interpolate runs no bar
 before=$(find broad_bisect -name result.txt | wc -l)
 env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_GRID="20 40 80 160 320" FJ_CORES=2 \
   FJ_SEARCH=interpolate FJ_OUT="$work/broad_bisect" bash "$here/../examples/thermal_shock/c1525.sh" > broad_again.txt 2>&1
-[ "$(find broad_bisect -name result.txt | wc -l)" -eq "$before" ] && grep -q "its search started as bisect: kept" broad_bisect/n1000.log ||
+[ "$(find broad_bisect -name result.txt | wc -l)" -eq "$before" ] && grep -q "its search started as 'bisect': kept" broad_bisect/n1000.log ||
   { cat broad_bisect/n1000.log; echo "FAIL: a bisected size was searched again by interpolation"; exit 1; }
 echo "a size searched by bisection keeps it under FJ_SEARCH interpolate: no bar run"
 refused() {  # EXPECTED, then env words
@@ -131,6 +142,8 @@ refused "c1525: FJ_GRID '40 20': allowed rising dTs (each once)" "${env[@]}" FJ_
 refused "FJ_BAR: size 2000 needs its t in FJ_SIGMA0" "${env[@]}" FJ_SIGMA0="1000=5e6" FJ_OUT="$work/r2"
 refused "holds a study of other settings" "${env[@]}" FJ_DROP=0.5
 refused "c1525: FJ_SEARCH 'newton': allowed interpolate or bisect" "${env[@]}" FJ_SEARCH=newton FJ_OUT="$work/r3"
+refused "c1525: FJ_GUESS: '1000=-5': allowed SIZE=DT words, DT a number in (0, 2000) K" "${env[@]}" FJ_GUESS=1000=-5 FJ_OUT="$work/r3"
+refused "c1525: FJ_GUESS: '4000=200': size 4000 is not in FJ_SIZES (1000 2000)" "${env[@]}" FJ_GUESS=4000=200 FJ_OUT="$work/r3"
 
 [ ! -e r1 ] && [ ! -e r2 ] && [ ! -e r3 ] || { echo "FAIL: a refused run made its output directory"; exit 1; }
 echo PASS

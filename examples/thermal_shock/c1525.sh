@@ -24,6 +24,10 @@
 #   FJ_SEARCH    interpolate: the next dT where the straight line between the bracket's ends
 #                crosses 1 - FJ_DROP, kept FJ_BRACKET from either end, bisection after two steps
 #                that did not halve the bracket; bisect: the midpoint       [interpolate]
+#   FJ_GUESS     SIZE=DT words: an expected dT_c of that size [K] (e.g. the next coarser size's
+#                midpoint); its search starts at DT (1 - FJ_SPAN) instead of the grid and walks in
+#                steps of 2 FJ_SPAN DT until the mean crosses 1 - FJ_DROP        [""]
+#   FJ_SPAN      half the first bracket about a guess, as a fraction of it           [0.1]
 #   FJ_DROP      the strength fraction lost at dT_c (C1525: 0.3)                           [0.3]
 #   FJ_TENSION_STOP  the tension after the quench stops at this fraction of its peak        [0.8]
 #   FJ_CORES     bars at a time (each on one core)                                      [nproc]
@@ -39,7 +43,7 @@ source "$here/../common/checks.sh" c1525   # every input checked before any work
 [ $# -eq 0 ] || refuse "$# arguments: allowed none (settings are FJ_ variables)"
 sizes=${FJ_SIZES:-1000 2000 4000} seeds=${FJ_SEEDS:-7 8 9} gI=${FJ_GI:-20} grid=${FJ_GRID:-20 40 80 160}
 bracket=${FJ_BRACKET:-2} drop=${FJ_DROP:-0.3} tstop=${FJ_TENSION_STOP:-0.8} cores=${FJ_CORES:-$(nproc)}
-search=${FJ_SEARCH:-interpolate}
+search=${FJ_SEARCH:-interpolate} span=${FJ_SPAN:-0.1}
 fake=${FJ_BAR:-}
 for n in $sizes; do need_int FJ_SIZES "$n" 100 5000000 spheres; done
 for s in $seeds; do need_int FJ_SEEDS "$s" 0 999999999 "packing seed"; done
@@ -55,6 +59,15 @@ printf '%s\n' $grid | sort -g -c -u 2> /dev/null ||
   refuse "FJ_GRID '$grid': allowed rising dTs (each once)"
 need_number FJ_BRACKET "$bracket" 0 1000 K "(]"
 [ "$search" = interpolate ] || [ "$search" = bisect ] || refuse "FJ_SEARCH '$search': allowed interpolate or bisect"
+need_number FJ_SPAN "$span" 0 1 "(of the guess)" "()"
+declare -gA guess
+for w in ${FJ_GUESS:-}; do
+  [[ $w =~ ^([0-9]+)=(.+)$ ]] || refuse "FJ_GUESS: '$w': allowed SIZE=DT words, DT a number in (0, 2000) K"
+  wn=${BASH_REMATCH[1]} wt=${BASH_REMATCH[2]}
+  is_number "$wt" && in_range "$wt" 0 2000 "()" || refuse "FJ_GUESS: '$w': allowed SIZE=DT words, DT a number in (0, 2000) K"
+  [[ " $sizes " == *" $wn "* ]] || refuse "FJ_GUESS: '$w': size $wn is not in FJ_SIZES ($sizes)"
+  guess[$wn]=$wt
+done
 need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
 need_number FJ_TENSION_STOP "$tstop" 0 1
 need_int FJ_CORES "$cores" 1 999999 "bars at a time"
@@ -195,7 +208,7 @@ next_dT() {  # LO RLO HI RHI STALLED METHOD
 # then the bracket narrowed to FJ_BRACKET (next_dT); writes OUT/nN/bracket.txt "lo hi" (hi "-":
 # none in the grid).
 search_size() {
-  local n=$1 t lo=0 hi=- r g mid rlo=1 rhi= slow=0 width how
+  local n=$1 t lo=0 hi=- r g mid rlo=1 rhi= slow=0 width how now
   rm -f "$out/n$n/bracket.txt"   # a search that stops leaves no bracket of an earlier one
   t=$(local_strength "$n")
   echo "c1525: size $n: t $t Pa"
@@ -205,25 +218,53 @@ search_size() {
     echo "c1525: size $n: its bars were run with t $(cat "$out/n$n/t.txt") Pa, now $t Pa: give another FJ_OUT" >&2; return 1
   fi
   [ -s "$out/n$n/t.txt" ] || echo "$t" > "$out/n$n/t.txt"
-  # a size keeps the search it started with (a rerun with another FJ_SEARCH would run other dTs);
-  # a size searched before FJ_SEARCH existed, with bars beyond dT = 0, was a bisection
+  # a size keeps the search it started with, "METHOD [guess DT span S]" (a rerun with another
+  # FJ_SEARCH or FJ_GUESS would run other dTs); a size searched before FJ_SEARCH existed, with bars
+  # beyond dT = 0, was a bisection from the grid
+  now=$search
+  [ -z "${guess[$n]:-}" ] || now+=" guess ${guess[$n]} span $span"
   if [ ! -s "$out/n$n/search.txt" ]; then
-    how=$search
+    how=$now
     ls -d "$out/n$n"/s*/dT_* 2> /dev/null | grep -qv '/dT_0$' && how=bisect
     echo "$how" > "$out/n$n/search.txt"
   fi
   how=$(cat "$out/n$n/search.txt")
-  [ "$how" = "$search" ] || echo "c1525: size $n: its search started as $how: kept (FJ_SEARCH $search applies to sizes not started)"
+  [ "$how" = "$now" ] || echo "c1525: size $n: its search started as '$how': kept (FJ_SEARCH, FJ_GUESS apply to sizes not started)"
   mean_ratio "$n" 0 "$t" > /dev/null
-  for g in $grid; do
+  if [[ $how == *" guess "* ]]; then   # from the guess: DT (1 - span), then steps of 2 span DT
+    local gs step
+    read -r _ _ g _ gs <<< "$how"
+    step=$(awk -v g="$g" -v s="$gs" 'BEGIN { print 2 * s * g }')
+    g=$(awk -v g="$g" -v s="$gs" 'BEGIN { printf "%.6g", int(g * (1 - s) * 10 + 0.5) / 10 }')
     r=$(mean_ratio "$n" "$g" "$t")
     echo "c1525: size $n: dT $g K: mean retained $r"
-    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; break; fi
-    lo=$g rlo=$r
-  done
+    if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then   # below already: walk down to a dT above
+      hi=$g rhi=$r
+      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", g - s }') && awk -v g="$g" 'BEGIN { exit !(g > 0) }'; do
+        r=$(mean_ratio "$n" "$g" "$t")
+        echo "c1525: size $n: dT $g K: mean retained $r"
+        if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; else lo=$g rlo=$r; break; fi
+      done
+    else   # above: walk up to a dT below (none by 2000 K: no bracket)
+      lo=$g rlo=$r
+      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", g + s }') && awk -v g="$g" 'BEGIN { exit !(g < 2000) }'; do
+        r=$(mean_ratio "$n" "$g" "$t")
+        echo "c1525: size $n: dT $g K: mean retained $r"
+        if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; break; fi
+        lo=$g rlo=$r
+      done
+    fi
+  else
+    for g in $grid; do
+      r=$(mean_ratio "$n" "$g" "$t")
+      echo "c1525: size $n: dT $g K: mean retained $r"
+      if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; break; fi
+      lo=$g rlo=$r
+    done
+  fi
   while [ "$hi" != - ] && awk -v a="$lo" -v b="$hi" -v w="$bracket" 'BEGIN { exit !(b - a > w * (1 + 1e-9)) }'; do
     width=$(awk -v a="$lo" -v b="$hi" 'BEGIN { print b - a }')
-    mid=$(next_dT "$lo" "$rlo" "$hi" "$rhi" "$((slow >= 2))" "$how")
+    mid=$(next_dT "$lo" "$rlo" "$hi" "$rhi" "$((slow >= 2))" "${how%% *}")
     r=$(mean_ratio "$n" "$mid" "$t")
     echo "c1525: size $n: dT $mid K: mean retained $r"
     if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$mid rhi=$r; else lo=$mid rlo=$r; fi
