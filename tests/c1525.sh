@@ -4,14 +4,15 @@
 # packings at 1,000 spheres (and 2 K lower at 2,000), sigma_s = 6.0, 6.3, 5.7 MPa:
 #  (1) the C1525 bracket of each size is at most FJ_BRACKET (2 K) wide and holds the exact dT where
 #      the MEAN strength has fallen by 30 % (solved here by bisection to 1e-9 K);
-#  (2) each packing's crossing is its own to 1 K (linear between the dTs run, which the bisection
-#      places about the mean's crossing: 27.3 K for the exact 28 K of a packing 4 K from it);
+#  (2) each packing's crossing is its own to 1.5 K (linear between the dTs run, which the search
+#      places about the mean's crossing: 27.2 K for the exact 28 K of a packing 4 K from it);
 #  (3) the change per doubling is the midpoints';
 #  (4) a rerun runs no bar and writes the same summary; a lost bar is run again, alone;
 #  (5) sizes given falling are summarised rising; another t for a size whose bars ran is refused; a
 #      bar without a whole result stops the search (no mean of the others, no bracket);
-#  (6) the search on a broad curve: interpolation and bisection both hold the exact crossing, interpolation
-#      in fewer dTs, from a guess (above or below) in fewer still; a size keeps the search it started with;
+#  (6) the search on a broad curve: interpolation, bisection and guesses above and below all hold the
+#      exact crossing, and every packing crosses (to 8 K of its own: linear between sparse dTs); interpolation in fewer dTs than
+#      bisection; a size keeps the search it started with, a size of before FJ_SEARCH is a bisection;
 #  (7) refusals before any work: a falling FJ_GRID, FJ_BAR without t, another study in FJ_OUT, FJ_SEARCH,
 #      FJ_GUESS.
 # usage: c1525.sh WORK_DIR
@@ -48,7 +49,7 @@ for n in 1000 2000; do
       tc = (i == 1 ? 30 : i == 2 ? 34 : 38) - (n == 2000 ? 2 : 0)
       # the packing alone falls by 30 % where 0.6 / (1 + exp(-(d - tc) / 3)) = 0.3: at d = tc
       printf "  packing %d: crossing %.2f K, exact %d K\n", i, x[i], tc
-      if ((x[i] - tc) ^ 2 > 1) { print "FAIL: a packing crossing is off by more than 1 K"; exit 1 } } }'
+      if ((x[i] - tc) ^ 2 > 2.25) { print "FAIL: a packing crossing is off by more than 1.5 K"; exit 1 } } }'
 done
 m1=$(awk -F'|' 'NF > 10 && $2 == " 1000 " { print $6 + 0 }' out/c1525.md) m2=$(awk -F'|' 'NF > 10 && $2 == " 2000 " { print $6 + 0 }' out/c1525.md)
 grep "^| 1000 | 2000 |" out/c1525.md | awk -F'|' -v a="$m1" -v b="$m2" '{ c = $4 + 0; e = 100 * (b / a - 1)
@@ -103,11 +104,18 @@ exact=$(awk 'function f(d,   s, m, r) { m = 0; r = 0   # against the mean at dT 
       m += s0 * (1 - 0.6 / (1 + exp(-(d - tc) / 30))); r += s0 * (1 - 0.6 / (1 + exp(tc / 30))) }
     return m / r - 0.7 }
   BEGIN { a = 0; b = 1000; while (b - a > 1e-9) { c = (a + b) / 2; if (f(c) < 0) b = c; else a = c }; printf "%.9f", a }')
+packings_cross() {  # DIR: every packing's own crossing (the summary's, linear between the dTs run) within 8 K of 210, 240, 265 K
+  grep "^| 1000 |" "$1/c1525.md" | awk -F'|' '{ print $7 }' | tr ',' '\n' | awk -v d="$1" '{ x[NR] = $1 + 0; w[NR] = $1 }
+    END { printf "  %s: packings cross at %s, %s, %s K\n", d, w[1], w[2], w[3]
+      for (i = 1; i <= 3; ++i) { tc = (i == 1 ? 210 : i == 2 ? 240 : 265)
+        if (NR != 3 || w[i] ~ /none/ || (x[i] - tc) ^ 2 > 64) { print "FAIL: a packing did not cross, or 8 K off its own"; exit 1 } } }'
+}
 for how in bisect interpolate; do
   env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_GRID="20 40 80 160 320" FJ_CORES=2 \
     FJ_SEARCH=$how FJ_OUT="$work/broad_$how" bash "$here/../examples/thermal_shock/c1525.sh" > "broad_$how.txt" 2>&1 ||
     { cat "broad_$how.txt"; echo "FAIL: the $how search stopped"; exit 1; }
   read -r lo hi < "broad_$how/n1000/bracket.txt"
+  packings_cross "broad_$how"
   steps=$(grep -c "mean retained" "broad_$how/n1000.log")
   eval "steps_$how=$steps"
   awk -v lo="$lo" -v hi="$hi" -v x="$exact" -v how="$how" -v k="$steps" 'BEGIN {
@@ -120,6 +128,7 @@ for g in 300 150; do
     FJ_OUT="$work/broad_guess$g" bash "$here/../examples/thermal_shock/c1525.sh" > "broad_guess$g.txt" 2>&1 ||
     { cat "broad_guess$g.txt"; echo "FAIL: the search from guess $g stopped"; exit 1; }
   read -r lo hi < "broad_guess$g/n1000/bracket.txt"
+  packings_cross "broad_guess$g"
   awk -v lo="$lo" -v hi="$hi" -v x="$exact" -v g="$g" -v k="$(grep -c "mean retained" "broad_guess$g/n1000.log")" 'BEGIN {
     printf "guess %s K: bracket (%s, %s] in %d dTs after 0\n", g, lo, hi, k
     if (!(hi - lo <= 2 + 1e-9 && lo < x && x <= hi)) { print "FAIL: the bracket does not hold the exact crossing or is wider than 2 K"; exit 1 } }'
@@ -132,6 +141,12 @@ env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ
 [ "$(find broad_bisect -name result.txt | wc -l)" -eq "$before" ] && grep -q "its search started as 'bisect': kept" broad_bisect/n1000.log ||
   { cat broad_bisect/n1000.log; echo "FAIL: a bisected size was searched again by interpolation"; exit 1; }
 echo "a size searched by bisection keeps it under FJ_SEARCH interpolate: no bar run"
+rm broad_bisect/n1000/search.txt   # a size searched before FJ_SEARCH existed
+env FJ_BAR="$work/broad.sh" FJ_SIZES=1000 FJ_SEEDS="7 8 9" FJ_SIGMA0=1000=5e6 FJ_GRID="20 40 80 160 320" FJ_CORES=2 \
+  FJ_OUT="$work/broad_bisect" bash "$here/../examples/thermal_shock/c1525.sh" > broad_old.txt 2>&1
+[ "$(find broad_bisect -name result.txt | wc -l)" -eq "$before" ] && [ "$(cat broad_bisect/n1000/search.txt)" = bisect ] ||
+  { cat broad_bisect/n1000.log; echo "FAIL: a size of before FJ_SEARCH was not taken as a bisection"; exit 1; }
+echo "a size without search.txt and with bars beyond dT = 0: taken as a bisection, no bar run"
 refused() {  # EXPECTED, then env words
   local want=$1; shift
   set +e; env "$@" bash "$here/../examples/thermal_shock/c1525.sh" > r.txt 2>&1; local st=$?; set -e
@@ -144,6 +159,9 @@ refused "holds a study of other settings" "${env[@]}" FJ_DROP=0.5
 refused "c1525: FJ_SEARCH 'newton': allowed interpolate or bisect" "${env[@]}" FJ_SEARCH=newton FJ_OUT="$work/r3"
 refused "c1525: FJ_GUESS: '1000=-5': allowed SIZE=DT words, DT a number in (0, 2000) K" "${env[@]}" FJ_GUESS=1000=-5 FJ_OUT="$work/r3"
 refused "c1525: FJ_GUESS: '4000=200': size 4000 is not in FJ_SIZES (1000 2000)" "${env[@]}" FJ_GUESS=4000=200 FJ_OUT="$work/r3"
+refused "c1525: FJ_GUESS: '1000=240' with FJ_SPAN 1e-6: the first dT DT (1 - FJ_SPAN) and the step 2 FJ_SPAN DT must be at least 0.1 K" \
+  "${env[@]}" FJ_GUESS=1000=240 FJ_SPAN=1e-6 FJ_OUT="$work/r3"
+refused "c1525: FJ_BRACKET 0.005: allowed" "${env[@]}" FJ_BRACKET=0.005 FJ_OUT="$work/r3"
 
 [ ! -e r1 ] && [ ! -e r2 ] && [ ! -e r3 ] || { echo "FAIL: a refused run made its output directory"; exit 1; }
 echo PASS

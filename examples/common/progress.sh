@@ -60,6 +60,7 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
       done0 = 0; t0 = 0; lo = ipk
       if (segs > 0 && first) { done0 = f0; t0 = tt[first]; if (first > lo) lo = first }
       left = done > done0 ? t * (1 - done) / (done - done0) : -1
+      if (segs > 0 && !first) { left = -1; stop = "" }   # the newest segment has no row yet: no rate
       # after the peak, with STOP: the time until y falls to STOP x peak at its fall rate over the last rows
       k = rows - 10 > lo ? rows - 10 : lo
       if (stop != "" && k < rows && tt[rows] > tt[k] && tt[rows] > t0 && ty[k] > y && y > stop * peak) {

@@ -20,14 +20,17 @@
 #                a size without one is calibrated first for the 6.5 MPa apparent strength
 #                (examples/calibration/run.sh mgo on the bar of that size, FJ_GI, in OUT/cal_N)   [""]
 #   FJ_GRID      coarse dTs after 0 [K], rising                                      ["20 40 80 160"]
-#   FJ_BRACKET   the search stops when dT_hi - dT_lo is at most this [K]                    [2]
+#   FJ_BRACKET   the search stops when dT_hi - dT_lo is at most this, in [0.1, 1000] K        [2]
 #   FJ_SEARCH    interpolate: the next dT where the straight line between the bracket's ends
 #                crosses 1 - FJ_DROP, kept FJ_BRACKET from either end, bisection after two steps
 #                that did not halve the bracket; bisect: the midpoint       [interpolate]
 #   FJ_GUESS     SIZE=DT words: an expected dT_c of that size [K] (e.g. the next coarser size's
 #                midpoint); its search starts at DT (1 - FJ_SPAN) instead of the grid and walks in
-#                steps of 2 FJ_SPAN DT until the mean crosses 1 - FJ_DROP        [""]
-#   FJ_SPAN      half the first bracket about a guess, as a fraction of it           [0.1]
+#                steps of 2 FJ_SPAN DT, doubled after each, until the mean crosses 1 - FJ_DROP;
+#                DT in (0, 2000) K, DT (1 - FJ_SPAN) and 2 FJ_SPAN DT at least 0.1 K  [""]
+#   FJ_SPAN      half the first bracket about a guess, as a fraction of it, in (0, 1)    [0.1]
+#   Every packing's own crossing is wanted for the uncertainty: after the bracket, dTs 25 % above
+#   the highest one run are added until every packing has fallen below 1 - FJ_DROP (below 2000 K).
 #   FJ_DROP      the strength fraction lost at dT_c (C1525: 0.3)                           [0.3]
 #   FJ_TENSION_STOP  the tension after the quench stops at this fraction of its peak        [0.8]
 #   FJ_CORES     bars at a time (each on one core)                                      [nproc]
@@ -57,7 +60,7 @@ need_number FJ_GI "$gI" 0 1e7 J/m^2 "[)"
 need_numbers FJ_GRID "$grid" 0 2000 K "()"
 printf '%s\n' $grid | sort -g -c -u 2> /dev/null ||
   refuse "FJ_GRID '$grid': allowed rising dTs (each once)"
-need_number FJ_BRACKET "$bracket" 0 1000 K "(]"
+need_number FJ_BRACKET "$bracket" 0.1 1000 K "[]"   # dT names resolve 0.01 K up to 2000 K; interpolation rounds to 0.1
 [ "$search" = interpolate ] || [ "$search" = bisect ] || refuse "FJ_SEARCH '$search': allowed interpolate or bisect"
 need_number FJ_SPAN "$span" 0 1 "(of the guess)" "()"
 declare -gA guess
@@ -67,6 +70,9 @@ for w in ${FJ_GUESS:-}; do
   is_number "$wt" && in_range "$wt" 0 2000 "()" || refuse "FJ_GUESS: '$w': allowed SIZE=DT words, DT a number in (0, 2000) K"
   [[ " $sizes " == *" $wn "* ]] || refuse "FJ_GUESS: '$w': size $wn is not in FJ_SIZES ($sizes)"
   guess[$wn]=$wt
+  # the walk's first dT and its step resolved at the 0.1 K of the dT names (a smaller one would repeat a dT)
+  awk -v g="$wt" -v s="$span" 'BEGIN { exit !(g * (1 - s) >= 0.1 && 2 * s * g >= 0.1) }' ||
+    refuse "FJ_GUESS: '$w' with FJ_SPAN $span: the first dT DT (1 - FJ_SPAN) and the step 2 FJ_SPAN DT must be at least 0.1 K"
 done
 need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
 need_number FJ_TENSION_STOP "$tstop" 0 1
@@ -204,6 +210,24 @@ next_dT() {  # LO RLO HI RHI STALLED METHOD
     printf "%.6g\n", x }'
 }
 
+# The highest dT run for size N if some packing's own fraction (its strength there / at dT = 0) is
+# at 1 - drop or above at every dT run; nothing when each has fallen below somewhere.
+uncrossed_top() {  # N
+  local s d f top=0 miss=0 crossed
+  for s in $seeds; do
+    crossed=0
+    for f in "$out/n$1/s$s"/dT_*/result.txt; do
+      [ -s "$f" ] || continue
+      d=${f%/result.txt} d=${d##*/dT_}
+      awk -v d="$d" -v t="$top" 'BEGIN { exit !(d > t) }' && top=$d
+      awk -v a="$(cut -d' ' -f1 "$f")" -v b="$(cut -d' ' -f1 "$out/n$1/s$s/dT_0/result.txt")" -v k="$drop" \
+        'BEGIN { exit !(a / b < 1 - k) }' && crossed=1
+    done
+    [ "$crossed" = 1 ] || miss=1
+  done
+  [ "$miss" = 0 ] || echo "$top"
+}
+
 # The C1525 search of one size: dT = 0, the grid up to the first mean fraction below 1 - drop,
 # then the bracket narrowed to FJ_BRACKET (next_dT); writes OUT/nN/bracket.txt "lo hi" (hi "-":
 # none in the grid).
@@ -225,7 +249,7 @@ search_size() {
   [ -z "${guess[$n]:-}" ] || now+=" guess ${guess[$n]} span $span"
   if [ ! -s "$out/n$n/search.txt" ]; then
     how=$now
-    ls -d "$out/n$n"/s*/dT_* 2> /dev/null | grep -qv '/dT_0$' && how=bisect
+    for d in "$out/n$n"/s*/dT_*; do [ ! -e "$d" ] || [ "${d##*/}" = dT_0 ] || how=bisect; done
     echo "$how" > "$out/n$n/search.txt"
   fi
   how=$(cat "$out/n$n/search.txt")
@@ -236,18 +260,21 @@ search_size() {
     read -r _ _ g _ gs <<< "$how"
     step=$(awk -v g="$g" -v s="$gs" 'BEGIN { print 2 * s * g }')
     g=$(awk -v g="$g" -v s="$gs" 'BEGIN { printf "%.6g", int(g * (1 - s) * 10 + 0.5) / 10 }')
+    # the walk: the step doubles after each dT (a guess far off costs a few dTs, not many)
     r=$(mean_ratio "$n" "$g" "$t")
     echo "c1525: size $n: dT $g K: mean retained $r"
     if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then   # below already: walk down to a dT above
       hi=$g rhi=$r
-      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", g - s }') && awk -v g="$g" 'BEGIN { exit !(g > 0) }'; do
+      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", int((g - s) * 10 + 0.5) / 10 }') && awk -v g="$g" 'BEGIN { exit !(g > 0) }'; do
+        step=$(awk -v s="$step" 'BEGIN { print 2 * s }')
         r=$(mean_ratio "$n" "$g" "$t")
         echo "c1525: size $n: dT $g K: mean retained $r"
         if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; else lo=$g rlo=$r; break; fi
       done
     else   # above: walk up to a dT below (none by 2000 K: no bracket)
       lo=$g rlo=$r
-      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", g + s }') && awk -v g="$g" 'BEGIN { exit !(g < 2000) }'; do
+      while g=$(awk -v g="$g" -v s="$step" 'BEGIN { printf "%.6g", int((g + s) * 10 + 0.5) / 10 }') && awk -v g="$g" 'BEGIN { exit !(g < 2000) }'; do
+        step=$(awk -v s="$step" 'BEGIN { print 2 * s }')
         r=$(mean_ratio "$n" "$g" "$t")
         echo "c1525: size $n: dT $g K: mean retained $r"
         if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$g rhi=$r; break; fi
@@ -265,11 +292,20 @@ search_size() {
   while [ "$hi" != - ] && awk -v a="$lo" -v b="$hi" -v w="$bracket" 'BEGIN { exit !(b - a > w * (1 + 1e-9)) }'; do
     width=$(awk -v a="$lo" -v b="$hi" 'BEGIN { print b - a }')
     mid=$(next_dT "$lo" "$rlo" "$hi" "$rhi" "$((slow >= 2))" "${how%% *}")
+    [ "$mid" != "$lo" ] && [ "$mid" != "$hi" ] || { echo "c1525: size $n: no dT between $lo and $hi at the names' resolution: stopped there"; break; }
     r=$(mean_ratio "$n" "$mid" "$t")
     echo "c1525: size $n: dT $mid K: mean retained $r"
     if awk -v r="$r" -v d="$drop" 'BEGIN { exit !(r < 1 - d) }'; then hi=$mid rhi=$r; else lo=$mid rlo=$r; fi
     # two steps in a row that did not halve the bracket: the next is a bisection (then again interpolation)
     if awk -v a="$lo" -v b="$hi" -v w="$width" 'BEGIN { exit !(b - a > w / 2) }'; then slow=$((slow >= 2 ? 1 : slow + 1)); else slow=0; fi
+  done
+  # every packing's own crossing: dTs 25 % above the highest one run until each has fallen below 1 - drop
+  local top
+  while [ "$hi" != - ] && top=$(uncrossed_top "$n") && [ -n "$top" ]; do
+    g=$(awk -v g="$top" 'BEGIN { printf "%.6g", int(1.25 * g * 10 + 0.5) / 10 }')
+    awk -v g="$g" 'BEGIN { exit !(g < 2000) }' || break
+    r=$(mean_ratio "$n" "$g" "$t")
+    echo "c1525: size $n: dT $g K: mean retained $r (a packing had not crossed)"
   done
   echo "$lo $hi" > "$out/n$n/bracket.txt.part" && mv "$out/n$n/bracket.txt.part" "$out/n$n/bracket.txt"
   echo "c1525: size $n: dT_c in ($lo, $hi] K"
