@@ -99,7 +99,7 @@ cases=(
   "thermal_shock/c1525.sh|FJ_DROP=1|c1525: FJ_DROP 1: allowed (0, 1) (of the strength)|"
   "thermal_shock/c1525.sh|FJ_SIGMA0=500=5e6|c1525: FJ_SIGMA0: '500=5e6': size 500 is not in FJ_SIZES (1000 2000 4000)|"
   "thermal_shock/c1525.sh|FJ_SIGMA0=1000=-5e6|c1525: FJ_SIGMA0: '1000=-5e6': allowed SIZE=T words, T a number in (0, 1e13) Pa|"
-  "thermal_shock/c1525.sh|FJ_BRACKET=0|c1525: FJ_BRACKET 0: allowed (0, 1000] K|"
+  "thermal_shock/c1525.sh|FJ_BRACKET=0|c1525: FJ_BRACKET 0: allowed [0.1, 1000] K|"
   "thermal_shock/c1525.sh|FJ_GI=20&FJ_DTQ=2|c1525: FJ_DTQ 2: allowed (0, 1] (of the stable increment)|"
   "wst/run.sh||wst: ranks '0': allowed an integer in 1..999999|0"
   "wst/run.sh|FJ_COUNT=100|wst: FJ_COUNT '100': allowed an integer in 200..5000000 (spheres in the prism)|"
