@@ -3,8 +3,11 @@
 # over the packings of sigma_NT, G_f and B; the least-squares fit of Bazant's size-effect law
 # sigma_N = B' f_t / sqrt(1 + D / D_0) over every run, D = W, written as the straight line
 # 1 / sigma_N^2 = a + c D (a = 1 / (B' f_t)^2, c = a / D_0): B' f_t = a^(-1/2), D_0 = a / c, each with
-# its standard error (first-order propagation of the line's); D_0 beside l_ch = E G_f / f_t^2
-# (G_f the mean over every run, E and f_t of the study's material). A second study (OTHER, e.g.
+# its standard error (first-order propagation of the line's); the one-sided 95 % lower bound of D_0
+# (Fieller's interval of the ratio c / a with t_0.95(n - 2): its upper end), which is what runs all
+# below D_0 can tell; D_0 beside l_ch = E G_f / f_t^2
+# (G_f the mean over every run, E and f_t of the study's material) and the drop of sigma_N from the
+# smallest to the largest W that the law predicts for D_0 = l_ch (can the widths run show it). A second study (OTHER, e.g.
 # the brittle one) is fitted and plotted beside. Writes OUT/size_effect.md, OUT/size_effect_runs.txt,
 # OUT/sigma_size.png (sigma_NT against D, error bars one standard deviation, the fitted laws dashed).
 # usage: size_effect_summary.sh OUT BUILD_DIR [OTHER_OUT]
@@ -25,9 +28,12 @@ fit() {  # RUNS_FILE CONF_FILE NAME: the table rows and OUT/NAME_fit.txt (the la
   awk -v name="$3" -v conf="$(cat "$2")" -v fitfile="$4" '
     BEGIN { k = split(conf, c, " "); for (i = 1; i < k; i += 2) p[c[i]] = c[i + 1] }
     $3 == "nan" { next }
-    { n++; x[n] = $1; y[n] = 1 / ($3 * $3); G += $4; if ($1 > dmax) dmax = $1 }
+    { n++; x[n] = $1; y[n] = 1 / ($3 * $3); G += $4; if ($1 > dmax) dmax = $1; if (n == 1 || $1 < dmin) dmin = $1 }
+    function t95(df) {  # one-sided 95 % quantile of Student t (the table value at or below df: conservative)
+      if (df >= 30) return 1.697; if (df >= 20) return 1.725; if (df >= 15) return 1.753; if (df >= 12) return 1.782
+      if (df >= 10) return 1.812; split("6.314 2.920 2.353 2.132 2.015 1.943 1.895 1.860 1.833", q, " "); return q[df] + 0 }
     END {
-      if (n < 3) { printf "| %s | %d runs: no fit (three at least) | | | | |\n", name, n; exit }
+      if (n < 3) { printf "| %s | %d runs: no fit (three at least) | | | | | | |\n", name, n; exit }
       for (i = 1; i <= n; ++i) { sx += x[i]; sy += y[i] }
       mx = sx / n; my = sy / n
       for (i = 1; i <= n; ++i) { sxx += (x[i] - mx) ^ 2; sxy += (x[i] - mx) * (y[i] - my) }
@@ -36,12 +42,17 @@ fit() {  # RUNS_FILE CONF_FILE NAME: the table rows and OUT/NAME_fit.txt (the la
       s2 = n > 2 ? rss / (n - 2) : 0
       vc = s2 / sxx; va = s2 * (1 / n + mx * mx / sxx); cov = -mx * s2 / sxx
       Gf = G / n; E = p["E"]; ft = p["ft"]; lch = E * Gf / (ft * ft) * 1e3
-      if (a <= 0) { printf "| %s | %d | 1 / sigma_N^2 line meets D = 0 at %.3g: Bazant'"'"'s law does not fit | | | %.1f |\n", name, n, a, lch; exit }
+      drop = 100 * (1 - sqrt((1 + dmin / lch) / (1 + dmax / lch)))
+      if (a <= 0) { printf "| %s | %d | 1 / sigma_N^2 line meets D = 0 at %.3g: Bazant'"'"'s law does not fit | | | | %.1f | | %.1f %% |\n", name, n, a, lch, drop; exit }
       bft = 1 / sqrt(a); sbft = 0.5 * a ^ -1.5 * sqrt(va)
       if (cc <= 0) D0 = "inf (no size effect)"
       else { d0 = a / cc; sd0 = d0 * sqrt(va / (a * a) + vc / (cc * cc) - 2 * cov / (a * cc)); D0 = sprintf("%.3g +- %.2g", d0, sd0) }
-      printf "| %s | %d | %.3f +- %.3f | %.3f | %s | %.1f | %s |\n", name, n, bft / 1e6, sbft / 1e6, bft / ft, D0, lch,
-             (cc > 0 ? sprintf("%.2f", d0 / lch) : "-")
+      # Fieller: q = c / a with (c - q a)^2 <= t^2 (vc - 2 q cov + q^2 va); its upper end q_up, D_0 >= 1 / q_up
+      t2 = t95(n - 2) ^ 2; qa = a * a - t2 * va; qb = a * cc - t2 * cov; qc = cc * cc - t2 * vc; disc = qb * qb - qa * qc
+      if (qa > 0 && disc >= 0) { qup = (qb + sqrt(disc)) / qa; low = qup > 0 ? sprintf("%.3g", 1 / qup) : "inf" }
+      else low = "0 (a not resolved)"
+      printf "| %s | %d | %.3f +- %.3f | %.3f | %s | %s | %.1f | %s | %.1f %% |\n", name, n, bft / 1e6, sbft / 1e6, bft / ft, D0, low, lch,
+             (cc > 0 ? sprintf("%.2f", d0 / lch) : "-"), drop
       if (fitfile != "") for (i = 0; i <= 40; ++i) { D = 1.2 * dmax * (0.05 + 0.95 * i / 40); printf "%.6g %.6g 0\n", D, (cc > 0 ? bft / sqrt(1 + D / d0) : bft) / 1e6 > fitfile }
     }' "$1"
 }
@@ -64,8 +75,8 @@ studies=("$1")
   echo
   echo "Bazant's size-effect law sigma_N = B' f_t / sqrt(1 + D / D_0), D = W, fitted as 1 / sigma_N^2 = a + c D over every run (+- one standard error):"
   echo
-  echo "| study | runs | B' f_t [MPa] | B' | D_0 [mm] | l_ch = E G_f / f_t^2 [mm] | D_0 / l_ch |"
-  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  echo "| study | runs | B' f_t [MPa] | B' | D_0 [mm] | D_0, 95 % lower bound [mm] | l_ch = E G_f / f_t^2 [mm] | D_0 / l_ch | drop of sigma_N over the widths if D_0 = l_ch |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   for o in "${studies[@]}"; do
     rm -f "$1/$(basename "$o")_fit.txt"
     fit "$1/$(basename "$o")_runs.txt" "$o/size_effect.conf" "$(basename "$o")" "$1/$(basename "$o")_fit.txt"
