@@ -176,12 +176,13 @@ add_test(NAME "examples: progress line of a series without a step column"
 set_tests_properties("examples: progress line of a series without a step column" PROPERTIES PASS_REGULAR_EXPRESSION
   "^thermal_shock m = inf, dT = 40 K, quench: time_s 0.4 = 50 % of 0.8, failures_tension 40 elements \\(peak 40 elements\\), 10 s, 10 s left at this rate \\(then the soak\\)\n$")
 # a run continued from a checkpoint (segment a, then b from its step 2 on): the peak 300 N of a
-# counts; 40 % done, 30 % at b's first row, 10 s of b: 1 min left at b's rate; with STOP 0.15 the fall
-# over b (50 N per series second, b's 1 s of series in 10 s) gives 31 s
+# counts; continued after a stop (a untimed): 40 % done, 30 % at b's first row, 10 s of b: 1 min left
+# at b's rate; with STOP 0.15 the fall over b (50 N per series second, b's 1 s of series in 10 s)
+# gives 31 s; continued in one process (a timed too): 40 % in 10 s, 15 s left
 add_test(NAME "examples: progress line of a run continued from a checkpoint"
-         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && d=\$(mktemp -d) && printf '# wst step time opening fh\\n1 1 1e-5 100\\n2 2 2e-5 300\\n3 3 3e-5 250\\n' > \$d/a && printf '# wst step time opening fh\\n3 3 3e-5 250\\n4 4 4e-5 200\\n' > \$d/b && progress_line w \$d/b opening 1e-4 fh 1 N n 10 '' \$d/a && progress_line w \$d/b opening 1e-4 fh 1 N n 10 0.15 \$d/a; rm -rf \$d")
+         COMMAND bash -c "source '${CMAKE_SOURCE_DIR}/examples/common/progress.sh' && d=\$(mktemp -d) && printf '# wst step time opening fh\\n1 1 1e-5 100\\n2 2 2e-5 300\\n3 3 3e-5 250\\n' > \$d/a && printf '# wst step time opening fh\\n3 3 3e-5 250\\n4 4 4e-5 200\\n' > \$d/b && progress_line w \$d/b opening 1e-4 fh 1 N n 10 '' 1 \$d/a && progress_line w \$d/b opening 1e-4 fh 1 N n 10 0.15 1 \$d/a && progress_line w \$d/b opening 1e-4 fh 1 N n 10 '' 0 \$d/a; rm -rf \$d")
 set_tests_properties("examples: progress line of a run continued from a checkpoint" PROPERTIES PASS_REGULAR_EXPRESSION
-  "^w: opening 4e-05 = 40 % of 1e-4, fh 200 N \\(peak 300 N\\), 10 s, 1 min 0 s left at this rate \\(n\\)\nw: opening 4e-05 = 40 % of 1e-4, fh 200 N \\(peak 300 N\\), 10 s, 31 s left at this rate \\(n\\)\n$")
+  "^w: opening 4e-05 = 40 % of 1e-4, fh 200 N \\(peak 300 N\\), 10 s, 1 min 0 s left at this rate \\(n\\)\nw: opening 4e-05 = 40 % of 1e-4, fh 200 N \\(peak 300 N\\), 10 s, 31 s left at this rate \\(n\\)\nw: opening 4e-05 = 40 % of 1e-4, fh 200 N \\(peak 300 N\\), 10 s, 15 s left at this rate \\(n\\)\n$")
 # a there-and-back path (the dilatometry cycle 300 -> 1500 -> 300 K): 1,800 K of 2,400 moved = 75 %,
 # 30 s in: 10 s left; counts printed whole (26275, not 2.628e+04); at the end of the path "this phase done"
 add_test(NAME "examples: progress line along a there-and-back path, counts whole, a phase done"

@@ -24,15 +24,17 @@
 # A SERIES path with * is resolved to the newest match at each tick; the older matches in its
 # directory are the earlier segments of a run continued from checkpoints (wst_series.txt, then
 # wst_series_from_S.txt): the peak is over all of them, the percentage from the newest row, the time
-# left at the rate of the newest segment (the one this watcher has timed).
+# left at the rate since the first row this watcher timed (the first file written since it started:
+# the whole run when the deck continued in one process, the continued segment after a stop).
 #   e.g. tension m = 3: grip_strain 0.00021 = 21 % of 0.001, stress_Pa 5.12 MPa (peak 6.01 MPa), 1 min 40 s, 6 min 16 s left at this rate (stops after the peak)
 progress_every=${FJ_PROGRESS:-20}
 progress_pid=
 
-progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP [EARLIER...]]
-  # EARLIER: the files of a run's earlier segments, oldest first (their rows count to the peak only)
+progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP [UNTIMED EARLIER...]]
+  # EARLIER: the files of a run's earlier segments, oldest first (all count to the peak); the first
+  # UNTIMED of them were written before ELAPSED began: the rate is taken from the first row after them
   awk -v label="$1" -v xc="$3" -v xl="$4" -v yc="$5" -v ys="$6" -v yu="$7" -v note="$8" -v t="$9" -v stop="${10:-}" \
-      -v segs=$(( $# > 10 ? $# - 10 : 0 )) '
+      -v untimed="${11:-0}" '
     function dur(s) { s = int(s + 0.5); return s < 60 ? s " s" : int(s / 60) " min " s % 60 " s" }
     function names(  i) { for (i = 3; i <= NF; i++) if ($i !~ /^[A-Za-z_][A-Za-z0-9_]*$/) return 0; return NF > 2 }
     function abs(v) { return v < 0 ? -v : v }
@@ -42,8 +44,8 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
       if (legs == 2) return (x - p[1]) / (p[2] - p[1])
       return x / (xl + 0)
     }
-    BEGIN { legs = split(xl, p, ":"); xp = p[1] + 0; newest = ARGV[ARGC - 1] }
-    FNR == 1 { now = FILENAME == newest }   # the newest segment: this watcher timed it
+    BEGIN { legs = split(xl, p, ":"); xp = p[1] + 0; timed = ARGV[untimed + 1] }
+    FNR == 1 && FILENAME == timed { now = 1 }   # from this file on this watcher timed the run
     /^# [a-z]+ / && names() { for (i = 3; i <= NF; i++) col[$i] = i - 2; n = NF - 2; next }
     /^#/ { next }
     n && NF == n { x = $(col[xc]); y = $(col[yc]) * ys; if (y > peak || !seen) { peak = y; ipk = rows + 1 }
@@ -56,11 +58,11 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
       else if (legs == 2) path = "the path " p[1] " -> " p[2]
       else path = xl
       done = fraction(x)
-      # a continued run: the rate and the series time of its newest segment (from its first row)
+      # a run continued after a stop: the rate and the series time from the first row timed
       done0 = 0; t0 = 0; lo = ipk
-      if (segs > 0 && first) { done0 = f0; t0 = tt[first]; if (first > lo) lo = first }
+      if (untimed > 0 && first) { done0 = f0; t0 = tt[first]; if (first > lo) lo = first }
       left = done > done0 ? t * (1 - done) / (done - done0) : -1
-      if (segs > 0 && !first) { left = -1; stop = "" }   # the newest segment has no row yet: no rate
+      if (untimed > 0 && !first) { left = -1; stop = "" }   # no row timed yet: no rate
       # after the peak, with STOP: the time until y falls to STOP x peak at its fall rate over the last rows
       k = rows - 10 > lo ? rows - 10 : lo
       if (stop != "" && k < rows && tt[rows] > tt[k] && tt[rows] > t0 && ty[k] > y && y > stop * peak) {
@@ -70,7 +72,7 @@ progress_line() {  # LABEL FILE XCOL XLIMIT YCOL YSCALE YUNIT NOTE ELAPSED [STOP
       when = done >= 1 ? ", this phase done" : (left >= 0 ? ", " dur(left) " left at this rate" : "")
       printf "%s: %s %.4g = %.0f %% of %s, %s %s %s (peak %s %s), %s%s%s\n", label, xc, x, 100 * done, path, yc, val(y), yu,
              val(peak), yu, dur(t), when, (note == "" ? "" : " (" note ")")
-    }' "${@:11}" "$2"
+    }' "${@:12}" "$2"
 }
 
 progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
@@ -88,9 +90,14 @@ progress_start() {  # LABEL SERIES XCOL XLIMIT YCOL YSCALE YUNIT [NOTE [STOP]]
       # shellcheck disable=SC2086  # a pattern is meant to expand here
       mapfile -t all < <(ls -tr $2 2> /dev/null)   # oldest first: a continued run's segments in order
       [ "${#all[@]}" -gt 0 ] && f=${all[-1]} && [ -s "$f" ] || continue
-      earlier=()
-      for g in "${all[@]:0:${#all[@]}-1}"; do [ "$(dirname "$g")" != "$(dirname "$f")" ] || earlier+=("$g"); done
-      progress_line "$1" "$f" "$3" "$4" "$5" "$6" "$7" "${8:-}" $(( $(date +%s) - t0 )) "${9:-}" "${earlier[@]}" >&2 || true
+      earlier=() untimed=0
+      for g in "${all[@]:0:${#all[@]}-1}"; do
+        [ "$(dirname "$g")" = "$(dirname "$f")" ] || continue
+        earlier+=("$g")
+        [ "$(stat -c %Y "$g")" -ge "$t0" ] || untimed=${#earlier[@]}   # written before this watcher started
+      done
+      [ "$(stat -c %Y "$f")" -ge "$t0" ] || untimed=$(( ${#earlier[@]} + 1 ))
+      progress_line "$1" "$f" "$3" "$4" "$5" "$6" "$7" "${8:-}" $(( $(date +%s) - t0 )) "${9:-}" "$untimed" "${earlier[@]}" >&2 || true
     done
   ) &
   progress_pid=$!
