@@ -11,7 +11,7 @@
 #      the drop the law predicts over 24-96 mm for D_0 = l_ch is 23.0 %; (3) the plot is a whole PNG;
 #  (4) ladder_beside.sh on the stored brittle ladder (examples/wst/ladder_results) gives the change
 #      per doubling of G_f that ladder_summary.sh gave it (-30.9 % +- 5.7 %, -8.5 % +- 5.1 %,
-#      -7.7 % +- 4.6 % for m = inf), and whole plots.
+#      -7.7 % +- 4.6 % for m = inf), and whole plots, the same with other *_mM.txt files in OUT.
 # usage: size_effect.sh BUILD_DIR WORK_DIR
 set -uo pipefail
 build=$(cd "$1" && pwd) work=$2
@@ -61,5 +61,10 @@ grep -q "^| brittle | m = inf | 3330 | 1.330 | 5 | 4.69 +- 0.51 | -30.9 % +- 5.7
   grep -q "^| brittle | m = inf | 6660 | .* | -8.5 % +- 5.1 % |" beside.txt && grep -q "^| again | m = inf | 13320 | .* | -7.7 % +- 4.6 % |" beside.txt &&
   python3 "$here/lib/png_pixel.py" beside/gf_beside.png 0 0 > /dev/null && python3 "$here/lib/png_pixel.py" beside/b_beside.png 0 0 > /dev/null
 check $? "ladder_beside: the brittle ladder's changes per doubling as ladder_summary.sh, whole plots"
+# an OUT that holds other *_mM.txt files (a ladder's ladder_runs_m3.txt beside): the same plots
+mkdir -p beside2 && printf '# size D seed m\n1665 1.6757 7 3\n' > beside2/ladder_runs_m3.txt
+bash "$ex/ladder_beside.sh" beside2 "$build" brittle "$ex/ladder_results/ladder_runs.txt" again "$ex/ladder_results/ladder_runs.txt" > /dev/null 2>&1
+cmp -s beside/gf_beside.png beside2/gf_beside.png && cmp -s beside/b_beside.png beside2/b_beside.png
+check $? "ladder_beside: other *_mM.txt files in OUT stay out of the plots"
 [ "$fail" -eq 0 ] && echo "size effect: all checks passed" || echo "size effect: FAILED"
 exit $fail

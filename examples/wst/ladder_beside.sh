@@ -9,7 +9,7 @@
 #   e.g. ladder_beside.sh out build brittle ladder_results/ladder_runs.txt softening ladder_out_soft/ladder_runs.txt
 set -euo pipefail
 [ $# -eq 6 ] || { echo "usage: ladder_beside.sh OUT BUILD_DIR NAME_A RUNS_A NAME_B RUNS_B" >&2; exit 2; }
-out=$1 build=$2
+out=$1 build=$2 name_a=$3 name_b=$5
 [ -x "$build/fj_plot" ] || { echo "ladder_beside: BUILD_DIR '$build': no fj_plot in it" >&2; exit 2; }
 for f in "$4" "$6"; do [ -s "$f" ] || { echo "ladder_beside: '$f': no such ladder_runs.txt" >&2; exit 2; }; done
 mkdir -p "$out"
@@ -51,8 +51,8 @@ mv "$out/beside.md.part" "$out/beside.md"
 cat "$out/beside.md"
 plot() {  # OUT Y ERR YLABEL TITLE
   local tables=() labels=() f m
-  for f in "$out"/*_m*.txt; do
-    [ "$(wc -l < "$f")" -ge 1 ] || continue
+  for f in "$out/$name_a"_m*.txt "$out/$name_b"_m*.txt; do   # the two ladders' tables only (OUT may hold others)
+    [ -e "$f" ] && [ "$(wc -l < "$f")" -ge 1 ] || continue
     m=${f##*_m} m=${m%.txt}
     tables+=("$f") labels+=(--label "$(basename "${f%_m*}"), m = $m")
   done
