@@ -63,28 +63,29 @@ printf '%s\n' $grid | sort -g -c -u 2> /dev/null ||
 need_number FJ_BRACKET "$bracket" 0.1 1000 K "[]"   # dT names resolve 0.01 K up to 2000 K; interpolation rounds to 0.1
 [ "$search" = interpolate ] || [ "$search" = bisect ] || refuse "FJ_SEARCH '$search': allowed interpolate or bisect"
 need_number FJ_SPAN "$span" 0 1 "(of the guess)" "()"
-declare -gA guess
-for w in ${FJ_GUESS:-}; do
-  [[ $w =~ ^([0-9]+)=(.+)$ ]] || refuse "FJ_GUESS: '$w': allowed SIZE=DT words, DT a number in (0, 2000) K"
-  wn=${BASH_REMATCH[1]} wt=${BASH_REMATCH[2]}
-  is_number "$wt" && in_range "$wt" 0 2000 "()" || refuse "FJ_GUESS: '$w': allowed SIZE=DT words, DT a number in (0, 2000) K"
-  [[ " $sizes " == *" $wn "* ]] || refuse "FJ_GUESS: '$w': size $wn is not in FJ_SIZES ($sizes)"
-  guess[$wn]=$wt
+# SIZE=VALUE words of a variable (FJ_SIGMA0, FJ_GUESS), VALUE in (0, HI), into an array by size
+size_words() {  # VARIABLE NAME HI UNIT ARRAY
+  local -n into=$5
+  local w wn wt
+  for w in ${!1:-}; do
+    [[ $w =~ ^([0-9]+)=(.+)$ ]] || refuse "$1: '$w': allowed SIZE=$2 words, $2 a number in (0, $3) $4"
+    wn=${BASH_REMATCH[1]} wt=${BASH_REMATCH[2]}
+    is_number "$wt" && in_range "$wt" 0 "$3" "()" || refuse "$1: '$w': allowed SIZE=$2 words, $2 a number in (0, $3) $4"
+    [[ " $sizes " == *" $wn "* ]] || refuse "$1: '$w': size $wn is not in FJ_SIZES ($sizes)"
+    into[$wn]=$wt
+  done
+}
+declare -gA guess tloc
+size_words FJ_GUESS DT 2000 K guess
+for wn in "${!guess[@]}"; do
   # the walk's first dT and its step resolved at the 0.1 K of the dT names (a smaller one would repeat a dT)
-  awk -v g="$wt" -v s="$span" 'BEGIN { exit !(g * (1 - s) >= 0.1 && 2 * s * g >= 0.1) }' ||
-    refuse "FJ_GUESS: '$w' with FJ_SPAN $span: the first dT DT (1 - FJ_SPAN) and the step 2 FJ_SPAN DT must be at least 0.1 K"
+  awk -v g="${guess[$wn]}" -v s="$span" 'BEGIN { exit !(g * (1 - s) >= 0.1 && 2 * s * g >= 0.1) }' ||
+    refuse "FJ_GUESS: '$wn=${guess[$wn]}' with FJ_SPAN $span: the first dT DT (1 - FJ_SPAN) and the step 2 FJ_SPAN DT must be at least 0.1 K"
 done
 need_number FJ_DROP "$drop" 0 1 "(of the strength)" "()"
 need_number FJ_TENSION_STOP "$tstop" 0 1
 need_int FJ_CORES "$cores" 1 999999 "bars at a time"
-declare -gA tloc
-for w in ${FJ_SIGMA0:-}; do
-  [[ $w =~ ^([0-9]+)=(.+)$ ]] || refuse "FJ_SIGMA0: '$w': allowed SIZE=T words, T a number in (0, 1e13) Pa"
-  wn=${BASH_REMATCH[1]} wt=${BASH_REMATCH[2]}
-  is_number "$wt" && in_range "$wt" 0 1e13 "()" || refuse "FJ_SIGMA0: '$w': allowed SIZE=T words, T a number in (0, 1e13) Pa"
-  [[ " $sizes " == *" $wn "* ]] || refuse "FJ_SIGMA0: '$w': size $wn is not in FJ_SIZES ($sizes)"
-  tloc[$wn]=$wt
-done
+size_words FJ_SIGMA0 T 1e13 Pa tloc
 if [ -n "$fake" ]; then
   [ -x "$fake" ] || refuse "FJ_BAR '$fake': not an executable file"
   for n in $sizes; do [ -n "${tloc[$n]:-}" ] || refuse "FJ_BAR: size $n needs its t in FJ_SIGMA0 (no calibration with a stand-in bar)"; done
